@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.25)
+project(srpgnc VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "SRP-based orbit control GNC library for small bodies")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(SRPGNC_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(SRPGNC_TOP_LEVEL ON)
+endif()
+
+option(SRPGNC_WERROR "Treat warnings as errors (CI)" OFF)
+option(SRPGNC_BUILD_TESTS "Build the tests" ${SRPGNC_TOP_LEVEL})
+option(SRPGNC_BUILD_APPS "Build the srpgnc executable" ${SRPGNC_TOP_LEVEL})
+option(SRPGNC_BUILD_BENCH "Build the benchmarks" ${SRPGNC_TOP_LEVEL})
+set(SRPGNC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "Read-only reference material (paper, data); tests that need it skip when absent")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Warnings for every target of this project (STYLE.md).
+add_library(srpgnc_warnings INTERFACE)
+target_compile_options(srpgnc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow
+                       $<$<BOOL:${SRPGNC_WERROR}>:-Werror>)
+
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/include/srpgnc/version.hpp @ONLY)
+
+set(SRPGNC_CORE_SOURCES
+    src/ephemeris/kepler.cpp
+    src/ephemeris/heliocentric_orbit.cpp
+    src/frames/body_fixed_frame.cpp
+    src/srp/optical_srp.cpp
+    src/orbit/elements.cpp
+    src/orbit/gauss_equations.cpp
+)
+
+add_library(srpgnc ${SRPGNC_CORE_SOURCES})
+add_library(srpgnc::srpgnc ALIAS srpgnc)
+target_include_directories(srpgnc PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
+    $<INSTALL_INTERFACE:include>)
+target_link_libraries(srpgnc PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:srpgnc_warnings>)
+target_compile_features(srpgnc PUBLIC cxx_std_20)
+set_target_properties(srpgnc PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The flight core must build without exceptions (STYLE.md); this object library proves it on
+# every build.
+add_library(srpgnc_core_noexcept OBJECT ${SRPGNC_CORE_SOURCES} tests/unit/core/all_headers_noexcept.cpp)
+target_include_directories(srpgnc_core_noexcept PRIVATE ${PROJECT_SOURCE_DIR}/include
+                           ${PROJECT_BINARY_DIR}/generated/include)
+target_link_libraries(srpgnc_core_noexcept PRIVATE Eigen3::Eigen srpgnc_warnings)
+target_compile_options(srpgnc_core_noexcept PRIVATE -fno-exceptions -fno-rtti)
+
+if(SRPGNC_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(SRPGNC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SRPGNC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Install and export: find_package(srpgnc) then target_link_libraries(... srpgnc::srpgnc).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS srpgnc EXPORT srpgncTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/srpgnc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/generated/include/srpgnc/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srpgnc)
+install(EXPORT srpgncTargets NAMESPACE srpgnc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/srpgnc)
+configure_package_config_file(cmake/srpgncConfig.cmake.in ${PROJECT_BINARY_DIR}/srpgncConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/srpgnc)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/srpgncConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/srpgncConfig.cmake ${PROJECT_BINARY_DIR}/srpgncConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/srpgnc)

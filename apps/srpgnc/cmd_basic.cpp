@@ -1,0 +1,66 @@
+//! `srpgnc version` and `srpgnc ephemeris`.
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdio>
+
+#include "body_file.hpp"
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "epoch_parse.hpp"
+#include "input_error.hpp"
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/frames/ach_frame.hpp"
+#include "srpgnc/frames/body_fixed_frame.hpp"
+#include "srpgnc/srp/optical_srp.hpp"
+#include "srpgnc/version.hpp"
+
+namespace srpgnc::app {
+
+int commandVersion(const std::vector<std::string>& args) {
+  const CliArgs cli(args, {}, {});
+  std::printf("srpgnc %s\n", kVersionString);
+  std::printf("Eigen %d.%d.%d\n", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
+  return 0;
+}
+
+int commandEphemeris(const std::vector<std::string>& args) {
+  const CliArgs cli(args, {"--body", "--epoch", "--sigma-m2-per-kg"}, {});
+  const BodyDescription body = loadBodyFile(cli.require("--body"));
+  const time::Epoch epoch = parseEpoch(cli.require("--epoch"), "option --epoch");
+  const double sigma = cli.number("--sigma-m2-per-kg", 1.0 / 74.0);
+  if (!(sigma > 0.0)) throw InputError("option --sigma-m2-per-kg: value must be > 0");
+
+  ephemeris::HeliocentricOrbit orbit;
+  if (const ParamStatus st = orbit.configure(body.orbit); !st.ok()) {
+    throw InputError(body.file + ": heliocentric_orbit." + st.field + " " + st.rule);
+  }
+  ephemeris::HeliocentricState state;
+  orbit.evaluate(epoch, state);
+  const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(state);
+  frames::BodyFixedFrame spin;
+  if (const ParamStatus st = spin.configure(body.rotation); !st.ok()) {
+    throw InputError(body.file + ": pole." + st.field + " " + st.rule);
+  }
+  const double pressure = srp::solarPressure(state.d);
+
+  std::printf("body              %s (%s)\n", body.name.c_str(), body.file.c_str());
+  std::printf("epoch             %s (JD %.6f)\n", formatEpoch(epoch).c_str(), epoch.julianDate());
+  std::printf("sun distance      d = %.6e m = %.6f au\n", state.d, state.d / kAstronomicalUnit);
+  std::printf("true anomaly      f_sb = %.6f deg, fdot_sb = %.6e rad/s\n", state.f / kDegToRad, state.fdot);
+  std::printf("SRP pressure      P(d) = %.6e N/m^2 (Eq. 1)\n", pressure);
+  std::printf("g0                %.6e m/s^2 for sigma = %.7g m^2/kg (--sigma-m2-per-kg; default 1/74, paper Table 2)\n",
+              sigma * pressure, sigma);
+  const char* names[3] = {"x_ACH", "y_ACH", "z_ACH"};
+  std::printf("ACH axes in N (ecliptic J2000):\n");
+  for (int k = 0; k < 3; ++k) {
+    std::printf("  %s = (% .9f, % .9f, % .9f)\n", names[k], ach.dcm_ACH_N(k, 0), ach.dcm_ACH_N(k, 1),
+                ach.dcm_ACH_N(k, 2));
+  }
+  const Vec3 pole_ACH = ach.dcm_ACH_N * spin.pole_N();
+  std::printf("pole in ACH       (% .9f, % .9f, % .9f), obliquity %.3f deg\n", pole_ACH.x(), pole_ACH.y(),
+              pole_ACH.z(), std::acos(pole_ACH.z()) / kDegToRad);
+  std::printf("spin rate         %.9e rad/s (T = %.5f h)\n", body.rotation.spinRate, body.rotationPeriod / 3600.0);
+  return 0;
+}
+
+}  // namespace srpgnc::app

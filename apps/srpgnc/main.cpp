@@ -1,0 +1,48 @@
+//! srpgnc command-line tool: one executable, one subcommand per job.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "input_error.hpp"
+
+namespace {
+
+void printUsage() {
+  std::fprintf(stderr,
+               "usage: srpgnc <command> [options]\n"
+               "commands:\n"
+               "  version                      print the version and the dependency versions\n"
+               "  ephemeris --body FILE --epoch EPOCH [--sigma-m2-per-kg S]\n"
+               "                               Sun distance, g0 and ACH axes of a body at an epoch\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    printUsage();
+    return 2;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "version") return srpgnc::app::commandVersion(args);
+    if (command == "ephemeris") return srpgnc::app::commandEphemeris(args);
+    if (command == "--help" || command == "-h" || command == "help") {
+      printUsage();
+      return 0;
+    }
+    std::fprintf(stderr, "srpgnc: unknown command '%s'\n", command.c_str());
+    printUsage();
+    return 2;
+  } catch (const srpgnc::app::InputError& ex) {
+    std::fprintf(stderr, "srpgnc: error: %s\n", ex.what());
+    return 2;
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "srpgnc: internal error: %s\n", ex.what());
+    return 4;
+  }
+}

@@ -1,0 +1,30 @@
+#pragma once
+//! Gauss variational equations for (a, e, i, omega, raan) (paper Eqs. 5-6 with the 1/sqrt(mu)
+//! restored, DESIGN.md §2; Vallado 2013 §9.3, Battin 1999 §10.4).
+#include "srpgnc/core/status.hpp"
+#include "srpgnc/core/types.hpp"
+#include "srpgnc/orbit/elements.hpp"
+
+namespace srpgnc::orbit {
+
+//! Row indices of the controlled element vector x = (a, e, i, omega, raan).
+enum ElementIndex : int { kA = 0, kE = 1, kI = 2, kOmega = 3, kRaan = 4 };
+
+//! B^SCH: d(a, e, i, omega, raan)/dt = B^SCH a^SCH for a perturbing acceleration in
+//! (r, theta, h) components [m/s^2]. Units of the rows: a [s], e [s/m], angles [s/m].
+//! kSingularElements (and B = 0) when e < kCircularEccentricity, sin i < kEquatorialSinInclination,
+//! e >= 1 or p <= 0: B is unbounded there.
+[[nodiscard]] Status gaussMatrixRtn(const OrbitalElements& el, double mu, Mat53& B_SCH) noexcept;
+
+//! B^ACH = B^SCH dcm_SCH_ACH for elements whose angles are in ACH axes (Eq. 5).
+[[nodiscard]] Status gaussMatrixAch(const OrbitalElements& el, double mu, Mat53& B_ACH) noexcept;
+
+//! [rad/s] element drift n^ACH of Eq. 5 for (a, e, i, omega, raan): only the node moves, at
+//! -fdot_sb, because ACH rotates about its z axis at the true-anomaly rate (DESIGN.md §2).
+[[nodiscard]] inline Vec5 elementDriftAch(double fdotSb) noexcept {
+  Vec5 n = Vec5::Zero();
+  n(kRaan) = -fdotSb;
+  return n;
+}
+
+}  // namespace srpgnc::orbit

@@ -1,0 +1,63 @@
+#pragma once
+//! Optical SRP force model of a flat panel (paper Eqs. 1-4), attitude by pitch alpha and clock
+//! beta in ACH axes, sunlight along +x_ACH (DESIGN.md §1).
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/core/status.hpp"
+#include "srpgnc/core/types.hpp"
+
+namespace srpgnc::srp {
+
+struct OpticalSrpParams {
+  double sigma = 0.0;                          //!< [m^2/kg] area-to-mass ratio A/m, > 0
+  double rho = 0.0;                            //!< [-] total reflectivity, in [0, 1]
+  double s = 0.0;                              //!< [-] specular fraction, in [0, 1]
+  double epsFront = 0.0;                       //!< [-] front emissivity, in [0, 1]
+  double epsBack = 0.0;                        //!< [-] back emissivity, in [0, 1]; eps_f + eps_b > 0
+  double lambertian = kLambertianCoefficient;  //!< [-] diffuse coefficient B_L, in [0, 1]
+};
+
+//! Optical coefficients of Eq. 2.
+struct OpticalCoefficients {
+  double c1 = 0.0;  //!< [-] 2 rho s
+  double c2 = 0.0;  //!< [-] B_L rho (1 - s) + B_L (eps_f - eps_b)/(eps_f + eps_b)
+  double c3 = 0.0;  //!< [-] 1 - rho s
+
+  [[nodiscard]] double sum() const noexcept { return c1 + c2 + c3; }
+};
+
+//! [N/m^2] solar radiation pressure P(d) = E_E d_E^2 / (c d^2) at Sun distance d [m] (Eq. 1).
+[[nodiscard]] inline double solarPressure(double d) noexcept {
+  constexpr double kP0 = kSolarFluxAtEarth / kSpeedOfLightPaper * kSunEarthDistancePaper *
+                         kSunEarthDistancePaper;
+  return kP0 / (d * d);
+}
+
+//! [-] unit panel normal n^ACH for pitch alpha [rad] and clock beta [rad] (text before Eq. 3).
+[[nodiscard]] Vec3 panelNormalACH(double alpha, double beta) noexcept;
+
+class OpticalSrp {
+ public:
+  [[nodiscard]] ParamStatus configure(const OpticalSrpParams& params) noexcept;
+
+  [[nodiscard]] const OpticalCoefficients& coefficients() const noexcept { return coeff_; }
+  [[nodiscard]] const OpticalSrpParams& params() const noexcept { return params_; }
+
+  //! [m/s^2] characteristic acceleration g0 = sigma P(d) at Sun distance d [m] (Eq. 1).
+  [[nodiscard]] double g0(double d) const noexcept { return params_.sigma * solarPressure(d); }
+
+  //! [m/s^2] SRP acceleration in ACH for attitude (alpha, beta) [rad] at Sun distance d [m]
+  //! (Eq. 3). alpha outside [0, pi/2] is the caller's error (asserted).
+  [[nodiscard]] Vec3 accelerationACH(double alpha, double beta, double d) const noexcept;
+
+  //! [-] unit-g0 acceleration direction-and-magnitude ghat^ACH (Eq. 3 divided by g0).
+  [[nodiscard]] Vec3 unitAccelerationACH(double alpha, double beta) const noexcept;
+
+  //! [rad] cone angle lambda between the force and +x_ACH (Eq. 4).
+  [[nodiscard]] double coneAngle(double alpha) const noexcept;
+
+ private:
+  OpticalSrpParams params_{};
+  OpticalCoefficients coeff_{};
+};
+
+}  // namespace srpgnc::srp

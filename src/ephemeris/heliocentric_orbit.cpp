@@ -1,0 +1,49 @@
+#include "srpgnc/ephemeris/heliocentric_orbit.hpp"
+
+#include <cassert>
+#include <cmath>
+
+#include "srpgnc/ephemeris/kepler.hpp"
+#include "srpgnc/frames/rotations.hpp"
+
+namespace srpgnc::ephemeris {
+
+ParamStatus HeliocentricOrbit::configure(const HeliocentricElements& el) noexcept {
+  configured_ = false;
+  const double values[] = {el.epoch.tdbSecondsJ2000, el.a, el.e, el.i, el.raan, el.omega,
+                           el.meanAnomaly, el.muSun};
+  for (double v : values) {
+    if (!std::isfinite(v)) return {Status::kNonFinite, "heliocentric_orbit", "must be finite"};
+  }
+  if (el.a <= 0.0) return {Status::kInvalidParameter, "a", "must be > 0"};
+  if (el.e < 0.0 || el.e >= 1.0) return {Status::kInvalidParameter, "e", "must be in [0, 1)"};
+  if (el.muSun <= 0.0) return {Status::kInvalidParameter, "mu_sun", "must be > 0"};
+  elements_ = el;
+  meanMotion_ = std::sqrt(el.muSun / (el.a * el.a * el.a));
+  p_ = el.a * (1.0 - el.e * el.e);
+  // Perifocal -> ecliptic: R3(-raan) R1(-i) R3(-omega).
+  dcm_N_PF_ = frames::rot3(-el.raan) * frames::rot1(-el.i) * frames::rot3(-el.omega);
+  configured_ = true;
+  return {};
+}
+
+void HeliocentricOrbit::evaluate(time::Epoch t, HeliocentricState& out) const noexcept {
+  assert(configured_ && "HeliocentricOrbit::evaluate before configure");
+  const double e = elements_.e;
+  const double dt = time::secondsBetween(elements_.epoch, t);
+  const double meanAnomaly = elements_.meanAnomaly + meanMotion_ * dt;
+  const double ecc = eccentricAnomalyFromMean(meanAnomaly, e);
+  const double f = trueAnomalyFromEccentric(ecc, e);
+  const double cf = std::cos(f), sf = std::sin(f);
+  const double r = p_ / (1.0 + e * cf);
+  const double vScale = std::sqrt(elements_.muSun / p_);
+  const Vec3 r_PF(r * cf, r * sf, 0.0);
+  const Vec3 v_PF(-vScale * sf, vScale * (e + cf), 0.0);
+  out.r_AO_N = dcm_N_PF_ * r_PF;
+  out.v_AO_N = dcm_N_PF_ * v_PF;
+  out.d = r;
+  out.f = f;
+  out.fdot = std::sqrt(elements_.muSun * p_) / (r * r);
+}
+
+}  // namespace srpgnc::ephemeris

@@ -1,0 +1,42 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per domain keeps link times short and failures local.
+function(srpgnc_add_test_exe name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE SRPGNC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             SRPGNC_SHARED_DIR="${SRPGNC_SHARED_DIR}"
+                             SRPGNC_CLI="$<TARGET_FILE:srpgnc_cli>")
+  target_link_libraries(${name} PRIVATE srpgnc::srpgnc GTest::gtest_main srpgnc_warnings ${ARG_LIBS})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+srpgnc_add_test_exe(test_core LABEL unit SOURCES
+    unit/core/epoch_test.cpp
+    unit/core/math_test.cpp)
+srpgnc_add_test_exe(test_ephemeris LABEL unit SOURCES
+    unit/ephemeris/kepler_test.cpp
+    unit/ephemeris/heliocentric_orbit_test.cpp)
+srpgnc_add_test_exe(test_frames LABEL unit SOURCES
+    unit/frames/ach_frame_test.cpp
+    unit/frames/body_fixed_frame_test.cpp)
+srpgnc_add_test_exe(test_srp LABEL unit SOURCES unit/srp/optical_srp_test.cpp)
+srpgnc_add_test_exe(test_gravity LABEL unit SOURCES
+    unit/gravity/point_mass_test.cpp
+    unit/gravity/solar_tide_test.cpp)
+srpgnc_add_test_exe(test_orbit LABEL unit SOURCES
+    unit/orbit/elements_test.cpp
+    unit/orbit/gauss_equations_test.cpp)
+srpgnc_add_test_exe(test_app LABEL unit LIBS srpgnc_app SOURCES
+    unit/app/yaml_reader_test.cpp
+    unit/app/epoch_parse_test.cpp
+    unit/app/body_file_test.cpp
+    unit/app/cli_test.cpp)
+add_dependencies(test_app srpgnc_cli)
+
+# Packaging: install, then find_package(srpgnc) from a separate project.
+add_test(NAME packaging.find_package
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "consumer: .* ok")

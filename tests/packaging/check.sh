@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Install srpgnc from BUILD_DIR into a temporary prefix, then configure, build and run a
+# downstream project that uses find_package(srpgnc).
+set -euo pipefail
+build_dir="$1"; source_dir="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build_dir" --prefix "$work/prefix" > /dev/null
+cmake -S "$source_dir/tests/packaging/consumer" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
+cmake --build "$work/build" > /dev/null
+"$work/build/consumer"

@@ -1,0 +1,55 @@
+#pragma once
+// Helpers shared by the tests: mixed absolute/relative comparison, seeded randomness, paths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "srpgnc/core/types.hpp"
+
+namespace srpgnc::test {
+
+//! |actual - expected| <= abs + rel |expected|
+inline ::testing::AssertionResult nearMixed(double actual, double expected, double absTol, double relTol) {
+  const double err = std::abs(actual - expected);
+  const double tol = absTol + relTol * std::abs(expected);
+  if (err <= tol) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "actual " << actual << " expected " << expected << " |err| " << err
+                                       << " > tol " << tol;
+}
+
+inline ::testing::AssertionResult nearMixed(const Vec3& actual, const Vec3& expected, double absTol, double relTol) {
+  const double err = (actual - expected).norm();
+  const double tol = absTol + relTol * expected.norm();
+  if (err <= tol) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "actual (" << actual.transpose() << ") expected (" << expected.transpose()
+                                       << ") |err| " << err << " > tol " << tol;
+}
+
+//! Seed for randomised tests: SRPGNC_TEST_SEED if set, else a fixed default; always printed so a
+//! failure can be replayed.
+inline std::uint32_t testSeed() {
+  std::uint32_t seed = 20250101u;
+  if (const char* env = std::getenv("SRPGNC_TEST_SEED")) seed = static_cast<std::uint32_t>(std::strtoul(env, nullptr, 10));
+  std::printf("[ seed     ] SRPGNC_TEST_SEED=%u\n", seed);
+  return seed;
+}
+
+//! Repository source directory (for scenarios/ and data/).
+inline std::filesystem::path sourceDir() { return SRPGNC_SOURCE_DIR; }
+//! ../shared reference folder; tests that need it call GTEST_SKIP when it is absent.
+inline std::filesystem::path sharedDir() { return SRPGNC_SHARED_DIR; }
+inline bool sharedAvailable() { return std::filesystem::exists(sharedDir() / "DESIGN.md"); }
+
+}  // namespace srpgnc::test
+
+#define SRPGNC_REQUIRE_SHARED()                                                                         \
+  do {                                                                                                  \
+    if (!::srpgnc::test::sharedAvailable())                                                             \
+      GTEST_SKIP() << "../shared not found at " << ::srpgnc::test::sharedDir()                          \
+                   << " (set -DSRPGNC_SHARED_DIR=...); this test needs its reference data";              \
+  } while (0)

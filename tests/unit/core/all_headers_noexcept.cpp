@@ -1,0 +1,18 @@
+// Compiled with -fno-exceptions -fno-rtti (see CMakeLists.txt): every public header of the flight
+// core must build without exceptions.
+#include "srpgnc/core/capacity.hpp"
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/core/math.hpp"
+#include "srpgnc/core/status.hpp"
+#include "srpgnc/core/types.hpp"
+#include "srpgnc/ephemeris/heliocentric_orbit.hpp"
+#include "srpgnc/ephemeris/kepler.hpp"
+#include "srpgnc/frames/ach_frame.hpp"
+#include "srpgnc/frames/body_fixed_frame.hpp"
+#include "srpgnc/frames/rotations.hpp"
+#include "srpgnc/gravity/point_mass.hpp"
+#include "srpgnc/gravity/solar_tide.hpp"
+#include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/orbit/gauss_equations.hpp"
+#include "srpgnc/srp/optical_srp.hpp"
+#include "srpgnc/time/epoch.hpp"

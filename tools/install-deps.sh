@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Install every build, test and plotting dependency of srpgnc from Debian 12 packages.
+# Idempotent; run as root (or with sudo available). Nothing is downloaded outside apt.
+set -euo pipefail
+packages=(build-essential cmake ninja-build libeigen3-dev libsundials-dev libyaml-cpp-dev
+          libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-numpy)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
