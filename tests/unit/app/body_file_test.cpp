@@ -30,7 +30,10 @@ std::string errorForEdit(const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   text.replace(pos, from.size(), to);
-  const auto path = std::filesystem::temp_directory_path() / "srpgnc_body_edit.yaml";
+  // One file per test: ctest runs the tests of this file in parallel processes.
+  const auto path = std::filesystem::temp_directory_path() /
+                    (std::string("srpgnc_body_edit_") +
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml");
   std::ofstream(path) << text;
   try {
     (void)loadBodyFile(path.string());
