@@ -62,7 +62,7 @@ TEST(BodyFile, BennuEnvironmentAtThePaperEpoch) {
 TEST(BodyFile, MissingKey) {
   const std::string msg = errorForEdit("mu_m3_per_s2: 4.0\n", "");
   EXPECT_NE(msg.find("missing required key 'mu_m3_per_s2'"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("srpgnc_body_edit.yaml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("srpgnc_body_edit_MissingKey.yaml:"), std::string::npos) << msg;
 }
 
 TEST(BodyFile, NegativeValue) {
