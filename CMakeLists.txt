@@ -39,6 +39,11 @@ set(SRPGNC_CORE_SOURCES
     src/srp/optical_srp.cpp
     src/orbit/elements.cpp
     src/orbit/gauss_equations.cpp
+    src/control/attitude_law.cpp
+    src/control/constant_gain.cpp
+    src/control/qlaw_gain.cpp
+    src/control/frozen_terminator_orbit.cpp
+    src/control/orbit_controller.cpp
 )
 
 add_library(srpgnc ${SRPGNC_CORE_SOURCES})

@@ -1,3 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE srpgnc::srpgnc benchmark::benchmark srpgnc_warnings)
+add_executable(bench_control bench_control.cpp)
+target_include_directories(bench_control PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(bench_control PRIVATE srpgnc::srpgnc benchmark::benchmark srpgnc_warnings)

@@ -40,3 +40,12 @@ add_dependencies(test_app srpgnc_cli)
 add_test(NAME packaging.find_package
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "consumer: .* ok")
+
+srpgnc_add_test_exe(test_control LABEL unit SOURCES
+    unit/control/attitude_law_test.cpp
+    unit/control/qlaw_gain_test.cpp
+    unit/control/constant_gain_test.cpp
+    unit/control/frozen_terminator_orbit_test.cpp
+    unit/control/orbit_controller_test.cpp)
+# Allocation counting replaces the global operator new: its own executable.
+srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)

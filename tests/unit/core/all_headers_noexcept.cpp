@@ -1,5 +1,11 @@
 // Compiled with -fno-exceptions -fno-rtti (see CMakeLists.txt): every public header of the flight
 // core must build without exceptions.
+#include "srpgnc/control/attitude_law.hpp"
+#include "srpgnc/control/constant_gain.hpp"
+#include "srpgnc/control/frozen_terminator_orbit.hpp"
+#include "srpgnc/control/gain.hpp"
+#include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/control/qlaw_gain.hpp"
 #include "srpgnc/core/capacity.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/math.hpp"

@@ -1,0 +1,51 @@
+#pragma once
+//! State-dependent Q-law gain (paper Eqs. 10-20 with the corrections of DESIGN.md §4).
+#include <array>
+
+#include "srpgnc/control/gain.hpp"
+
+namespace srpgnc::control {
+
+//! Derivative of the angle distance arccos(cos(x - x_r)) used in Eq. 15 (DESIGN.md §4, §7).
+enum class AngleDistanceDerivative {
+  kExact,  //!< sign(sin(x - x_r)) (0 at the kinks 0 and pi)
+  kPaper,  //!< 1, as Eq. 15 reads literally
+};
+
+struct QlawParams {
+  double wp = 0.0;                                      //!< [-] penalty weight W_p (Table 3: 0)
+  std::array<double, 5> w = {1.0, 1.0, 1.0, 1.0, 1.0};  //!< [-] W_1..W_5 (Table 3), >= 0
+  double m = 3.0;                                       //!< [-] S_a scale (Table 3)
+  double n = 4.0;                                       //!< [-] S_a exponent (Table 3), even
+  double r = 2.0;                                       //!< [-] S_a root (Table 3)
+  double b = 0.01;                                      //!< [-] omega blending (Table 3)
+  double rpMin = 283.0;                                 //!< [m] minimum periapsis radius r_p,min (Table 3)
+  double k = 100.0;                                     //!< [-] penalty steepness (Petropoulos 2005; unused at W_p = 0)
+  AngleDistanceDerivative angleDerivative = AngleDistanceDerivative::kPaper;
+};
+
+//! Best-case element rates (Eq. 19, Petropoulos 2005) and their partials (Eq. 20).
+struct QlawRates {
+  Vec5 xdotMax = Vec5::Zero();      //!< [m/s, 1/s, rad/s, rad/s, rad/s] xdot~_i
+  Vec5 dXdotMaxDx = Vec5::Zero();   //!< [per element unit] d xdot~_i / d x_i (only a and e non-zero, Eq. 20)
+};
+
+class QlawGain final : public Gain {
+ public:
+  [[nodiscard]] ParamStatus configure(const QlawParams& params) noexcept;
+  [[nodiscard]] Status evaluate(const GainInput& in, GainOutput& out) const noexcept override;
+
+  //! Eq. 19 and Eq. 20 for elements x with maximum acceleration g0. kSingularElements for
+  //! e <= 0, e >= 1, a <= 0 or sin i = 0.
+  [[nodiscard]] static Status rates(const Vec5& x, double g0, double mu, double b, QlawRates& out) noexcept;
+
+  //! cos f* of the in-plane omega rate maximum (Petropoulos 2005), for e in (0, 1).
+  [[nodiscard]] static double cosTrueAnomalyOmegaMax(double e) noexcept;
+
+  [[nodiscard]] const QlawParams& params() const noexcept { return params_; }
+
+ private:
+  QlawParams params_{};
+};
+
+}  // namespace srpgnc::control

@@ -1,0 +1,97 @@
+#include "srpgnc/control/attitude_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace srpgnc::control {
+
+namespace {
+//! Newton iterations on F(alpha) = 0 from Eq. 9's alpha0 (the paper stops after the first).
+constexpr int kNewtonIterations = 6;
+constexpr double kNewtonTolerance = 1e-13;  //!< [rad]
+}  // namespace
+
+ParamStatus SrpAttitudeLaw::configure(const srp::OpticalCoefficients& coefficients, double alphaMax) noexcept {
+  if (!std::isfinite(alphaMax) || !std::isfinite(coefficients.c1) || !std::isfinite(coefficients.c2) ||
+      !std::isfinite(coefficients.c3)) {
+    return {Status::kNonFinite, "alpha_max", "must be finite"};
+  }
+  if (!(alphaMax > 0.0) || alphaMax > 0.5 * kPi + 1e-15) {
+    return {Status::kInvalidParameter, "alpha_max", "must be in (0, 90] deg"};
+  }
+  c_ = coefficients;
+  alphaMax_ = alphaMax > 0.5 * kPi ? 0.5 * kPi : alphaMax;
+  cosAlphaMax_ = std::cos(alphaMax_);
+  sinAlphaMax_ = std::sin(alphaMax_);
+  return {};
+}
+
+double SrpAttitudeLaw::costPerG0(const Vec3& chi, double alpha, double beta) const noexcept {
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  const double lateral = (c_.c1 * ca + c_.c2) * sa;
+  const Vec3 ghat = ca * Vec3(c_.c1 * ca * ca + c_.c2 * ca + c_.c3, -lateral * std::sin(beta), -lateral * std::cos(beta));
+  return -chi.dot(ghat);
+}
+
+Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexcept {
+  out = AttitudeCommand{};
+  if (!chi.allFinite()) return Status::kNonFinite;
+  const double rho = std::sqrt(chi.y() * chi.y() + chi.z() * chi.z());
+  const double scale = std::max(rho, std::abs(chi.x()));
+  if (scale == 0.0) return Status::kOk;  // V is stationary under any attitude: stay Sun-facing
+
+  // Eq. 9: beta* = atan2(-chi_y, -chi_z).
+  out.beta = rho > 0.0 ? std::atan2(-chi.y(), -chi.z()) : 0.0;
+
+  // With beta = beta*, -J/g0 = rho h(alpha) where h = cos a [k A + L], k = chi_x / rho.
+  // Work with H(alpha) = h * rho / scale to stay finite for rho -> 0.
+  const double kx = chi.x() / scale;  // in [-1, 1]
+  const double kl = rho / scale;      // in [0, 1]
+  const auto gain = [&](double ca, double sa) {
+    return ca * (kx * (c_.c1 * ca * ca + c_.c2 * ca + c_.c3) + kl * (c_.c1 * ca + c_.c2) * sa);
+  };
+
+  double bestAlpha = 0.0;
+  double bestGain = gain(1.0, 0.0);
+  const double gainAtMax = gain(cosAlphaMax_, sinAlphaMax_);
+  if (gainAtMax > bestGain) {
+    bestAlpha = alphaMax_;
+    bestGain = gainAtMax;
+  }
+
+  if (kl > 0.0) {
+    // Stationary point of h: F(alpha) = dh/dalpha = 0, Eq. 9's F and F_alpha (scaled by kl).
+    const double k = kx / kl;
+    double alpha = std::atan(0.25 * (-3.0 * k + std::sqrt(8.0 + 9.0 * k * k)));  // alpha0 of Eq. 9
+    bool valid = std::isfinite(alpha);
+    for (int it = 0; it < kNewtonIterations && valid; ++it) {
+      const double ca = std::cos(alpha), sa = std::sin(alpha);
+      const double f = -k * (3.0 * c_.c1 * ca * ca + 2.0 * c_.c2 * ca + c_.c3) * sa +
+                       c_.c1 * ca * (1.0 - 3.0 * sa * sa) + c_.c2 * (ca * ca - sa * sa);
+      const double fa = -k * (3.0 * c_.c1 * (ca * ca * ca - 2.0 * ca * sa * sa) + 2.0 * c_.c2 * (ca * ca - sa * sa) +
+                              c_.c3 * ca) +
+                        c_.c1 * sa * (2.0 - 9.0 * ca * ca) - 4.0 * c_.c2 * sa * ca;
+      if (fa == 0.0) {
+        valid = false;
+        break;
+      }
+      const double step = f / fa;
+      alpha -= step;
+      valid = std::isfinite(alpha) && alpha > -0.5 * kPi && alpha < kPi;
+      if (std::abs(step) < kNewtonTolerance) break;
+    }
+    if (valid && alpha > 0.0 && alpha < alphaMax_) {
+      const double g = gain(std::cos(alpha), std::sin(alpha));
+      if (g > bestGain) {
+        bestAlpha = alpha;
+        bestGain = g;
+      }
+    }
+  }
+  out.alpha = bestAlpha;
+  out.jPerG0 = -bestGain * scale;
+  // At alpha = pi/2 there is no force (J = 0): that is "no authority" too.
+  return out.jPerG0 < 0.0 ? Status::kOk : Status::kNoControlAuthority;
+}
+
+}  // namespace srpgnc::control

@@ -1,0 +1,138 @@
+#include "srpgnc/control/qlaw_gain.hpp"
+
+#include <cmath>
+
+#include "srpgnc/core/math.hpp"
+#include "srpgnc/orbit/gauss_equations.hpp"
+
+namespace srpgnc::control {
+
+using namespace orbit;
+
+ParamStatus QlawGain::configure(const QlawParams& p) noexcept {
+  const double scalars[] = {p.wp, p.m, p.n, p.r, p.b, p.rpMin, p.k};
+  for (double v : scalars) {
+    if (!std::isfinite(v)) return {Status::kNonFinite, "qlaw", "parameters must be finite"};
+  }
+  for (double w : p.w) {
+    if (!std::isfinite(w)) return {Status::kNonFinite, "w", "must be finite"};
+    if (w < 0.0) return {Status::kInvalidParameter, "w", "must be >= 0"};
+  }
+  if (p.wp < 0.0) return {Status::kInvalidParameter, "wp", "must be >= 0"};
+  if (!(p.m > 0.0)) return {Status::kInvalidParameter, "m", "must be > 0"};
+  if (!(p.n > 0.0) || std::fmod(p.n, 2.0) != 0.0) {
+    return {Status::kInvalidParameter, "n", "must be a positive even number"};
+  }
+  if (!(p.r > 0.0)) return {Status::kInvalidParameter, "r", "must be > 0"};
+  if (p.b < 0.0) return {Status::kInvalidParameter, "b", "must be >= 0"};
+  if (!(p.rpMin > 0.0)) return {Status::kInvalidParameter, "rp_min", "must be > 0"};
+  if (p.k < 0.0) return {Status::kInvalidParameter, "k", "must be >= 0"};
+  params_ = p;
+  return {};
+}
+
+double QlawGain::cosTrueAnomalyOmegaMax(double e) noexcept {
+  const double a = (1.0 - e * e) / (2.0 * e * e * e);
+  const double s = std::sqrt(a * a + 1.0 / 27.0);
+  return std::cbrt(a + s) - std::cbrt(s - a) - 1.0 / e;
+}
+
+Status QlawGain::rates(const Vec5& x, double g0, double mu, double b, QlawRates& out) noexcept {
+  out = QlawRates{};
+  const double a = x(kA), e = x(kE), inc = x(kI), omega = x(kOmega);
+  const double sinI = std::sin(inc);
+  if (!(a > 0.0) || !(e > 0.0) || !(e < 1.0) || !(std::abs(sinI) > 0.0) || !(g0 > 0.0) || !(mu > 0.0)) {
+    return Status::kSingularElements;
+  }
+  const double p = a * (1.0 - e * e);
+  const double h = std::sqrt(mu * p);
+  const double so = std::sin(omega), co = std::cos(omega);
+  // Eq. 19.
+  out.xdotMax(kA) = 2.0 * g0 * std::sqrt(a * a * a * (1.0 + e) / (mu * (1.0 - e)));
+  out.xdotMax(kE) = 2.0 * g0 * std::sqrt(p / mu);
+  out.xdotMax(kI) = p * g0 / (h * (std::sqrt(1.0 - e * e * so * so) - e * std::abs(co)));
+  const double raanDot = p * g0 / (h * std::abs(sinI) * (std::sqrt(1.0 - e * e * co * co) - e * std::abs(so)));
+  out.xdotMax(kRaan) = raanDot;
+  // Petropoulos (2005): omega in-plane maximum at f*, out-of-plane via the node rate.
+  const double cf = cosTrueAnomalyOmegaMax(e);
+  const double sf2 = std::max(0.0, 1.0 - cf * cf);
+  const double rStar = p / (1.0 + e * cf);
+  const double omegaIn = g0 / (e * h) * std::sqrt(p * p * cf * cf + (p + rStar) * (p + rStar) * sf2);
+  const double omegaOut = raanDot * std::abs(std::cos(inc));
+  out.xdotMax(kOmega) = (omegaIn + b * omegaOut) / (1.0 + b);
+  // Eq. 20: only the a and e partials are kept.
+  out.dXdotMaxDx(kA) = 3.0 * g0 * std::sqrt(a * (1.0 + e) / (mu * (1.0 - e)));
+  out.dXdotMaxDx(kE) = -2.0 * g0 * e * std::sqrt(a / (mu * (1.0 - e * e)));
+  return Status::kOk;
+}
+
+Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
+  out = GainOutput{};
+  if (!in.x.allFinite() || !in.xRef.allFinite() || !in.B_ACH.allFinite() || !std::isfinite(in.g0)) {
+    return Status::kNonFinite;
+  }
+  QlawRates rt;
+  if (const Status st = rates(in.x, in.g0, in.mu, params_.b, rt); st != Status::kOk) return st;
+  const QlawParams& q = params_;
+
+  // Distances (Eq. 11) and their derivatives.
+  Vec5 d, dd;
+  for (int j = 0; j < 5; ++j) {
+    const double delta = in.x(j) - in.xRef(j);
+    if (j == kOmega || j == kRaan) {
+      d(j) = std::acos(std::cos(delta));
+      const double s = std::sin(delta);
+      dd(j) = q.angleDerivative == AngleDistanceDerivative::kPaper ? 1.0 : (s > 0.0 ? 1.0 : (s < 0.0 ? -1.0 : 0.0));
+    } else {
+      d(j) = delta;
+      dd(j) = 1.0;
+    }
+  }
+  out.error = d;
+  out.error(kOmega) = wrapToPi(in.x(kOmega) - in.xRef(kOmega));
+  out.error(kRaan) = wrapToPi(in.x(kRaan) - in.xRef(kRaan));
+
+  // Scaled distances x^_j = d_j / xdot~_j and Eq. 15's first line (DESIGN.md §4 correction).
+  Vec5 xh, dxh;
+  for (int j = 0; j < 5; ++j) {
+    const double rate = rt.xdotMax(j);
+    xh(j) = d(j) / rate;
+    dxh(j) = dd(j) / rate - d(j) / (rate * rate) * rt.dXdotMaxDx(j);
+  }
+
+  // S_a (Eq. 11) and its derivative with the chain factor 1/(m a_r) (DESIGN.md §4).
+  const double aRef = in.xRef(kA);
+  const double u = (in.x(kA) - aRef) / (q.m * aRef);
+  const double un = std::pow(u, q.n);
+  const double sa = std::pow(1.0 + un, 1.0 / q.r);
+  const double dSa = (q.n / q.r) * std::pow(1.0 + un, 1.0 / q.r - 1.0) * std::pow(u, q.n - 1.0) / (q.m * aRef);
+
+  // Penalty P (Eq. 11) with the exact partials of exp(k (1 - a (1 - e) / rp_min)).
+  const double rp = in.x(kA) * (1.0 - in.x(kE));
+  const double penalty = q.wp > 0.0 ? std::exp(q.k * (1.0 - rp / q.rpMin)) : 0.0;
+  const double dPda = -q.k * (1.0 - in.x(kE)) / q.rpMin * penalty;
+  const double dPde = q.k * in.x(kA) / q.rpMin * penalty;
+  const double scale = 1.0 + q.wp * penalty;
+
+  // K (Eq. 10) diagonal.
+  Vec5 kd;
+  kd(kA) = q.w[0] * sa;
+  for (int j = 1; j < 5; ++j) kd(j) = q.w[static_cast<std::size_t>(j)];
+  const double quad = [&] {
+    double acc = 0.0;
+    for (int j = 0; j < 5; ++j) acc += kd(j) * xh(j) * xh(j);
+    return acc;
+  }();
+  out.V = 0.5 * scale * quad;
+
+  // Row j of x^T K^ (Eq. 14): K_jj x^_j dx^_j/dx_j + 1/2 x^T (dK/dx_j) x^.
+  for (int j = 0; j < 5; ++j) out.gradV(j) = scale * kd(j) * xh(j) * dxh(j);
+  out.gradV(kA) += 0.5 * (q.wp * dPda * quad + scale * q.w[0] * dSa * xh(kA) * xh(kA));
+  out.gradV(kE) += 0.5 * q.wp * dPde * quad;
+
+  // Eq. 16.
+  out.chi_ACH = -(out.gradV.transpose() * in.B_ACH).transpose();
+  return Status::kOk;
+}
+
+}  // namespace srpgnc::control

@@ -1,0 +1,50 @@
+#pragma once
+// The paper's stationkeeping setup (DESIGN.md §7) as controller parameters and input, shared by
+// the controller tests and benchmarks.
+#include <cmath>
+
+#include "srpgnc/control/frozen_terminator_orbit.hpp"
+#include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/frames/ach_frame.hpp"
+
+namespace srpgnc::test {
+
+inline ephemeris::HeliocentricOrbit bennuHeliocentricOrbit() {
+  ephemeris::HeliocentricElements el;
+  el.epoch = time::Epoch::fromJulianDate(2455562.5);
+  el.a = 1.1263910258948120 * kAstronomicalUnit;
+  el.e = 0.2037450762416414;
+  el.i = 6.0349437702479403 * kDegToRad;
+  el.raan = 2.060866195696420 * kDegToRad;
+  el.omega = 66.22306084084298 * kDegToRad;
+  el.meanAnomaly = 101.7039520024729 * kDegToRad;
+  ephemeris::HeliocentricOrbit orbit;
+  (void)orbit.configure(el);
+  return orbit;
+}
+
+inline control::ControllerParams stationkeepingParams() {
+  control::ControllerParams p;
+  p.mu = 4.0;
+  p.srp = {1.0 / 74.0, 0.5, 2.0 / 3.0, 0.8, 0.8, kLambertianCoefficient};
+  p.alphaMax = 15.0 * kDegToRad;
+  p.reference = control::FrozenTerminatorOrbit::terminatorElements(2000.0, 0.0707);
+  p.xOffset = 167.77;
+  return p;
+}
+
+//! Reference periapsis plus 5 mm/s along +y_ACH at 2025-01-01 TDB, in N axes.
+inline control::ControllerInput stationkeepingInput(double dvY = 0.005) {
+  control::ControllerInput in;
+  in.t = time::Epoch::fromJulianDate(2460676.5);
+  bennuHeliocentricOrbit().evaluate(in.t, in.sun);
+  const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(in.sun);
+  const double a = 2000.0, e = 0.0707;
+  const double vp = std::sqrt(4.0 * (1.0 + e) / (a * (1.0 - e)));
+  in.r_SA_N = ach.dcm_ACH_N.transpose() * Vec3(167.77, 0.0, -a * (1.0 - e));
+  in.v_SA_N = ach.dcm_ACH_N.transpose() * Vec3(0.0, vp + dvY, 0.0);
+  return in;
+}
+
+}  // namespace srpgnc::test

@@ -1,0 +1,215 @@
+// Oracles: (1) the best-case rates of Eq. 19 against a fine grid over true anomaly of the Gauss
+// matrix rows (|B row| g0 with the optimal thrust direction); (2) Eq. 20 against central
+// differences of Eq. 19; (3) the row x^T K^ against central differences of an independent
+// evaluation of V (Eqs. 10-11) in which, as the paper's diagonal approximation states, each
+// xdot~_j depends only on its own element (xdot~_a on a, xdot~_e on e; the others frozen);
+// (4) chi_Q = -(x^T K^ B)^T reproduces dV/dt = x^T K^ B g for any g (Eq. 16).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "srpgnc/control/qlaw_gain.hpp"
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/orbit/gauss_equations.hpp"
+#include "test_support.hpp"
+
+using namespace srpgnc;
+using namespace srpgnc::control;
+using namespace srpgnc::orbit;
+
+namespace {
+constexpr double kMu = 4.0;
+constexpr double kG0 = 7.65e-8;
+
+Vec5 randomState(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Vec5 x;
+  x << 1500.0 + 2000.0 * u(rng), 0.03 + 0.5 * u(rng), 0.3 + 2.5 * u(rng), kTwoPi * u(rng) - kPi, kTwoPi * u(rng) - kPi;
+  return x;
+}
+
+Vec5 reference() {
+  Vec5 r;
+  r << 2000.0, 0.0707, 0.5 * kPi, -0.5 * kPi, 0.5 * kPi;
+  return r;
+}
+
+//! Independent V of Eqs. 10-11, with xdot~ evaluated at the "frozen" point x0 except for the
+//! own-element dependence of xdot~_a (on a) and xdot~_e (on e) that Eq. 20 keeps.
+double independentV(const Vec5& x, const Vec5& x0, const Vec5& xr, const QlawParams& q) {
+  Vec5 xa = x0, xe = x0;
+  xa(kA) = x(kA);
+  xe(kE) = x(kE);
+  QlawRates r0, ra, re;
+  EXPECT_EQ(QlawGain::rates(x0, kG0, kMu, q.b, r0), Status::kOk);
+  EXPECT_EQ(QlawGain::rates(xa, kG0, kMu, q.b, ra), Status::kOk);
+  EXPECT_EQ(QlawGain::rates(xe, kG0, kMu, q.b, re), Status::kOk);
+  Vec5 rate = r0.xdotMax;
+  rate(kA) = ra.xdotMax(kA);
+  rate(kE) = re.xdotMax(kE);
+  double sum = 0.0;
+  for (int j = 0; j < 5; ++j) {
+    const double d = (j == kOmega || j == kRaan) ? std::acos(std::cos(x(j) - xr(j))) : x(j) - xr(j);
+    const double xh = d / rate(j);
+    const double w = q.w[static_cast<std::size_t>(j)] *
+                     (j == kA ? std::pow(1.0 + std::pow((x(kA) - xr(kA)) / (q.m * xr(kA)), q.n), 1.0 / q.r) : 1.0);
+    sum += w * xh * xh;
+  }
+  const double p = std::exp(q.k * (1.0 - x(kA) * (1.0 - x(kE)) / q.rpMin));
+  return 0.5 * (1.0 + q.wp * p) * sum;
+}
+
+double maxOverTrueAnomaly(const Vec5& x, int row, bool inPlane) {
+  double best = 0.0;
+  for (int k = 0; k < 200000; ++k) {
+    OrbitalElements el{x(kA), x(kE), x(kI), x(kOmega), x(kRaan), kTwoPi * k / 200000.0, 0.0};
+    Mat53 B;
+    EXPECT_EQ(gaussMatrixRtn(el, kMu, B), Status::kOk);
+    const double v = inPlane ? std::hypot(B(row, 0), B(row, 1)) : std::abs(B(row, 2));
+    best = std::max(best, v);
+  }
+  return kG0 * best;
+}
+}  // namespace
+
+TEST(QlawGain, BestCaseRatesMatchGridMaximaOverTrueAnomaly) {
+  std::mt19937 rng(test::testSeed());
+  for (int k = 0; k < 6; ++k) {
+    const Vec5 x = randomState(rng);
+    QlawRates rt;
+    ASSERT_EQ(QlawGain::rates(x, kG0, kMu, 0.0, rt), Status::kOk);
+    // Grid step 3e-5 rad: the maxima are smooth, so the grid error is ~1e-9 relative.
+    constexpr double kGridRel = 1e-7;
+    EXPECT_TRUE(test::nearMixed(rt.xdotMax(kA), maxOverTrueAnomaly(x, kA, true), 0.0, kGridRel));
+    EXPECT_TRUE(test::nearMixed(rt.xdotMax(kE), maxOverTrueAnomaly(x, kE, true), 0.0, kGridRel));
+    EXPECT_TRUE(test::nearMixed(rt.xdotMax(kI), maxOverTrueAnomaly(x, kI, false), 0.0, kGridRel));
+    EXPECT_TRUE(test::nearMixed(rt.xdotMax(kRaan), maxOverTrueAnomaly(x, kRaan, false), 0.0, kGridRel));
+    // With b = 0 the omega rate is the in-plane maximum at f* (Petropoulos 2005).
+    EXPECT_TRUE(test::nearMixed(rt.xdotMax(kOmega), maxOverTrueAnomaly(x, kOmega, true), 0.0, kGridRel));
+    // The blend with b: (omega_i + b omega_o) / (1 + b), omega_o = raan rate |cos i|.
+    QlawRates rb;
+    ASSERT_EQ(QlawGain::rates(x, kG0, kMu, 0.01, rb), Status::kOk);
+    EXPECT_NEAR(rb.xdotMax(kOmega), (rt.xdotMax(kOmega) + 0.01 * rt.xdotMax(kRaan) * std::abs(std::cos(x(kI)))) / 1.01,
+                1e-15 * rb.xdotMax(kOmega));
+  }
+}
+
+TEST(QlawGain, Eq20PartialsMatchFiniteDifferences) {
+  std::mt19937 rng(test::testSeed());
+  for (int k = 0; k < 50; ++k) {
+    const Vec5 x = randomState(rng);
+    QlawRates rt, p, m;
+    ASSERT_EQ(QlawGain::rates(x, kG0, kMu, 0.01, rt), Status::kOk);
+    for (int j : {static_cast<int>(kA), static_cast<int>(kE)}) {
+      const double h = 1e-6 * x(j);
+      Vec5 xp = x, xm = x;
+      xp(j) += h;
+      xm(j) -= h;
+      ASSERT_EQ(QlawGain::rates(xp, kG0, kMu, 0.01, p), Status::kOk);
+      ASSERT_EQ(QlawGain::rates(xm, kG0, kMu, 0.01, m), Status::kOk);
+      const double fd = (p.xdotMax(j) - m.xdotMax(j)) / (2.0 * h);
+      EXPECT_TRUE(test::nearMixed(rt.dXdotMaxDx(j), fd, 0.0, 1e-7)) << "element " << j;
+    }
+    EXPECT_EQ(rt.dXdotMaxDx(kI), 0.0);  // Eq. 20 drops them
+  }
+}
+
+TEST(QlawGain, GradientMatchesFiniteDifferencesOfIndependentV) {
+  std::mt19937 rng(test::testSeed());
+  double worst = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    QlawParams q;
+    q.angleDerivative = AngleDistanceDerivative::kExact;
+    q.wp = (k % 2 == 0) ? 0.0 : 1.0;  // exercise the penalty partials too
+    q.k = 2.0;
+    q.rpMin = 900.0;
+    QlawGain gain;
+    ASSERT_TRUE(gain.configure(q).ok());
+    const Vec5 x = randomState(rng);
+    GainInput in;
+    in.x = x;
+    in.xRef = reference();
+    in.g0 = kG0;
+    in.mu = kMu;
+    OrbitalElements el{x(kA), x(kE), x(kI), x(kOmega), x(kRaan), 0.7, 0.0};
+    ASSERT_EQ(gaussMatrixAch(el, kMu, in.B_ACH), Status::kOk);
+    GainOutput out;
+    ASSERT_EQ(gain.evaluate(in, out), Status::kOk);
+    EXPECT_TRUE(test::nearMixed(out.V, independentV(x, x, in.xRef, q), 0.0, 1e-13));
+    const Vec5 steps = (Vec5() << 1e-4, 1e-8, 1e-7, 1e-7, 1e-7).finished();
+    for (int j = 0; j < 5; ++j) {
+      Vec5 xp = x, xm = x;
+      xp(j) += steps(j);
+      xm(j) -= steps(j);
+      const double fd = (independentV(xp, x, in.xRef, q) - independentV(xm, x, in.xRef, q)) / (2.0 * steps(j));
+      const double scale = std::abs(out.gradV(j)) + 1e-6 * out.V / (std::abs(x(j)) + 1.0);
+      const double rel = std::abs(out.gradV(j) - fd) / scale;
+      worst = std::max(worst, rel);
+      EXPECT_LT(rel, 2e-5) << "state " << k << " element " << j << " analytic " << out.gradV(j) << " fd " << fd;
+    }
+    // Eq. 16: chi reproduces dV/dt = gradV . (B g) for any acceleration g.
+    const Vec3 g(1e-8, -3e-8, 2e-8);
+    EXPECT_NEAR(-out.chi_ACH.dot(g), out.gradV.dot(in.B_ACH * g), 1e-12 * std::abs(out.gradV.dot(in.B_ACH * g)) + 1e-300);
+  }
+  std::printf("worst relative |x^T K^ - FD gradient| = %.2e\n", worst);
+}
+
+TEST(QlawGain, PaperAngleDerivativeDiffersOnlyWhereSinDeltaIsNegative) {
+  QlawParams exact, paper;
+  exact.angleDerivative = AngleDistanceDerivative::kExact;
+  paper.angleDerivative = AngleDistanceDerivative::kPaper;
+  QlawGain ge, gp;
+  ASSERT_TRUE(ge.configure(exact).ok());
+  ASSERT_TRUE(gp.configure(paper).ok());
+  GainInput in;
+  in.xRef = reference();
+  in.g0 = kG0;
+  in.mu = kMu;
+  in.x << 2700.0, 0.31, 1.48, -0.5 * kPi - 0.3, 0.5 * kPi + 0.2;  // omega below, raan above
+  OrbitalElements el{in.x(kA), in.x(kE), in.x(kI), in.x(kOmega), in.x(kRaan), 0.0, 0.0};
+  ASSERT_EQ(gaussMatrixAch(el, kMu, in.B_ACH), Status::kOk);
+  GainOutput oe, op;
+  ASSERT_EQ(ge.evaluate(in, oe), Status::kOk);
+  ASSERT_EQ(gp.evaluate(in, op), Status::kOk);
+  EXPECT_DOUBLE_EQ(oe.V, op.V);
+  EXPECT_DOUBLE_EQ(oe.gradV(kRaan), op.gradV(kRaan));        // sin(delta) > 0: same
+  EXPECT_DOUBLE_EQ(oe.gradV(kOmega), -op.gradV(kOmega));     // sin(delta) < 0: opposite sign
+  EXPECT_LT(oe.gradV(kOmega), 0.0);                          // exact gradient pushes omega up
+  EXPECT_DOUBLE_EQ(oe.gradV(kA), op.gradV(kA));
+}
+
+TEST(QlawGain, SingularAndBadInput) {
+  QlawGain gain;
+  ASSERT_TRUE(gain.configure(QlawParams{}).ok());
+  GainInput in;
+  in.xRef = reference();
+  in.g0 = kG0;
+  in.mu = kMu;
+  GainOutput out;
+  in.x << 2000.0, 0.0, 1.0, 0.0, 0.0;
+  EXPECT_EQ(gain.evaluate(in, out), Status::kSingularElements);
+  in.x << 2000.0, 1.2, 1.0, 0.0, 0.0;
+  EXPECT_EQ(gain.evaluate(in, out), Status::kSingularElements);
+  in.x << -5.0, 0.2, 1.0, 0.0, 0.0;
+  EXPECT_EQ(gain.evaluate(in, out), Status::kSingularElements);
+  in.x << NAN, 0.2, 1.0, 0.0, 0.0;
+  EXPECT_EQ(gain.evaluate(in, out), Status::kNonFinite);
+  EXPECT_TRUE(out.chi_ACH.allFinite() && std::isfinite(out.V));
+
+  struct Bad {
+    void (*mutate)(QlawParams&);
+    const char* field;
+  };
+  const Bad bad[] = {{[](QlawParams& p) { p.w[2] = -1.0; }, "w"},  {[](QlawParams& p) { p.wp = -1.0; }, "wp"},
+                     {[](QlawParams& p) { p.n = 3.0; }, "n"},      {[](QlawParams& p) { p.m = 0.0; }, "m"},
+                     {[](QlawParams& p) { p.r = -2.0; }, "r"},     {[](QlawParams& p) { p.b = -0.1; }, "b"},
+                     {[](QlawParams& p) { p.rpMin = 0.0; }, "rp_min"}};
+  for (const Bad& b : bad) {
+    QlawParams p;
+    b.mutate(p);
+    const ParamStatus st = gain.configure(p);
+    EXPECT_EQ(st.status, Status::kInvalidParameter) << b.field;
+    EXPECT_STREQ(st.field, b.field);
+  }
+}
