@@ -44,6 +44,8 @@ set(SRPGNC_CORE_SOURCES
     src/control/qlaw_gain.cpp
     src/control/frozen_terminator_orbit.cpp
     src/control/orbit_controller.cpp
+    src/gravity/polyhedron_gravity.cpp
+    src/gravity/shape_harmonics.cpp
 )
 
 add_library(srpgnc ${SRPGNC_CORE_SOURCES})

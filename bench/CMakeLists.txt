@@ -4,3 +4,7 @@ target_link_libraries(bench_dynamics PRIVATE srpgnc::srpgnc benchmark::benchmark
 add_executable(bench_control bench_control.cpp)
 target_include_directories(bench_control PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(bench_control PRIVATE srpgnc::srpgnc benchmark::benchmark srpgnc_warnings)
+add_executable(bench_gravity bench_gravity.cpp)
+target_include_directories(bench_gravity PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(bench_gravity PRIVATE SRPGNC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_gravity PRIVATE srpgnc_app benchmark::benchmark srpgnc_warnings)

@@ -25,7 +25,10 @@ srpgnc_add_test_exe(test_frames LABEL unit SOURCES
 srpgnc_add_test_exe(test_srp LABEL unit SOURCES unit/srp/optical_srp_test.cpp)
 srpgnc_add_test_exe(test_gravity LABEL unit SOURCES
     unit/gravity/point_mass_test.cpp
-    unit/gravity/solar_tide_test.cpp)
+    unit/gravity/solar_tide_test.cpp
+    unit/gravity/sh_gravity_test.cpp
+    unit/gravity/polyhedron_gravity_test.cpp
+    unit/gravity/shape_harmonics_test.cpp)
 srpgnc_add_test_exe(test_orbit LABEL unit SOURCES
     unit/orbit/elements_test.cpp
     unit/orbit/gauss_equations_test.cpp)
@@ -33,7 +36,9 @@ srpgnc_add_test_exe(test_app LABEL unit LIBS srpgnc_app SOURCES
     unit/app/yaml_reader_test.cpp
     unit/app/epoch_parse_test.cpp
     unit/app/body_file_test.cpp
-    unit/app/cli_test.cpp)
+    unit/app/cli_test.cpp
+    unit/app/mesh_file_test.cpp
+    unit/app/sh_file_test.cpp)
 add_dependencies(test_app srpgnc_cli)
 
 # Packaging: install, then find_package(srpgnc) from a separate project.
@@ -49,3 +54,5 @@ srpgnc_add_test_exe(test_control LABEL unit SOURCES
     unit/control/orbit_controller_test.cpp)
 # Allocation counting replaces the global operator new: its own executable.
 srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
+
+srpgnc_add_test_exe(test_gravity_regression LABEL regression LIBS srpgnc_app SOURCES regression/gravity_fields_test.cpp)

@@ -16,7 +16,9 @@ void printUsage() {
                "commands:\n"
                "  version                      print the version and the dependency versions\n"
                "  ephemeris --body FILE --epoch EPOCH [--sigma-m2-per-kg S]\n"
-               "                               Sun distance, g0 and ACH axes of a body at an epoch\n");
+               "                               Sun distance, g0 and ACH axes of a body at an epoch\n"
+               "  gravity-from-shape SHAPE --degree N --mu MU --ref-radius-m R|auto --out FILE\n"
+               "                               constant-density spherical harmonics of a shape model\n");
 }
 
 }  // namespace
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "version") return srpgnc::app::commandVersion(args);
     if (command == "ephemeris") return srpgnc::app::commandEphemeris(args);
+    if (command == "gravity-from-shape") return srpgnc::app::commandGravityFromShape(args);
     if (command == "--help" || command == "-h" || command == "help") {
       printUsage();
       return 0;

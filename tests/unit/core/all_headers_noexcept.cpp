@@ -17,8 +17,14 @@
 #include "srpgnc/frames/body_fixed_frame.hpp"
 #include "srpgnc/frames/rotations.hpp"
 #include "srpgnc/gravity/point_mass.hpp"
+#include "srpgnc/gravity/polyhedron_gravity.hpp"
+#include "srpgnc/gravity/sh_gravity.hpp"
+#include "srpgnc/gravity/shape_harmonics.hpp"
 #include "srpgnc/gravity/solar_tide.hpp"
 #include "srpgnc/orbit/elements.hpp"
 #include "srpgnc/orbit/gauss_equations.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
 #include "srpgnc/time/epoch.hpp"
+
+// Instantiate the template so that its body is compiled without exceptions too.
+template class srpgnc::gravity::ShGravity<16>;

@@ -1,0 +1,258 @@
+#pragma once
+//! Spherical-harmonic gravity of degree and order <= N in the body-fixed frame (ACAF), from
+//! fully normalized coefficients. Singularity-free Cartesian recursion of the exterior solid
+//! harmonics V_nm + i W_nm = (R/r)^{n+1} P_nm(sin phi) e^{i m lambda} (Cunningham 1970;
+//! Montenbruck & Gill 2000, §3.2): exact on the polar axis, no trigonometry, no heap.
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <complex>
+
+#include "srpgnc/core/capacity.hpp"
+#include "srpgnc/core/status.hpp"
+#include "srpgnc/core/types.hpp"
+
+namespace srpgnc::gravity {
+
+//! Fully normalized (4 pi, no Condon-Shortley phase) coefficients of degree <= N.
+//! N_nm = sqrt((2 - delta_m0)(2n + 1)(n - m)!/(n + m)!), C_nm = N_nm Cbar_nm.
+template <int N>
+struct ShCoefficients {
+  double mu = 0.0;      //!< [m^3/s^2] gravitational parameter the field is scaled to
+  double radius = 0.0;  //!< [m] reference radius R
+  int degree = 0;       //!< [-] runtime degree and order, <= N
+  std::array<double, (N + 1) * (N + 1)> cBar{};  //!< [-] Cbar_nm at index n (N + 1) + m
+  std::array<double, (N + 1) * (N + 1)> sBar{};  //!< [-] Sbar_nm at index n (N + 1) + m
+
+  [[nodiscard]] double& c(int n, int m) noexcept { return cBar[static_cast<std::size_t>(n * (N + 1) + m)]; }
+  [[nodiscard]] double& s(int n, int m) noexcept { return sBar[static_cast<std::size_t>(n * (N + 1) + m)]; }
+  [[nodiscard]] double c(int n, int m) const noexcept { return cBar[static_cast<std::size_t>(n * (N + 1) + m)]; }
+  [[nodiscard]] double s(int n, int m) const noexcept { return sBar[static_cast<std::size_t>(n * (N + 1) + m)]; }
+};
+
+//! [-] normalization factor N_nm (computed without overflow for n <= 85).
+[[nodiscard]] inline double shNormalization(int n, int m) noexcept {
+  double ratio = 1.0;  // (n - m)!/(n + m)!
+  for (int k = n - m + 1; k <= n + m; ++k) ratio /= static_cast<double>(k);
+  return std::sqrt((m == 0 ? 1.0 : 2.0) * (2.0 * n + 1.0) * ratio);
+}
+
+template <int N = kMaxGravityDegree>
+class ShGravity {
+ public:
+  //! Degree <= N, mu > 0, R > 0, finite coefficients, Cbar_00 = 1.
+  [[nodiscard]] ParamStatus configure(const ShCoefficients<N>& coefficients) noexcept;
+
+  //! [m/s^2] acceleration at r [m], both in ACAF. kInsideReferenceSphere when |r| < R (the
+  //! series may diverge there; the value is still returned), kNonFinite for r = 0 or NaN.
+  [[nodiscard]] Status acceleration(const Vec3& r, Vec3& a) const noexcept;
+  //! [m^2/s^2] potential with the sign of point_mass.hpp (U = -mu/r + ...; a = -grad U).
+  [[nodiscard]] Status potential(const Vec3& r, double& u) const noexcept;
+  //! Acceleration and its gradient d a / d r [1/s^2] (symmetric, trace 0 outside the body).
+  [[nodiscard]] Status accelerationAndGradient(const Vec3& r, Vec3& a, Mat3& gradient) const noexcept;
+
+  [[nodiscard]] int degree() const noexcept { return degree_; }
+  [[nodiscard]] double radius() const noexcept { return radius_; }
+  [[nodiscard]] double mu() const noexcept { return mu_; }
+
+ private:
+  static constexpr int kRows = N + 3;  // the gradient needs degree N + 2
+  using Table = std::array<double, static_cast<std::size_t>(kRows * kRows)>;
+  [[nodiscard]] static constexpr std::size_t idx(int n, int m) noexcept { return static_cast<std::size_t>(n * kRows + m); }
+
+  //! V_nm, W_nm for n <= nMax. Returns the status of the point.
+  [[nodiscard]] Status harmonics(const Vec3& r, int nMax, Table& v, Table& w) const noexcept;
+
+  Table c_{};        //!< unnormalized C_nm
+  Table s_{};        //!< unnormalized S_nm
+  Table zonalA_{};   //!< (2n - 1)/(n - m)
+  Table zonalB_{};   //!< (n + m - 1)/(n - m)
+  Table ladder_{};   //!< (n - m + 2)(n - m + 1)
+  double mu_ = 0.0;
+  double radius_ = 0.0;
+  int degree_ = -1;
+};
+
+// ---------------------------------------------------------------------------------------------
+
+template <int N>
+ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
+  degree_ = -1;
+  if (k.degree < 0 || k.degree > N) return {Status::kInvalidParameter, "degree", "must be in [0, capacity]"};
+  if (!std::isfinite(k.mu) || !(k.mu > 0.0)) return {Status::kInvalidParameter, "mu", "must be > 0"};
+  if (!std::isfinite(k.radius) || !(k.radius > 0.0)) return {Status::kInvalidParameter, "radius", "must be > 0"};
+  for (int n = 0; n <= k.degree; ++n) {
+    for (int m = 0; m <= n; ++m) {
+      if (!std::isfinite(k.c(n, m)) || !std::isfinite(k.s(n, m))) {
+        return {Status::kNonFinite, "coefficients", "must be finite"};
+      }
+    }
+  }
+  if (std::abs(k.c(0, 0) - 1.0) > 1e-12) return {Status::kInvalidParameter, "C00", "must be 1"};
+  c_.fill(0.0);
+  s_.fill(0.0);
+  for (int n = 0; n <= k.degree; ++n) {
+    for (int m = 0; m <= n; ++m) {
+      const double norm = shNormalization(n, m);
+      c_[idx(n, m)] = norm * k.c(n, m);
+      s_[idx(n, m)] = m == 0 ? 0.0 : norm * k.s(n, m);
+    }
+  }
+  for (int n = 0; n < kRows; ++n) {
+    for (int m = 0; m < n; ++m) {
+      zonalA_[idx(n, m)] = (2.0 * n - 1.0) / (n - m);
+      zonalB_[idx(n, m)] = (n + m - 1.0) / (n - m);
+    }
+    for (int m = 0; m <= n; ++m) ladder_[idx(n, m)] = (n - m + 2.0) * (n - m + 1.0);
+  }
+  mu_ = k.mu;
+  radius_ = k.radius;
+  degree_ = k.degree;
+  return {};
+}
+
+template <int N>
+Status ShGravity<N>::harmonics(const Vec3& r, int nMax, Table& v, Table& w) const noexcept {
+  assert(degree_ >= 0 && "ShGravity used before configure");
+  const double r2 = r.squaredNorm();
+  if (!std::isfinite(r2) || !(r2 > 0.0)) return Status::kNonFinite;
+  const double rho = radius_ / r2;
+  const double x0 = r.x() * rho, y0 = r.y() * rho, z0 = r.z() * rho;
+  const double rho2 = radius_ * rho;  // R^2 / r^2
+  // Sectoral terms and the first sub-diagonal (a short serial chain) ...
+  v[idx(0, 0)] = radius_ / std::sqrt(r2);
+  w[idx(0, 0)] = 0.0;
+  for (int m = 1; m <= nMax; ++m) {
+    const double f = 2.0 * m - 1.0;
+    const double vp = v[idx(m - 1, m - 1)], wp = w[idx(m - 1, m - 1)];
+    v[idx(m, m)] = f * (x0 * vp - y0 * wp);
+    w[idx(m, m)] = f * (x0 * wp + y0 * vp);
+  }
+  for (int m = 0; m < nMax; ++m) {
+    v[idx(m + 1, m)] = (2.0 * m + 1.0) * z0 * v[idx(m, m)];
+    w[idx(m + 1, m)] = (2.0 * m + 1.0) * z0 * w[idx(m, m)];
+  }
+  // ... then whole rows: row n needs rows n - 1 and n - 2 only, so the loop over m has no
+  // dependency and vectorises (the per-m recursion would be latency bound).
+  for (int n = 2; n <= nMax; ++n) {
+    const double* a = &zonalA_[idx(n, 0)];
+    const double* b = &zonalB_[idx(n, 0)];
+    double* vn = &v[idx(n, 0)];
+    double* wn = &w[idx(n, 0)];
+    const double* v1 = &v[idx(n - 1, 0)];
+    const double* w1 = &w[idx(n - 1, 0)];
+    const double* v2 = &v[idx(n - 2, 0)];
+    const double* w2 = &w[idx(n - 2, 0)];
+    for (int m = 0; m <= n - 2; ++m) {
+      const double fa = a[m] * z0, fb = b[m] * rho2;
+      vn[m] = fa * v1[m] - fb * v2[m];
+      wn[m] = fa * w1[m] - fb * w2[m];
+    }
+  }
+  return r2 < radius_ * radius_ ? Status::kInsideReferenceSphere : Status::kOk;
+}
+
+template <int N>
+Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
+  a.setZero();
+  Table v, w;
+  const Status status = harmonics(r, degree_ + 1, v, w);
+  if (status == Status::kNonFinite) return status;
+  double ax = 0.0, ay = 0.0, az = 0.0;
+  for (int n = 0; n <= degree_; ++n) {
+    const int n1 = n + 1;
+    const double* c = &c_[idx(n, 0)];
+    const double* s = &s_[idx(n, 0)];
+    const double* fm = &ladder_[idx(n, 0)];
+    const double* vr = &v[idx(n1, 0)];
+    const double* wr = &w[idx(n1, 0)];
+    // m = 0 (Montenbruck & Gill 2000, Eq. 3.33).
+    ax -= c[0] * vr[1];
+    ay -= c[0] * wr[1];
+    az -= n1 * c[0] * vr[0];
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    for (int m = 1; m <= n; ++m) {
+      const double f = fm[m];  // (n - m + 2)(n - m + 1)
+      sx += (-c[m] * vr[m + 1] - s[m] * wr[m + 1]) + f * (c[m] * vr[m - 1] + s[m] * wr[m - 1]);
+      sy += (-c[m] * wr[m + 1] + s[m] * vr[m + 1]) + f * (-c[m] * wr[m - 1] + s[m] * vr[m - 1]);
+      sz += (n - m + 1.0) * (-c[m] * vr[m] - s[m] * wr[m]);
+    }
+    ax += 0.5 * sx;
+    ay += 0.5 * sy;
+    az += sz;
+  }
+  const double scale = mu_ / (radius_ * radius_);
+  a = Vec3(scale * ax, scale * ay, scale * az);
+  return status;
+}
+
+template <int N>
+Status ShGravity<N>::potential(const Vec3& r, double& u) const noexcept {
+  u = 0.0;
+  Table v, w;
+  const Status status = harmonics(r, degree_, v, w);
+  if (status == Status::kNonFinite) return status;
+  double sum = 0.0;
+  for (int n = 0; n <= degree_; ++n) {
+    for (int m = 0; m <= n; ++m) sum += c_[idx(n, m)] * v[idx(n, m)] + s_[idx(n, m)] * w[idx(n, m)];
+  }
+  u = -mu_ / radius_ * sum;
+  return status;
+}
+
+template <int N>
+Status ShGravity<N>::accelerationAndGradient(const Vec3& r, Vec3& a, Mat3& gradient) const noexcept {
+  using Cx = std::complex<double>;
+  a.setZero();
+  gradient.setZero();
+  Table v, w;
+  const Status status = harmonics(r, degree_ + 2, v, w);
+  if (status == Status::kNonFinite) return status;
+  // F_{n,m} = V + i W, extended to negative orders by F_{n,-k} = (-1)^k (n-k)!/(n+k)! conj(F_{n,k}).
+  const auto F = [&](int n, int m) -> Cx {
+    if (m >= 0) return {v[idx(n, m)], w[idx(n, m)]};
+    const double nn = n;
+    if (m == -1) return -std::conj(Cx(v[idx(n, 1)], w[idx(n, 1)])) / (nn * (nn + 1.0));
+    return std::conj(Cx(v[idx(n, 2)], w[idx(n, 2)])) / ((nn - 1.0) * nn * (nn + 1.0) * (nn + 2.0));  // m = -2
+  };
+  // Ladder operators (per 1/R): (d/dx + i d/dy) F_nm = -F_{n+1,m+1},
+  // (d/dx - i d/dy) F_nm = (n-m+2)(n-m+1) F_{n+1,m-1}, d/dz F_nm = -(n-m+1) F_{n+1,m}.
+  Cx gxx = 0.0, gyy = 0.0, gzz = 0.0, gxy = 0.0, gxz = 0.0, gyz = 0.0;
+  double ax = 0.0, ay = 0.0, az = 0.0;
+  const Cx i1(0.0, 1.0);
+  for (int n = 0; n <= degree_; ++n) {
+    const int n2 = n + 2;
+    for (int m = 0; m <= n; ++m) {
+      const Cx q(c_[idx(n, m)], -s_[idx(n, m)]);
+      const double k1 = n - m + 1.0, k2 = n - m + 2.0, k3 = n - m + 3.0, k4 = n - m + 4.0;
+      // First derivatives (degree n + 1).
+      const Cx plus = -F(n + 1, m + 1);
+      const Cx minus = k2 * k1 * F(n + 1, m - 1);
+      ax += (q * 0.5 * (plus + minus)).real();
+      ay += (q * (-0.5 * i1) * (plus - minus)).real();
+      az += (q * (-k1) * F(n + 1, m)).real();
+      // Second derivatives (degree n + 2).
+      const Cx pp = F(n2, m + 2);
+      const Cx pm = -k2 * k1 * F(n2, m);
+      const Cx mm = k2 * k1 * k4 * k3 * F(n2, m - 2);
+      const Cx zz = k1 * k2 * F(n2, m);
+      const Cx zp = k1 * F(n2, m + 1);
+      const Cx zm = -k1 * k3 * k2 * F(n2, m - 1);
+      gxx += q * 0.25 * (pp + 2.0 * pm + mm);
+      gyy += q * -0.25 * (pp - 2.0 * pm + mm);
+      gzz += q * zz;
+      gxy += q * (-0.25 * i1) * (pp - mm);
+      gxz += q * 0.5 * (zp + zm);
+      gyz += q * (-0.5 * i1) * (zp - zm);
+    }
+  }
+  const double scaleA = mu_ / (radius_ * radius_);
+  a = Vec3(scaleA * ax, scaleA * ay, scaleA * az);
+  const double scale = scaleA / radius_;
+  gradient << gxx.real(), gxy.real(), gxz.real(), gxy.real(), gyy.real(), gyz.real(), gxz.real(), gyz.real(),
+      gzz.real();
+  gradient *= scale;
+  return status;
+}
+
+}  // namespace srpgnc::gravity

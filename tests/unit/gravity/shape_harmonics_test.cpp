@@ -1,0 +1,116 @@
+// Oracles: closed forms for the cube (Cbar40 = -(7/90)(h/R)^4, Cbar44/Cbar40 = sqrt(5/7), all
+// degree-2 terms 0), the homogeneous ellipsoid (C20 = (2c^2 - a^2 - b^2)/(10 R^2),
+// C22 = (a^2 - b^2)/(20 R^2), MacMillan 1930), a polyhedral sphere (only C00, to the mesh's
+// error), the translation property of the centre of mass, the exactness of the Gauss rule, and
+// the polyhedron model itself (its field must match the series outside the Brillouin sphere).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "srpgnc/gravity/shape_harmonics.hpp"
+#include "test_meshes.hpp"
+#include "test_support.hpp"
+
+using namespace srpgnc;
+using namespace srpgnc::gravity;
+
+namespace {
+ShCoefficients<16> field(const test::TestMesh& m, const Vec3& origin, int degree, double radius) {
+  ShCoefficients<16> c;
+  shCoefficientsFromPolyhedron<16>(m.vertices, m.faces, origin, degree, radius, 4.0, c);
+  return c;
+}
+}  // namespace
+
+TEST(ShapeHarmonics, GaussLegendreIsExactToDegree19) {
+  const GaussLegendre10 g = gaussLegendre10();
+  for (int p = 0; p <= 19; ++p) {
+    double sum = 0.0;
+    for (int i = 0; i < 10; ++i) sum += g.w[i] * std::pow(g.x[i], p);
+    EXPECT_NEAR(sum, 1.0 / (p + 1.0), 1e-15) << p;
+  }
+}
+
+TEST(ShapeHarmonics, CubeDegreeFourClosedForm) {
+  const double h = 100.0, radius = 200.0;
+  const ShCoefficients<16> c = field(test::cube(h), Vec3::Zero(), 8, radius);
+  EXPECT_NEAR(c.c(0, 0), 1.0, 1e-15);
+  EXPECT_NEAR(c.c(4, 0), -(7.0 / 90.0) * std::pow(h / radius, 4), 1e-15);
+  EXPECT_NEAR(c.c(4, 4) / c.c(4, 0), std::sqrt(5.0 / 7.0), 1e-13);
+  for (int n = 1; n <= 3; ++n) {
+    for (int m = 0; m <= n; ++m) {
+      EXPECT_NEAR(c.c(n, m), 0.0, 1e-15) << n << "," << m;
+      EXPECT_NEAR(c.s(n, m), 0.0, 1e-15) << n << "," << m;
+    }
+  }
+}
+
+TEST(ShapeHarmonics, EllipsoidDegreeTwoConvergesToClosedForm) {
+  const double a = 300.0, b = 250.0, cAxis = 200.0, radius = 300.0;
+  const double c20 = (2 * cAxis * cAxis - a * a - b * b) / (10 * radius * radius) / std::sqrt(5.0);
+  const double c22 = (a * a - b * b) / (20 * radius * radius) / std::sqrt(5.0 / 12.0);
+  double previous = INFINITY;
+  for (int level = 3; level <= 5; ++level) {
+    const ShCoefficients<16> k = field(test::ellipsoid(a, b, cAxis, level), Vec3::Zero(), 4, radius);
+    const double err = std::max(std::abs(k.c(2, 0) / c20 - 1.0), std::abs(k.c(2, 2) / c22 - 1.0));
+    std::printf("ellipsoid level %d (%d faces): relative error of C20, C22 %.2e\n", level, 20 << (2 * level), err);
+    // The inscribed mesh error falls as the edge length squared: /4 per level.
+    EXPECT_LT(err, 0.35 * previous);
+    previous = err;
+    EXPECT_NEAR(k.c(2, 1), 0.0, 1e-15);
+    EXPECT_NEAR(k.s(2, 2), 0.0, 1e-15);
+  }
+  // Level 5 (20480 faces, edge ~ 0.03 of the radius): second-order convergence puts the error
+  // at 3.6e-4 (measured); the bound leaves 40 % margin.
+  EXPECT_LT(previous, 5e-4);
+}
+
+TEST(ShapeHarmonics, PolyhedralSphereHasOnlyC00) {
+  const ShCoefficients<16> c = field(test::ellipsoid(250.0, 250.0, 250.0, 4), Vec3::Zero(), 16, 250.0);
+  EXPECT_NEAR(c.c(0, 0), 1.0, 1e-14);
+  double worst = 0.0;
+  for (int n = 1; n <= 16; ++n) {
+    for (int m = 0; m <= n; ++m) worst = std::max({worst, std::abs(c.c(n, m)), std::abs(c.s(n, m))});
+  }
+  std::printf("polyhedral sphere (5120 faces): max |Cbar_nm|, n >= 1: %.2e\n", worst);
+  EXPECT_LT(worst, 1e-3);  // mesh error: icosahedral facets, edge ~ 0.06 R
+}
+
+TEST(ShapeHarmonics, TranslatedMeshMovesTheCentreOfMassByTheSameVector) {
+  test::TestMesh m = test::ellipsoid(300.0, 250.0, 200.0, 2);
+  const MassProperties base = massProperties(m.vertices, m.faces);
+  const Vec3 shift(12.5, -40.0, 7.25);
+  for (Vec3& v : m.vertices) v += shift;
+  const MassProperties moved = massProperties(m.vertices, m.faces);
+  EXPECT_TRUE(test::nearMixed(Vec3(moved.centroid - base.centroid), shift, 1e-12, 0.0));
+  EXPECT_NEAR(moved.volume, base.volume, 1e-6);
+  EXPECT_LT((moved.inertiaPerMass - base.inertiaPerMass).norm(), 1e-8 * base.inertiaPerMass.norm());
+  // Coefficients about the centre of mass do not change, and C1m vanish there.
+  const ShCoefficients<16> a = field(m, moved.centroid, 6, 300.0);
+  for (Vec3& v : m.vertices) v -= shift;
+  const ShCoefficients<16> b = field(m, base.centroid, 6, 300.0);
+  for (int n = 0; n <= 6; ++n) {
+    for (int mm = 0; mm <= n; ++mm) EXPECT_NEAR(a.c(n, mm), b.c(n, mm), 1e-13);
+  }
+  EXPECT_NEAR(a.c(1, 0), 0.0, 1e-14);
+  EXPECT_NEAR(a.c(1, 1), 0.0, 1e-14);
+  // Ellipsoid inertia per mass about the axes: (b^2 + c^2)/5 etc., to the mesh error.
+  EXPECT_NEAR(base.inertiaPerMass(0, 0) / ((250.0 * 250.0 + 200.0 * 200.0) / 5.0), 1.0, 0.03);
+}
+
+TEST(ShapeHarmonics, SeriesMatchesThePolyhedronOutsideTheBrillouinSphere) {
+  const test::TestMesh m = test::ellipsoid(300.0, 250.0, 200.0, 3);
+  const MassProperties mp = massProperties(m.vertices, m.faces);
+  ShCoefficients<16> c = field(m, mp.centroid, 16, 300.0);
+  ShGravity<16> sh;
+  ASSERT_TRUE(sh.configure(c).ok());
+  PolyhedronGravity poly;
+  ASSERT_EQ(poly.build(m.vertices, m.faces, 4.0).status, Status::kOk);
+  for (const Vec3& dir : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 1, 1).normalized(), Vec3(-1, 2, -0.5).normalized()}) {
+    const Vec3 r = mp.centroid + 600.0 * dir;  // 2 R
+    Vec3 a;
+    ASSERT_EQ(sh.acceleration(r - mp.centroid, a), Status::kOk);
+    const Vec3 ap = poly.acceleration(r);
+    EXPECT_LT((a - ap).norm(), 1e-7 * ap.norm()) << dir.transpose();
+  }
+}
