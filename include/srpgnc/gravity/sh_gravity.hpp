@@ -3,6 +3,7 @@
 //! fully normalized coefficients. Singularity-free Cartesian recursion of the exterior solid
 //! harmonics V_nm + i W_nm = (R/r)^{n+1} P_nm(sin phi) e^{i m lambda} (Cunningham 1970;
 //! Montenbruck & Gill 2000, §3.2): exact on the polar axis, no trigonometry, no heap.
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -67,7 +68,10 @@ class ShGravity {
   Table s_{};        //!< unnormalized S_nm
   Table zonalA_{};   //!< (2n - 1)/(n - m)
   Table zonalB_{};   //!< (n + m - 1)/(n - m)
-  Table ladder_{};   //!< (n - m + 2)(n - m + 1)
+  Table cLadder_{};  //!< (n - m + 2)(n - m + 1) C_nm
+  Table sLadder_{};  //!< (n - m + 2)(n - m + 1) S_nm
+  Table cZonal_{};   //!< (n - m + 1) C_nm
+  Table sZonal_{};   //!< (n - m + 1) S_nm
   double mu_ = 0.0;
   double radius_ = 0.0;
   int degree_ = -1;
@@ -103,7 +107,14 @@ ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
       zonalA_[idx(n, m)] = (2.0 * n - 1.0) / (n - m);
       zonalB_[idx(n, m)] = (n + m - 1.0) / (n - m);
     }
-    for (int m = 0; m <= n; ++m) ladder_[idx(n, m)] = (n - m + 2.0) * (n - m + 1.0);
+  }
+  for (int n = 0; n <= k.degree; ++n) {
+    for (int m = 0; m <= n; ++m) {
+      cLadder_[idx(n, m)] = (n - m + 2.0) * (n - m + 1.0) * c_[idx(n, m)];
+      sLadder_[idx(n, m)] = (n - m + 2.0) * (n - m + 1.0) * s_[idx(n, m)];
+      cZonal_[idx(n, m)] = (n - m + 1.0) * c_[idx(n, m)];
+      sZonal_[idx(n, m)] = (n - m + 1.0) * s_[idx(n, m)];
+    }
   }
   mu_ = k.mu;
   radius_ = k.radius;
@@ -135,14 +146,14 @@ Status ShGravity<N>::harmonics(const Vec3& r, int nMax, Table& v, Table& w) cons
   // ... then whole rows: row n needs rows n - 1 and n - 2 only, so the loop over m has no
   // dependency and vectorises (the per-m recursion would be latency bound).
   for (int n = 2; n <= nMax; ++n) {
-    const double* a = &zonalA_[idx(n, 0)];
-    const double* b = &zonalB_[idx(n, 0)];
-    double* vn = &v[idx(n, 0)];
-    double* wn = &w[idx(n, 0)];
-    const double* v1 = &v[idx(n - 1, 0)];
-    const double* w1 = &w[idx(n - 1, 0)];
-    const double* v2 = &v[idx(n - 2, 0)];
-    const double* w2 = &w[idx(n - 2, 0)];
+    const double* __restrict a = &zonalA_[idx(n, 0)];
+    const double* __restrict b = &zonalB_[idx(n, 0)];
+    double* __restrict vn = &v[idx(n, 0)];
+    double* __restrict wn = &w[idx(n, 0)];
+    const double* __restrict v1 = &v[idx(n - 1, 0)];
+    const double* __restrict w1 = &w[idx(n - 1, 0)];
+    const double* __restrict v2 = &v[idx(n - 2, 0)];
+    const double* __restrict w2 = &w[idx(n - 2, 0)];
     for (int m = 0; m <= n - 2; ++m) {
       const double fa = a[m] * z0, fb = b[m] * rho2;
       vn[m] = fa * v1[m] - fb * v2[m];
@@ -154,36 +165,74 @@ Status ShGravity<N>::harmonics(const Vec3& r, int nMax, Table& v, Table& w) cons
 
 template <int N>
 Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
+  const int degree = degree_;
+  // One pass over the degrees: row n + 1 of the harmonics is built (same recursion as
+  // harmonics()) and degree n is accumulated right away, so the serial recursion and the
+  // accumulation overlap. Montenbruck & Gill (2000) Eq. 3.33, with the ladder factors folded
+  // into the coefficient tables at configure(); the sums are kept per order m.
+  assert(degree_ >= 0 && "ShGravity used before configure");
   a.setZero();
+  const double r2 = r.squaredNorm();
+  if (!std::isfinite(r2) || !(r2 > 0.0)) return Status::kNonFinite;
+  const double rho = radius_ / r2;
+  const double x0 = r.x() * rho, y0 = r.y() * rho, z0 = r.z() * rho;
+  const double rho2 = radius_ * rho;
   Table v, w;
-  const Status status = harmonics(r, degree_ + 1, v, w);
-  if (status == Status::kNonFinite) return status;
+  v[idx(0, 0)] = radius_ / std::sqrt(r2);
+  w[idx(0, 0)] = 0.0;
+  std::array<double, static_cast<std::size_t>(kRows)> sx{}, sy{}, sz{};
   double ax = 0.0, ay = 0.0, az = 0.0;
-  for (int n = 0; n <= degree_; ++n) {
-    const int n1 = n + 1;
-    const double* c = &c_[idx(n, 0)];
-    const double* s = &s_[idx(n, 0)];
-    const double* fm = &ladder_[idx(n, 0)];
-    const double* vr = &v[idx(n1, 0)];
-    const double* wr = &w[idx(n1, 0)];
-    // m = 0 (Montenbruck & Gill 2000, Eq. 3.33).
-    ax -= c[0] * vr[1];
-    ay -= c[0] * wr[1];
-    az -= n1 * c[0] * vr[0];
-    double sx = 0.0, sy = 0.0, sz = 0.0;
-    for (int m = 1; m <= n; ++m) {
-      const double f = fm[m];  // (n - m + 2)(n - m + 1)
-      sx += (-c[m] * vr[m + 1] - s[m] * wr[m + 1]) + f * (c[m] * vr[m - 1] + s[m] * wr[m - 1]);
-      sy += (-c[m] * wr[m + 1] + s[m] * vr[m + 1]) + f * (-c[m] * wr[m - 1] + s[m] * vr[m - 1]);
-      sz += (n - m + 1.0) * (-c[m] * vr[m] - s[m] * wr[m]);
+    for (int n1 = 1; n1 <= degree + 1; ++n1) {
+    // Row n1 of V, W.
+    double* __restrict vn = &v[idx(n1, 0)];
+    double* __restrict wn = &w[idx(n1, 0)];
+    const double* __restrict v1 = &v[idx(n1 - 1, 0)];
+    const double* __restrict w1 = &w[idx(n1 - 1, 0)];
+    const double f = 2.0 * n1 - 1.0;
+    vn[n1] = f * (x0 * v1[n1 - 1] - y0 * w1[n1 - 1]);
+    wn[n1] = f * (x0 * w1[n1 - 1] + y0 * v1[n1 - 1]);
+    vn[n1 - 1] = f * z0 * v1[n1 - 1];
+    wn[n1 - 1] = f * z0 * w1[n1 - 1];
+    if (n1 >= 2) {
+      const double* __restrict za = &zonalA_[idx(n1, 0)];
+      const double* __restrict zb = &zonalB_[idx(n1, 0)];
+      const double* __restrict v2 = &v[idx(n1 - 2, 0)];
+      const double* __restrict w2 = &w[idx(n1 - 2, 0)];
+      for (int m = 0; m <= n1 - 2; ++m) {
+        const double fa = za[m] * z0, fb = zb[m] * rho2;
+        vn[m] = fa * v1[m] - fb * v2[m];
+        wn[m] = fa * w1[m] - fb * w2[m];
+      }
     }
-    ax += 0.5 * sx;
-    ay += 0.5 * sy;
-    az += sz;
+    // Degree n = n1 - 1 from row n1.
+    const int n = n1 - 1;
+    const double* __restrict c = &c_[idx(n, 0)];
+    const double* __restrict s = &s_[idx(n, 0)];
+    const double* __restrict cf = &cLadder_[idx(n, 0)];
+    const double* __restrict sf = &sLadder_[idx(n, 0)];
+    const double* __restrict cz = &cZonal_[idx(n, 0)];
+    const double* __restrict szc = &sZonal_[idx(n, 0)];
+    double* __restrict px = sx.data();
+    double* __restrict py = sy.data();
+    double* __restrict pz = sz.data();
+    ax -= c[0] * vn[1];  // m = 0
+    ay -= c[0] * wn[1];
+    az -= cz[0] * vn[0];
+    for (int m = 1; m <= n; ++m) {
+      px[m] += (cf[m] * vn[m - 1] + sf[m] * wn[m - 1]) - (c[m] * vn[m + 1] + s[m] * wn[m + 1]);
+      py[m] += (sf[m] * vn[m - 1] - cf[m] * wn[m - 1]) + (s[m] * vn[m + 1] - c[m] * wn[m + 1]);
+      pz[m] -= cz[m] * vn[m] + szc[m] * wn[m];
+    }
+  }
+  for (int m = 1; m <= degree; ++m) {
+    const std::size_t k = static_cast<std::size_t>(m);
+    ax += 0.5 * sx[k];
+    ay += 0.5 * sy[k];
+    az += sz[k];
   }
   const double scale = mu_ / (radius_ * radius_);
   a = Vec3(scale * ax, scale * ay, scale * az);
-  return status;
+  return r2 < radius_ * radius_ ? Status::kInsideReferenceSphere : Status::kOk;
 }
 
 template <int N>
