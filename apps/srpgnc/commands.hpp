@@ -9,5 +9,6 @@ namespace srpgnc::app {
 int commandVersion(const std::vector<std::string>& args);
 int commandEphemeris(const std::vector<std::string>& args);
 int commandGravityFromShape(const std::vector<std::string>& args);
+int commandRun(const std::vector<std::string>& args);
 
 }  // namespace srpgnc::app

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "cvode_integrator.hpp"
 #include "input_error.hpp"
 
 namespace {
@@ -17,6 +18,8 @@ void printUsage() {
                "  version                      print the version and the dependency versions\n"
                "  ephemeris --body FILE --epoch EPOCH [--sigma-m2-per-kg S]\n"
                "                               Sun distance, g0 and ACH axes of a body at an epoch\n"
+               "  run [SCENARIO.yaml] [--out DIR] [--quiet]\n"
+               "                               run a scenario (default: the paper's Q-law stationkeeping, S2)\n"
                "  gravity-from-shape SHAPE --degree N --mu MU --ref-radius-m R|auto --out FILE\n"
                "                               constant-density spherical harmonics of a shape model\n");
 }
@@ -33,6 +36,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "version") return srpgnc::app::commandVersion(args);
     if (command == "ephemeris") return srpgnc::app::commandEphemeris(args);
+    if (command == "run") return srpgnc::app::commandRun(args);
     if (command == "gravity-from-shape") return srpgnc::app::commandGravityFromShape(args);
     if (command == "--help" || command == "-h" || command == "help") {
       printUsage();
@@ -44,6 +48,9 @@ int main(int argc, char** argv) {
   } catch (const srpgnc::app::InputError& ex) {
     std::fprintf(stderr, "srpgnc: error: %s\n", ex.what());
     return 2;
+  } catch (const srpgnc::app::NumericalError& ex) {
+    std::fprintf(stderr, "srpgnc: numerical failure: %s\n", ex.what());
+    return 3;
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "srpgnc: internal error: %s\n", ex.what());
     return 4;

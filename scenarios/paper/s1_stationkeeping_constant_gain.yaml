@@ -1,0 +1,46 @@
+# S1 — stationkeeping with the constant gain K = I5 (a in km, as the paper).
+# Reproduces Oguri & McMahon, "Stationkeeping control", Figs. 6, 8 (left) and 9 (left): no escape
+# in 35 days, but no convergence either.
+name: s1_stationkeeping_constant_gain
+description: "Paper S1: constant gain K = I5 (a in km), +5 mm/s insertion error: bound for 35 days, not converged (Figs. 6, 8-9 left)"
+body: ../bodies/bennu.yaml
+epoch: "2025-01-01T00:00:00 TDB"
+duration_day: 35
+spacecraft:                     # Table 2 (OSIRIS-REx-like)
+  sigma_m2_per_kg: 0.013513513513513514   # 1/74
+  rho: 0.5
+  s: 0.6666666666666666
+  eps_front: 0.5                # Table 2 fixes only eps_f = eps_b (their ratio enters Eq. 2)
+  eps_back: 0.5
+  alpha_max_deg: 15
+gravity:                        # Table 1: degree-16 field (computed from the radar shape)
+  model: spherical_harmonics
+  file: ../../data/bennu/bennu_radar_16x16.csv
+  degree: 16
+perturbations:
+  solar_tide: true
+  srp: true
+reference:                      # Fig. 4: {2.0 km, 0.0707, pi/2, -pi/2, pi/2} about the shifted origin
+  type: frozen_terminator
+  a_km: 2.0
+  e: 0.0707                     # the paper's tabulated value (Eq. 21 paper-matching form gives 0.07066)
+initial_state:
+  type: frozen_periapsis_plus_dv   # reference periapsis, then the insertion error
+  dv_ach_mps: [0.0, 0.005, 0.0]
+controller:
+  type: constant
+  k: [1, 1, 1, 1, 1]            # K = I5 (paper, "Simulation settings")
+  a_unit: km                    # the paper works in km (DESIGN.md §4)
+  element_origin: shifted
+control_period_s: 300
+integrator:
+  method: adams
+  rtol: 1.0e-10
+  atol_position_m: 1.0e-6
+  atol_velocity_mps: 1.0e-9
+output:
+  cadence_s: 600
+events:
+  escape_radius_km: 10
+  escape_on_positive_energy: true
+  impact_radius: circumscribing

@@ -1,0 +1,56 @@
+# S3 — orbit transfer A (1.5 km) -> B (1.0 km), OSIRIS-REx-like spacecraft (Table 2), Q-law gain.
+# Reproduces Oguri & McMahon, "Orbit transfer", Figs. 10 and 12 (left): completes in about 10 days.
+# Orbits from Table 4; the controller uses the target orbit's x_offset (DESIGN.md §7).
+name: s3_transfer_osirisrex
+description: "Paper S3: transfer from frozen orbit A (1.5 km) to B (1.0 km), sigma = 1/74 (Figs. 10, 12 left)"
+body: ../bodies/bennu.yaml
+epoch: "2025-01-01T00:00:00 TDB"
+duration_day: 35
+spacecraft:                     # Table 2 (OSIRIS-REx-like)
+  sigma_m2_per_kg: 0.013513513513513514   # 1/74
+  rho: 0.5
+  s: 0.6666666666666666
+  eps_front: 0.5                # Table 2 fixes only eps_f = eps_b (their ratio enters Eq. 2)
+  eps_back: 0.5
+  alpha_max_deg: 15
+gravity:                        # Table 1: degree-16 field (computed from the radar shape)
+  model: spherical_harmonics
+  file: ../../data/bennu/bennu_radar_16x16.csv
+  degree: 16
+perturbations:
+  solar_tide: true
+  srp: true
+reference:                      # Table 4, orbit B (target)
+  type: frozen_terminator
+  a_km: 1.0
+  e: 0.0997
+initial_state:
+  type: frozen_periapsis_plus_dv   # periapsis of orbit A, no impulse
+  orbit:                        # Table 4, orbit A
+    type: frozen_terminator
+    a_km: 1.5
+    e: 0.0815
+  dv_ach_mps: [0.0, 0.0, 0.0]
+controller:                     # Table 3
+  type: qlaw
+  wp: 0
+  w: [1, 1, 1, 1, 1]
+  m: 3
+  n: 4
+  r: 2
+  b: 0.01
+  rp_min_km: 0.283
+  angle_derivative: paper       # literal Eq. 15 (d/dx of the angle distance = 1)
+  element_origin: shifted
+control_period_s: 300
+integrator:
+  method: adams
+  rtol: 1.0e-10
+  atol_position_m: 1.0e-6
+  atol_velocity_mps: 1.0e-9
+output:
+  cadence_s: 600
+events:
+  escape_radius_km: 10
+  escape_on_positive_energy: true
+  impact_radius: circumscribing
