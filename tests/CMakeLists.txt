@@ -56,3 +56,6 @@ srpgnc_add_test_exe(test_control LABEL unit SOURCES
 srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
 
 srpgnc_add_test_exe(test_gravity_regression LABEL regression LIBS srpgnc_app SOURCES regression/gravity_fields_test.cpp)
+srpgnc_add_test_exe(test_paper_scenarios LABEL regression LIBS srpgnc_app SOURCES
+    regression/paper_scenarios_test.cpp
+    regression/golden_test.cpp)

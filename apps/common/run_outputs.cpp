@@ -102,6 +102,7 @@ void writeSummaryJson(const std::string& path, const Scenario& sc, const Simulat
   j << "  \"t_end_day\": " << num(r.samples.empty() ? 0.0 : r.samples.back().t / kSecondsPerDay) << ",\n";
   j << "  \"d_epoch_au\": " << num(r.dEpoch / kAstronomicalUnit) << ",\n";
   j << "  \"g0_epoch_mps2\": " << num(r.g0Epoch) << ",\n";
+  j << "  \"mu_m3ps2\": " << num(sc.body.mu) << ",\n";
   j << "  \"initial_elements_centre\": " << elementsJson(r.initialCentre) << ",\n";
   j << "  \"initial_elements_controller\": " << elementsJson(r.initialController) << ",\n";
   j << "  \"reference\": {\"a_m\": " << num(r.reference.a) << ", \"e\": " << num(r.reference.e)
