@@ -38,7 +38,9 @@ srpgnc_add_test_exe(test_app LABEL unit LIBS srpgnc_app SOURCES
     unit/app/body_file_test.cpp
     unit/app/cli_test.cpp
     unit/app/mesh_file_test.cpp
-    unit/app/sh_file_test.cpp)
+    unit/app/sh_file_test.cpp
+    unit/app/scenario_test.cpp
+    unit/app/cvode_integrator_test.cpp)
 add_dependencies(test_app srpgnc_cli)
 
 # Packaging: install, then find_package(srpgnc) from a separate project.

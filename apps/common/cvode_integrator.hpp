@@ -22,8 +22,8 @@ struct IntegratorOptions {
   enum class Method { kAdams, kBdf };
   Method method = Method::kAdams;  //!< Adams-Moulton + fixed point (default), or BDF + Newton/dense
   double rtol = 1e-10;             //!< [-] relative tolerance
-  double atolPosition = 1e-6;      //!< [m] absolute tolerance of the position components
-  double atolVelocity = 1e-9;      //!< [m/s] absolute tolerance of the velocity components
+  double atolPosition = 1e-7;      //!< [m] absolute tolerance of the position components
+  double atolVelocity = 1e-12;     //!< [m/s] absolute tolerance of the velocity components
   long maxSteps = 100000;          //!< maximum internal steps per call to CVode
   double maxStep = 0.0;            //!< [s] maximum step size (0: unlimited)
 };

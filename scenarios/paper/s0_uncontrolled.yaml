@@ -34,8 +34,8 @@ control_period_s: 300
 integrator:
   method: adams
   rtol: 1.0e-10
-  atol_position_m: 1.0e-6
-  atol_velocity_mps: 1.0e-9
+  atol_position_m: 1.0e-7
+  atol_velocity_mps: 1.0e-12
 output:
   cadence_s: 600
 events:
