@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "input_error.hpp"
 #include "mesh_file.hpp"
@@ -63,33 +64,46 @@ struct Dynamics {
 
   [[nodiscard]] time::Epoch epochAt(double t) const { return sc->epoch.plusSeconds(t); }
 
+  //! Time-only quantities, cached for the last t: CVODE's corrector evaluates the right-hand
+  //! side several times at the same t, and the Sun and the body spin depend on t only.
+  struct TimeCache {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    ephemeris::HeliocentricState sun;
+    Mat3 dcm_ACH_N = Mat3::Identity();
+    Mat3 dcm_ACAF_N = Mat3::Identity();
+  };
+  mutable TimeCache cache;
+
+  const TimeCache& at(double t) const {
+    if (t != cache.t) {
+      const time::Epoch epoch = epochAt(t);
+      helio.evaluate(epoch, cache.sun);
+      cache.dcm_ACH_N = frames::AchFrame::fromHeliocentricState(cache.sun).dcm_ACH_N;
+      if (sc->gravity != GravityModel::kPointMass) cache.dcm_ACAF_N = spin.dcm_ACAF_N(epoch);
+      cache.t = t;
+    }
+    return cache;
+  }
+
   void acceleration(double t, const Vec3& r_N, Vec3& a_N) const {
-    const time::Epoch epoch = epochAt(t);
-    ephemeris::HeliocentricState s;
-    helio.evaluate(epoch, s);
+    const TimeCache& c = at(t);
     // Gravity of the body in ACAF.
     switch (sc->gravity) {
       case GravityModel::kPointMass:
         a_N = gravity::pointMassAcceleration(sc->body.mu, r_N);
         break;
       case GravityModel::kSphericalHarmonics: {
-        const Mat3 c = spin.dcm_ACAF_N(epoch);
-        Vec3 a;
-        (void)sh.acceleration(c * r_N, a);  // inside the reference sphere: impact event first
-        a_N = c.transpose() * a;
+        Vec3 a = Vec3::Zero();
+        (void)sh.acceleration(c.dcm_ACAF_N * r_N, a);  // inside the reference sphere: impact event first
+        a_N = c.dcm_ACAF_N.transpose() * a;
         break;
       }
-      case GravityModel::kPolyhedron: {
-        const Mat3 c = spin.dcm_ACAF_N(epoch);
-        a_N = c.transpose() * poly.acceleration(c * r_N);
+      case GravityModel::kPolyhedron:
+        a_N = c.dcm_ACAF_N.transpose() * poly.acceleration(c.dcm_ACAF_N * r_N);
         break;
-      }
     }
-    if (sc->solarTide) a_N += gravity::solarTidalAcceleration(helio.elements().muSun, r_N, s.r_AO_N);
-    if (sc->srpEnabled) {
-      const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(s);
-      a_N += ach.dcm_ACH_N.transpose() * srp.accelerationACH(alpha, beta, s.d);
-    }
+    if (sc->solarTide) a_N += gravity::solarTidalAcceleration(helio.elements().muSun, r_N, c.sun.r_AO_N);
+    if (sc->srpEnabled) a_N += c.dcm_ACH_N.transpose() * srp.accelerationACH(alpha, beta, c.sun.d);
   }
 };
 
@@ -213,7 +227,7 @@ SimulationResult simulate(const Scenario& sc, const Progress& progress) {
   const double mu = sc.body.mu;
   const auto rhs = [&dyn](double t, const State6& x, State6& dx) {
     const Vec3 r(x[0], x[1], x[2]);
-    Vec3 a;
+    Vec3 a = Vec3::Zero();
     dyn.acceleration(t, r, a);
     dx = {x[3], x[4], x[5], a.x(), a.y(), a.z()};
     return 0;
