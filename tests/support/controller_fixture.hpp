@@ -3,26 +3,13 @@
 // the controller tests and benchmarks.
 #include <cmath>
 
+#include "bennu_fixture.hpp"
 #include "srpgnc/control/frozen_terminator_orbit.hpp"
 #include "srpgnc/control/orbit_controller.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 
 namespace srpgnc::test {
-
-inline ephemeris::HeliocentricOrbit bennuHeliocentricOrbit() {
-  ephemeris::HeliocentricElements el;
-  el.epoch = time::Epoch::fromJulianDate(2455562.5);
-  el.a = 1.1263910258948120 * kAstronomicalUnit;
-  el.e = 0.2037450762416414;
-  el.i = 6.0349437702479403 * kDegToRad;
-  el.raan = 2.060866195696420 * kDegToRad;
-  el.omega = 66.22306084084298 * kDegToRad;
-  el.meanAnomaly = 101.7039520024729 * kDegToRad;
-  ephemeris::HeliocentricOrbit orbit;
-  (void)orbit.configure(el);
-  return orbit;
-}
 
 inline control::ControllerParams stationkeepingParams() {
   control::ControllerParams p;

@@ -61,6 +61,8 @@ class ShGravity {
   using Table = std::array<double, static_cast<std::size_t>(kRows * kRows)>;
   [[nodiscard]] static constexpr std::size_t idx(int n, int m) noexcept { return static_cast<std::size_t>(n * kRows + m); }
 
+  //! Row n of V, W (m = 0..n) from rows n - 1 and n - 2.
+  void buildRow(int n, double x0, double y0, double z0, double rho2, Table& v, Table& w) const noexcept;
   //! V_nm, W_nm for n <= nMax. Returns the status of the point.
   [[nodiscard]] Status harmonics(const Vec3& r, int nMax, Table& v, Table& w) const noexcept;
 
@@ -123,51 +125,48 @@ ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
 }
 
 template <int N>
+void ShGravity<N>::buildRow(int n, double x0, double y0, double z0, double rho2, Table& v, Table& w) const noexcept {
+  // Sectoral term and first sub-diagonal from row n - 1 (Montenbruck & Gill 2000, Eq. 3.29) ...
+  double* __restrict vn = &v[idx(n, 0)];
+  double* __restrict wn = &w[idx(n, 0)];
+  const double* __restrict v1 = &v[idx(n - 1, 0)];
+  const double* __restrict w1 = &w[idx(n - 1, 0)];
+  const double f = 2.0 * n - 1.0;
+  vn[n] = f * (x0 * v1[n - 1] - y0 * w1[n - 1]);
+  wn[n] = f * (x0 * w1[n - 1] + y0 * v1[n - 1]);
+  vn[n - 1] = f * z0 * v1[n - 1];
+  wn[n - 1] = f * z0 * w1[n - 1];
+  if (n < 2) return;
+  // ... then the rest of the row from rows n - 1 and n - 2: no dependency along m, so the loop
+  // vectorises (a recursion along n for each m would be latency bound).
+  const double* __restrict za = &zonalA_[idx(n, 0)];
+  const double* __restrict zb = &zonalB_[idx(n, 0)];
+  const double* __restrict v2 = &v[idx(n - 2, 0)];
+  const double* __restrict w2 = &w[idx(n - 2, 0)];
+  for (int m = 0; m <= n - 2; ++m) {
+    const double fa = za[m] * z0, fb = zb[m] * rho2;
+    vn[m] = fa * v1[m] - fb * v2[m];
+    wn[m] = fa * w1[m] - fb * w2[m];
+  }
+}
+
+template <int N>
 Status ShGravity<N>::harmonics(const Vec3& r, int nMax, Table& v, Table& w) const noexcept {
   assert(degree_ >= 0 && "ShGravity used before configure");
   const double r2 = r.squaredNorm();
   if (!std::isfinite(r2) || !(r2 > 0.0)) return Status::kNonFinite;
   const double rho = radius_ / r2;
-  const double x0 = r.x() * rho, y0 = r.y() * rho, z0 = r.z() * rho;
-  const double rho2 = radius_ * rho;  // R^2 / r^2
-  // Sectoral terms and the first sub-diagonal (a short serial chain) ...
   v[idx(0, 0)] = radius_ / std::sqrt(r2);
   w[idx(0, 0)] = 0.0;
-  for (int m = 1; m <= nMax; ++m) {
-    const double f = 2.0 * m - 1.0;
-    const double vp = v[idx(m - 1, m - 1)], wp = w[idx(m - 1, m - 1)];
-    v[idx(m, m)] = f * (x0 * vp - y0 * wp);
-    w[idx(m, m)] = f * (x0 * wp + y0 * vp);
-  }
-  for (int m = 0; m < nMax; ++m) {
-    v[idx(m + 1, m)] = (2.0 * m + 1.0) * z0 * v[idx(m, m)];
-    w[idx(m + 1, m)] = (2.0 * m + 1.0) * z0 * w[idx(m, m)];
-  }
-  // ... then whole rows: row n needs rows n - 1 and n - 2 only, so the loop over m has no
-  // dependency and vectorises (the per-m recursion would be latency bound).
-  for (int n = 2; n <= nMax; ++n) {
-    const double* __restrict a = &zonalA_[idx(n, 0)];
-    const double* __restrict b = &zonalB_[idx(n, 0)];
-    double* __restrict vn = &v[idx(n, 0)];
-    double* __restrict wn = &w[idx(n, 0)];
-    const double* __restrict v1 = &v[idx(n - 1, 0)];
-    const double* __restrict w1 = &w[idx(n - 1, 0)];
-    const double* __restrict v2 = &v[idx(n - 2, 0)];
-    const double* __restrict w2 = &w[idx(n - 2, 0)];
-    for (int m = 0; m <= n - 2; ++m) {
-      const double fa = a[m] * z0, fb = b[m] * rho2;
-      vn[m] = fa * v1[m] - fb * v2[m];
-      wn[m] = fa * w1[m] - fb * w2[m];
-    }
-  }
+  for (int n = 1; n <= nMax; ++n) buildRow(n, r.x() * rho, r.y() * rho, r.z() * rho, radius_ * rho, v, w);
   return r2 < radius_ * radius_ ? Status::kInsideReferenceSphere : Status::kOk;
 }
 
 template <int N>
 Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
   const int degree = degree_;
-  // One pass over the degrees: row n + 1 of the harmonics is built (same recursion as
-  // harmonics()) and degree n is accumulated right away, so the serial recursion and the
+  // One pass over the degrees: row n + 1 of the harmonics is built (buildRow, as harmonics()
+  // does) and degree n is accumulated right away, so the serial recursion and the
   // accumulation overlap. Montenbruck & Gill (2000) Eq. 3.33, with the ladder factors folded
   // into the coefficient tables at configure(); the sums are kept per order m.
   assert(degree_ >= 0 && "ShGravity used before configure");
@@ -182,28 +181,10 @@ Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
   w[idx(0, 0)] = 0.0;
   std::array<double, static_cast<std::size_t>(kRows)> sx{}, sy{}, sz{};
   double ax = 0.0, ay = 0.0, az = 0.0;
-    for (int n1 = 1; n1 <= degree + 1; ++n1) {
-    // Row n1 of V, W.
-    double* __restrict vn = &v[idx(n1, 0)];
-    double* __restrict wn = &w[idx(n1, 0)];
-    const double* __restrict v1 = &v[idx(n1 - 1, 0)];
-    const double* __restrict w1 = &w[idx(n1 - 1, 0)];
-    const double f = 2.0 * n1 - 1.0;
-    vn[n1] = f * (x0 * v1[n1 - 1] - y0 * w1[n1 - 1]);
-    wn[n1] = f * (x0 * w1[n1 - 1] + y0 * v1[n1 - 1]);
-    vn[n1 - 1] = f * z0 * v1[n1 - 1];
-    wn[n1 - 1] = f * z0 * w1[n1 - 1];
-    if (n1 >= 2) {
-      const double* __restrict za = &zonalA_[idx(n1, 0)];
-      const double* __restrict zb = &zonalB_[idx(n1, 0)];
-      const double* __restrict v2 = &v[idx(n1 - 2, 0)];
-      const double* __restrict w2 = &w[idx(n1 - 2, 0)];
-      for (int m = 0; m <= n1 - 2; ++m) {
-        const double fa = za[m] * z0, fb = zb[m] * rho2;
-        vn[m] = fa * v1[m] - fb * v2[m];
-        wn[m] = fa * w1[m] - fb * w2[m];
-      }
-    }
+  for (int n1 = 1; n1 <= degree + 1; ++n1) {
+    buildRow(n1, x0, y0, z0, rho2, v, w);
+    const double* __restrict vn = &v[idx(n1, 0)];
+    const double* __restrict wn = &w[idx(n1, 0)];
     // Degree n = n1 - 1 from row n1.
     const int n = n1 - 1;
     const double* __restrict c = &c_[idx(n, 0)];

@@ -9,24 +9,13 @@
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/ephemeris/kepler.hpp"
 #include "srpgnc/orbit/elements.hpp"
+#include "bennu_fixture.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
 using namespace srpgnc::ephemeris;
 
-namespace {
-HeliocentricElements bennuHorizons2011() {
-  HeliocentricElements el;
-  el.epoch = time::Epoch::fromJulianDate(2455562.5);
-  el.a = 1.1263910258948120 * kAstronomicalUnit;
-  el.e = 0.2037450762416414;
-  el.i = 6.0349437702479403 * kDegToRad;
-  el.raan = 2.060866195696420 * kDegToRad;
-  el.omega = 66.22306084084298 * kDegToRad;
-  el.meanAnomaly = 101.7039520024729 * kDegToRad;
-  return el;
-}
-}  // namespace
+using test::bennuHorizons2011;
 
 TEST(HeliocentricOrbit, StateMatchesElementMapAndInvariants) {
   HeliocentricOrbit orbit;

@@ -6,24 +6,13 @@
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/frames/rotations.hpp"
+#include "bennu_fixture.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
 
 namespace {
-ephemeris::HeliocentricOrbit bennuOrbit() {
-  ephemeris::HeliocentricElements el;
-  el.epoch = time::Epoch::fromJulianDate(2455562.5);
-  el.a = 1.1263910258948120 * kAstronomicalUnit;
-  el.e = 0.2037450762416414;
-  el.i = 6.0349437702479403 * kDegToRad;
-  el.raan = 2.060866195696420 * kDegToRad;
-  el.omega = 66.22306084084298 * kDegToRad;
-  el.meanAnomaly = 101.7039520024729 * kDegToRad;
-  ephemeris::HeliocentricOrbit orbit;
-  EXPECT_TRUE(orbit.configure(el).ok());
-  return orbit;
-}
+ephemeris::HeliocentricOrbit bennuOrbit() { return test::bennuHeliocentricOrbit(); }
 frames::AchFrame achAt(const ephemeris::HeliocentricOrbit& orbit, time::Epoch t) {
   ephemeris::HeliocentricState s;
   orbit.evaluate(t, s);
