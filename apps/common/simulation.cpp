@@ -11,6 +11,7 @@
 #include "srpgnc/frames/body_fixed_frame.hpp"
 #include "srpgnc/gravity/point_mass.hpp"
 #include "srpgnc/gravity/polyhedron_gravity.hpp"
+#include "srpgnc/gravity/shape_harmonics.hpp"
 #include "srpgnc/gravity/solar_tide.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
 
@@ -168,7 +169,11 @@ SimulationResult simulate(const Scenario& sc, const Progress& progress) {
       throw InputError(sc.gravityFile + ": " + st.field + " " + st.rule);
     }
   } else if (sc.gravity == GravityModel::kPolyhedron) {
-    const Mesh mesh = loadMesh(sc.gravityFile);
+    Mesh mesh = loadMesh(sc.gravityFile);
+    // The dynamics are centred on the centre of mass (as the coefficient files are): move the
+    // mesh origin there.
+    const Vec3 centroid = gravity::massProperties(mesh.vertices, mesh.faces).centroid;
+    for (Vec3& v : mesh.vertices) v -= centroid;
     const gravity::MeshCheck check = dyn.poly.build(mesh.vertices, mesh.faces, sc.body.mu);
     if (check.status != Status::kOk) throw InputError(sc.gravityFile + ": " + check.problem);
   }

@@ -125,3 +125,20 @@ TEST(PaperScenarios, HalvingRtolMovesTheFinalS2PositionByLessThanOneMetre) {
   std::printf("S2 35 d: |r(rtol) - r(rtol/2)| = %.3f m (rhs evals %ld vs %ld)\n", d, a.stats.rhsEvals, b.stats.rhsEvals);
   EXPECT_LT(d, 1.0);
 }
+
+TEST(PaperScenarios, PolyhedronGravityAgreesWithTheSeriesOutsideTheBrillouinSphere) {
+  // Oracle: the polyhedron of the same shape (independent method); at r >= 6 R the 16x16 series
+  // differs from it by < 1e-9 of the point-mass term, so half a day of S2 must agree to ~mm.
+  SRPGNC_REQUIRE_SHARED();
+  Scenario sh = loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
+  sh.duration = 0.5 * kSecondsPerDay;
+  Scenario poly = sh;
+  poly.gravity = GravityModel::kPolyhedron;
+  poly.gravityFile =
+      (test::sharedDir() / "data/bennu/radar_nolan2013_EAR_A_I0037_5_BENNUSHAPE_V1_0/data/101955bennu.tab").string();
+  const SimulationResult a = simulate(sh), b = simulate(poly);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  const double d = (a.samples.back().r_ACH - b.samples.back().r_ACH).norm();
+  std::printf("S2 0.5 d: |r_SH - r_polyhedron| = %.3e m (polyhedron run %.2f s)\n", d, b.wallSeconds);
+  EXPECT_LT(d, 1e-2);
+}
