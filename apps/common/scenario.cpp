@@ -166,7 +166,7 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     sc.controller = type == "none" ? Scenario::ControllerKind::kNone
                                    : (type == "constant" ? Scenario::ControllerKind::kConstant : Scenario::ControllerKind::kQlaw);
     p.gain = type == "constant" ? control::GainKind::kConstant : control::GainKind::kQlaw;
-    const std::string origin = m.optionalChoice("element_origin", "shifted", {"shifted", "centre"});
+    const std::string origin = m.optionalChoice("element_origin", "centre", {"shifted", "centre"});
     p.origin = origin == "centre" ? control::ElementOrigin::kCentre : control::ElementOrigin::kShifted;
     if (type == "constant") {
       if (m.has("k")) {

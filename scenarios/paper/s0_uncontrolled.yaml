@@ -30,6 +30,7 @@ initial_state:
   dv_ach_mps: [0.0, 0.005, 0.0]
 controller:
   type: none                    # Sun-facing; V and chi reported with the Table 3 Q-law gain
+  element_origin: centre
 control_period_s: 300
 integrator:
   method: adams

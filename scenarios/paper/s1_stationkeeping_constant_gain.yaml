@@ -31,7 +31,7 @@ controller:
   type: constant
   k: [1, 1, 1, 1, 1]            # K = I5 (paper, "Simulation settings")
   a_unit: km                    # the paper works in km (DESIGN.md §4)
-  element_origin: shifted
+  element_origin: centre        # elements about the body centre (DESIGN.md §7 option)
 control_period_s: 300
 integrator:
   method: adams

@@ -1,6 +1,7 @@
-# S2 variant — the paper's S2 with point-mass gravity for the body (tide and SRP kept), the
-# setting of the independent implementation quoted in DESIGN.md §7 and issue 5. It converges
-# (orbit-mean criterion) where the 16x16 shape-derived field tips S2 off the stability boundary.
+# S2 variant — point-mass gravity for the body (tide and SRP kept), literal Eq. 15 derivative,
+# elements about the shifted origin: the setting of the independent implementation quoted in
+# DESIGN.md §7 and issue 5, which converges; with the 16x16 field the same options do not
+# (s2_paper_shifted.yaml).
 name: s2_point_mass
 description: "S2 with point-mass body gravity (the independent implementation's setting): converges"
 body: ../bodies/bennu.yaml

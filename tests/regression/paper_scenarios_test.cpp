@@ -64,18 +64,25 @@ TEST(PaperScenarios, S1ConstantGainStaysBoundButDoesNotConverge) {
   EXPECT_FALSE(r.c.converged);
 }
 
-TEST(PaperScenarios, S2QlawWithSixteenBySixteenFieldStaysBoundAndApproachesTheReference) {
+TEST(PaperScenarios, S2QlawConvergesWithTheSixteenBySixteenField) {
+  // The paper: "converges to the reference almost perfectly" in 35 days (Figs. 7-8).
   const ScenarioRun r = run("s2_stationkeeping_qlaw.yaml");
   EXPECT_TRUE(r.r.events.empty());
   EXPECT_NEAR(r.endDay(), 35.0, 1e-9);
-  // V falls by more than an order of magnitude from its peak; the orbit-mean a is within 100 m
-  // at the end. (With this shape-derived field the orbit-mean criterion is not met: see the
-  // point-mass variant below and the closing note of issue 5.)
+  ASSERT_TRUE(r.c.converged);
+  EXPECT_LT(r.confirmedDay(), 30.0);
+  ASSERT_TRUE(r.c.finalMeanAvailable);
+  EXPECT_LT(std::abs(r.c.finalMeanDa), 50.0);
+  EXPECT_LT(std::abs(r.c.finalMeanDe), 0.01);
+}
+
+TEST(PaperScenarios, S2LiteralDerivativeShiftedOriginIsBoundButNotConvergedWithTheField) {
+  const ScenarioRun r = run("s2_paper_shifted.yaml");
+  EXPECT_TRUE(r.r.events.empty());
+  EXPECT_FALSE(r.c.converged);
   double vMax = 0.0;
   for (const Sample& s : r.r.samples) vMax = std::max(vMax, s.V);
-  EXPECT_LT(r.r.samples.back().V, 0.1 * vMax);
-  ASSERT_TRUE(r.c.finalMeanAvailable);
-  EXPECT_LT(std::abs(r.c.finalMeanDa), 100.0);
+  EXPECT_LT(r.r.samples.back().V, 0.1 * vMax);  // V still falls by an order of magnitude
 }
 
 TEST(PaperScenarios, S2PointMassConvergesAsTheIndependentImplementation) {

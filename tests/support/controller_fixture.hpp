@@ -18,6 +18,7 @@ inline control::ControllerParams stationkeepingParams() {
   p.alphaMax = 15.0 * kDegToRad;
   p.reference = control::FrozenTerminatorOrbit::terminatorElements(2000.0, 0.0707);
   p.xOffset = 167.77;
+  p.origin = control::ElementOrigin::kShifted;  // the tests compare with elements about this origin
   return p;
 }
 

@@ -30,7 +30,7 @@ struct ControllerParams {
   GainKind gain = GainKind::kQlaw;
   ConstantGainParams constantGain{};
   QlawParams qlaw{};
-  ElementOrigin origin = ElementOrigin::kShifted;
+  ElementOrigin origin = ElementOrigin::kCentre;   //!< default: reproduces S2 with the 16x16 field
   orbit::OrbitalElements reference{};   //!< target elements about the shifted origin (ACH axes)
   double xOffset = 0.0;                 //!< [m] shifted origin at xOffset x_ACH from the body centre
 };
