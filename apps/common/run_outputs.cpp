@@ -1,5 +1,6 @@
 #include "run_outputs.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -62,19 +63,23 @@ void writeTrajectoryCsv(const std::string& path, const SimulationResult& result)
   for (std::size_t k = 0; k < cols.size(); ++k) out << (k ? "," : "") << cols[k];
   out << "\n";
   char buf[64];
+  std::string line;
   for (const Sample& s : result.samples) {
     const double values[] = {s.t,          s.r_ACH.x(),   s.r_ACH.y(),       s.r_ACH.z(),   s.v_ACH.x(),
                              s.v_ACH.y(),  s.v_ACH.z(),   s.elements.a,      s.elements.e,  s.elements.i,
                              s.elements.omega, s.elements.raan, s.alpha,     s.beta,        s.V,
                              s.chi.x(),    s.chi.y(),     s.chi.z(),         s.dSun,        s.g0,
                              s.t / kSecondsPerDay, s.elements.f, s.r_ACH.norm(), s.energy,  s.vDotControl};
-    bool first = true;
+    line.clear();
     for (double v : values) {
-      std::snprintf(buf, sizeof buf, "%.12e", std::isfinite(v) ? v : 0.0);
-      out << (first ? "" : ",") << buf;
-      first = false;
+      // std::to_chars: the shortest exact formatting at 13 significant digits, ~10x faster than printf.
+      const auto res = std::to_chars(buf, buf + sizeof buf, std::isfinite(v) ? v : 0.0, std::chars_format::scientific, 12);
+      line.append(buf, res.ptr);
+      line.push_back(',');
     }
-    out << "," << toString(s.elementsStatus) << "\n";
+    line += toString(s.elementsStatus);
+    line.push_back('\n');
+    out << line;
   }
   if (!out) throw InputError(path + ": write failed");
 }
