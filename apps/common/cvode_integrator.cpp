@@ -37,7 +37,6 @@ struct CvodeIntegrator::Impl {
   int nRoots = 0;
   bool initialised = false;
   long reinits = 0;
-  realtype initStep = 0.0;  //!< [s] CVODE's own estimate on the first segment
   IntegratorStats total;  //!< counters accumulated over the re-initialisations
   std::string lastError;
   IntegratorOptions options;
@@ -116,8 +115,6 @@ void CvodeIntegrator::reset(double t0, const State6& y0) {
     m.total.nonlinConvFails += now.nonlinConvFails;
     m.total.rootEvals += now.rootEvals;
     check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
-    // Reuse the first segment's initial step instead of re-estimating it at every restart.
-    if (m.initStep > 0.0) check(CVodeSetInitStep(m.mem, 0.5 * m.initStep), "CVodeSetInitStep");
     ++m.reinits;
     return;
   }
@@ -146,7 +143,6 @@ CvodeIntegrator::Outcome CvodeIntegrator::advance(double tout, double tstop, dou
   m.lastError.clear();
   const int flag = CVode(m.mem, tout, m.y, &tret, CV_NORMAL);
   check(flag, "CVode", m.lastError);
-  if (m.initStep == 0.0) check(CVodeGetActualInitStep(m.mem, &m.initStep), "CVodeGetActualInitStep");
   t = tret;
   const realtype* yd = N_VGetArrayPointer(m.y);
   for (std::size_t k = 0; k < 6; ++k) y[k] = yd[k];
