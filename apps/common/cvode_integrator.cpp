@@ -123,7 +123,6 @@ void CvodeIntegrator::reset(double t0, const State6& y0) {
   check(CVodeSetErrHandlerFn(m.mem, &Impl::errorHandler, &m), "CVodeSetErrHandlerFn");
   check(CVodeSVtolerances(m.mem, m.options.rtol, m.atol), "CVodeSVtolerances");
   check(CVodeSetMaxNumSteps(m.mem, m.options.maxSteps), "CVodeSetMaxNumSteps");
-  if (m.options.maxStep > 0.0) check(CVodeSetMaxStep(m.mem, m.options.maxStep), "CVodeSetMaxStep");
   check(CVodeSetEtaMaxEarlyStep(m.mem, m.options.etaMaxEarly), "CVodeSetEtaMaxEarlyStep");
   if (m.options.method == IntegratorOptions::Method::kAdams) {
     m.nls = checkPtr(SUNNonlinSol_FixedPoint(m.y, 0, m.ctx), "SUNNonlinSol_FixedPoint");

@@ -25,7 +25,6 @@ struct IntegratorOptions {
   double atolPosition = 1e-7;      //!< [m] absolute tolerance of the position components
   double atolVelocity = 1e-12;     //!< [m/s] absolute tolerance of the velocity components
   long maxSteps = 100000;          //!< maximum internal steps per call to CVode
-  double maxStep = 0.0;            //!< [s] maximum step size (0: unlimited)
   //! [-] largest step growth factor in the first steps after a (re)start. CVODE's default, 10,
   //! overshoots after each control-update restart (in S2 every fourth step failed its error
   //! test); 3 removes those failures and 21 % of the right-hand-side evaluations.

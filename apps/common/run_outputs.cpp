@@ -114,7 +114,7 @@ void writeSummaryJson(const std::string& path, const Scenario& sc, const Simulat
     << ", \"i_rad\": " << num(r.reference.i) << ", \"omega_rad\": " << num(r.reference.omega)
     << ", \"raan_rad\": " << num(r.reference.raan) << ", \"x_offset_m\": " << num(r.referenceXOffset)
     << ", \"e_eq21\": " << num(r.referenceEq21E) << ", \"period_day\": "
-    << num(kTwoPi * std::sqrt(std::pow(r.reference.a, 3) / sc.body.mu) / kSecondsPerDay) << "},\n";
+    << num(c.period / kSecondsPerDay) << "},\n";
   j << "  \"events\": [";
   for (std::size_t k = 0; k < r.events.size(); ++k) {
     j << (k ? ", " : "") << "{\"type\": " << quoted(r.events[k].type) << ", \"t_day\": " << num(r.events[k].t / kSecondsPerDay);
@@ -124,10 +124,7 @@ void writeSummaryJson(const std::string& path, const Scenario& sc, const Simulat
   j << "],\n";
   j << "  \"converged\": " << (c.converged ? "true" : "false") << ",\n";
   j << "  \"t_converged_day\": " << (c.converged ? num(c.tConverged / kSecondsPerDay) : "null") << ",\n";
-  // The first moment the criterion is known to hold: window start + one orbit (the window) + one
-  // more orbit (the hold).
-  const double period = kTwoPi * std::sqrt(std::pow(r.reference.a, 3) / sc.body.mu);
-  j << "  \"t_converged_confirmed_day\": " << (c.converged ? num((c.tConverged + 2.0 * period) / kSecondsPerDay) : "null") << ",\n";
+  j << "  \"t_converged_confirmed_day\": " << (c.converged ? num(c.tConfirmed / kSecondsPerDay) : "null") << ",\n";
   j << "  \"converged_strict\": " << (c.strictConverged ? "true" : "false") << ",\n";
   j << "  \"t_converged_strict_day\": " << (c.strictConverged ? num(c.tStrictConverged / kSecondsPerDay) : "null") << ",\n";
   j << "  \"convergence_criterion\": \"trailing one-orbit mean |a - a_r| < 50 m and |e - e_r| < 0.01 held for one more orbit (strict: 10 m, 0.005); t_converged_day is the first window's start, t_converged_confirmed_day = that + 2 orbits\",\n";

@@ -113,6 +113,7 @@ struct Dynamics {
 Convergence analyseConvergence(const std::vector<Sample>& samples, double aRef, double eRef, double period, double tolA,
                                double tolE, double strictTolA, double strictTolE) {
   Convergence c;
+  c.period = period;
   if (samples.size() < 3) return c;
   const double dt = samples[1].t - samples[0].t;
   const std::size_t w = static_cast<std::size_t>(std::llround(period / dt));
@@ -143,6 +144,7 @@ Convergence analyseConvergence(const std::vector<Sample>& samples, double aRef, 
     }
   };
   first(tolA, tolE, c.converged, c.tConverged);
+  c.tConfirmed = c.tConverged + 2.0 * period;
   first(strictTolA, strictTolE, c.strictConverged, c.tStrictConverged);
   c.finalMeanAvailable = true;
   c.finalMeanDa = meanA.back() - aRef;

@@ -62,8 +62,10 @@ using Progress = std::function<void(double tSimulated)>;
 //! Orbit-mean convergence (DESIGN.md §7): trailing one-orbit means of a and e within the
 //! tolerances, held for one more orbit. tConverged is the start of the first such window.
 struct Convergence {
+  double period = 0.0;       //!< [s] the orbit period the windows span
   bool converged = false;
-  double tConverged = 0.0;   //!< [s]
+  double tConverged = 0.0;   //!< [s] start of the first window
+  double tConfirmed = 0.0;   //!< [s] tConverged + 2 periods: when the criterion is known to hold
   bool strictConverged = false;
   double tStrictConverged = 0.0;
   bool finalMeanAvailable = false;

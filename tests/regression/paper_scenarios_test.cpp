@@ -22,16 +22,14 @@ struct ScenarioRun {
   Scenario sc;
   SimulationResult r;
   Convergence c;
-  double period = 0.0;
-  [[nodiscard]] double confirmedDay() const { return (c.tConverged + 2.0 * period) / kSecondsPerDay; }
+  [[nodiscard]] double confirmedDay() const { return c.tConfirmed / kSecondsPerDay; }
   [[nodiscard]] double endDay() const { return r.samples.back().t / kSecondsPerDay; }
 };
 
 ScenarioRun run(const std::string& file) {
-  ScenarioRun out{loadScenario((test::sourceDir() / "scenarios/paper" / file).string()), {}, {}, 0.0};
+  ScenarioRun out{loadScenario((test::sourceDir() / "scenarios/paper" / file).string()), {}, {}};
   out.r = simulate(out.sc);
   out.c = convergenceOf(out.sc, out.r);
-  out.period = kTwoPi * std::sqrt(std::pow(out.r.reference.a, 3) / out.sc.body.mu);
   EXPECT_TRUE(out.r.numericalError.empty()) << out.r.numericalError;
   for (const Sample& s : out.r.samples) {
     EXPECT_TRUE(s.r_ACH.allFinite() && std::isfinite(s.V) && std::isfinite(s.elements.a));

@@ -164,7 +164,6 @@ Status ShGravity<N>::harmonics(const Vec3& r, int nMax, Table& v, Table& w) cons
 
 template <int N>
 Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
-  const int degree = degree_;
   // One pass over the degrees: row n + 1 of the harmonics is built (buildRow, as harmonics()
   // does) and degree n is accumulated right away, so the serial recursion and the
   // accumulation overlap. Montenbruck & Gill (2000) Eq. 3.33, with the ladder factors folded
@@ -181,7 +180,7 @@ Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
   w[idx(0, 0)] = 0.0;
   std::array<double, static_cast<std::size_t>(kRows)> sx{}, sy{}, sz{};
   double ax = 0.0, ay = 0.0, az = 0.0;
-  for (int n1 = 1; n1 <= degree + 1; ++n1) {
+  for (int n1 = 1; n1 <= degree_ + 1; ++n1) {
     buildRow(n1, x0, y0, z0, rho2, v, w);
     const double* __restrict vn = &v[idx(n1, 0)];
     const double* __restrict wn = &w[idx(n1, 0)];
@@ -205,7 +204,7 @@ Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
       pz[m] -= cz[m] * vn[m] + szc[m] * wn[m];
     }
   }
-  for (int m = 1; m <= degree; ++m) {
+  for (int m = 1; m <= degree_; ++m) {
     const std::size_t k = static_cast<std::size_t>(m);
     ax += 0.5 * sx[k];
     ay += 0.5 * sy[k];
