@@ -45,7 +45,6 @@ set(SRPGNC_CORE_SOURCES
     src/control/frozen_terminator_orbit.cpp
     src/control/orbit_controller.cpp
     src/gravity/polyhedron_gravity.cpp
-    src/gravity/shape_harmonics.cpp
 )
 
 add_library(srpgnc ${SRPGNC_CORE_SOURCES})
@@ -66,6 +65,10 @@ target_include_directories(srpgnc_core_noexcept PRIVATE ${PROJECT_SOURCE_DIR}/in
 target_link_libraries(srpgnc_core_noexcept PRIVATE Eigen3::Eigen srpgnc_warnings)
 target_compile_options(srpgnc_core_noexcept PRIVATE -fno-exceptions -fno-rtti)
 
+# The ground layers: simulation (closed loop, ground tools), then I/O (files, YAML).
+add_subdirectory(sim)
+add_subdirectory(io)
+
 if(SRPGNC_BUILD_APPS)
   add_subdirectory(apps)
 endif()
@@ -80,9 +83,9 @@ endif()
 # Install and export: find_package(srpgnc) then target_link_libraries(... srpgnc::srpgnc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS srpgnc EXPORT srpgncTargets
+install(TARGETS srpgnc srpgnc_sim srpgnc_io EXPORT srpgncTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/srpgnc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/srpgnc sim/include/srpgnc io/include/srpgnc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/srpgnc/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srpgnc)
 install(EXPORT srpgncTargets NAMESPACE srpgnc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/srpgnc)

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "sh_file.hpp"
+#include "srpgnc/io/sh_file.hpp"
 #include "srpgnc/gravity/polyhedron_gravity.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
 #include "test_meshes.hpp"

@@ -3,8 +3,8 @@
 // evaluations, steps, control updates and the wall time per RHS evaluation.
 #include <benchmark/benchmark.h>
 
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "srpgnc/io/scenario.hpp"
+#include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/frames/body_fixed_frame.hpp"
 

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "body_file.hpp"
+#include "srpgnc/io/body_file.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
-#include "epoch_parse.hpp"
-#include "input_error.hpp"
+#include "srpgnc/io/epoch_parse.hpp"
+#include "srpgnc/io/input_error.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/frames/body_fixed_frame.hpp"

@@ -4,8 +4,8 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
-#include "input_error.hpp"
-#include "shape_field.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/shape_field.hpp"
 
 namespace srpgnc::app {
 

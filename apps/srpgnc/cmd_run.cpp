@@ -7,63 +7,79 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
-#include "input_error.hpp"
-#include "run_outputs.hpp"
-#include "srpgnc/core/constants.hpp"
+#include "srpgnc/core/units.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_outputs.hpp"
 
 namespace srpgnc::app {
 
 namespace {
 #include "embedded_default_scenario.inc"  // kDefaultScenarioText, kDefaultScenarioDir
-}
+
+//! The CSV writer plus a progress bar on a TTY.
+class RunObserver final : public sim::SimObserver {
+ public:
+  RunObserver(const std::string& csvPath, bool bar) : csv_(csvPath), bar_(bar) {}
+  void onSample(const sim::Sample& s) override { csv_.onSample(s); }
+  void onProgress(double t, double duration) override {
+    if (!bar_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - lastDraw_ < std::chrono::milliseconds(200)) return;
+    lastDraw_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double days = secondsToDays(t), total = secondsToDays(duration);
+    const int filled = static_cast<int>(30.0 * days / total);
+    std::fprintf(stderr, "\r[%-30.*s] %6.2f/%.2f d  elapsed %5.1f s  %6.1f d/s", filled,
+                 "##############################", days, total, elapsed, days / std::max(elapsed, 1e-9));
+  }
+  void close() { csv_.close(); }
+
+ private:
+  io::TrajectoryCsvWriter csv_;
+  bool bar_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point lastDraw_ = start_;
+};
+}  // namespace
 
 int commandRun(const std::vector<std::string>& args) {
   const CliArgs cli(args, {"--out"}, {"--quiet"});
-  if (cli.positional().size() > 1) throw InputError("usage: srpgnc run [SCENARIO.yaml] [--out DIR] [--quiet]");
+  if (cli.positional().size() > 1) throw io::InputError("usage: srpgnc run [SCENARIO.yaml] [--out DIR] [--quiet]");
   const bool quiet = cli.flag("--quiet");
-  const Scenario sc = cli.positional().empty()
-                          ? parseScenario(kDefaultScenarioText, "(embedded default: scenarios/paper/s2_stationkeeping_qlaw.yaml)",
-                                          kDefaultScenarioDir)
-                          : loadScenario(cli.positional()[0]);
+  io::Scenario sc = cli.positional().empty()
+                        ? io::parseScenario(kDefaultScenarioText,
+                                            "(embedded default: scenarios/paper/s2_stationkeeping_qlaw.yaml)", kDefaultScenarioDir)
+                        : io::loadScenario(cli.positional()[0]);
+  sc.config.keepSamples = false;  // streamed to trajectory.csv
   const std::string outDir = cli.value("--out").value_or("runs/" + sc.name);
   std::filesystem::create_directories(outDir);
 
   const bool bar = !quiet && isatty(STDERR_FILENO) != 0;
-  const auto start = std::chrono::steady_clock::now();
-  auto lastDraw = start;
-  const Progress progress = [&](double t) {
-    if (!bar) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - lastDraw < std::chrono::milliseconds(200)) return;
-    lastDraw = now;
-    const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double days = t / kSecondsPerDay, total = sc.duration / kSecondsPerDay;
-    const int filled = static_cast<int>(30.0 * days / total);
-    std::fprintf(stderr, "\r[%-30.*s] %6.2f/%.2f d  elapsed %5.1f s  %6.1f d/s", filled,
-                 "##############################", days, total, elapsed, days / std::max(elapsed, 1e-9));
-  };
   if (!quiet) std::printf("srpgnc run: %s (%s)\n", sc.name.c_str(), sc.file.c_str());
-  const SimulationResult result = simulate(sc, progress);
+  RunObserver observer(outDir + "/trajectory.csv", bar);
+  const sim::SimResult result = sim::simulate(sc.config, observer);
   if (bar) std::fprintf(stderr, "\n");
-  writeTrajectoryCsv(outDir + "/trajectory.csv", result);
-  writeSummaryJson(outDir + "/summary.json", sc, result);
+  observer.close();
+  io::writeSummaryJson(outDir + "/summary.json", sc, result);
   if (!quiet) {
-    const Convergence c = convergenceOf(sc, result);
+    const sim::Convergence& c = result.convergence;
     std::printf("  simulated %.3f d in %.3f s (%ld RHS evaluations, %ld steps, %ld control updates)\n",
-                result.samples.empty() ? 0.0 : result.samples.back().t / kSecondsPerDay, result.wallSeconds,
-                result.stats.rhsEvals, result.stats.steps, result.controlUpdates);
-    for (const Event& e : result.events) std::printf("  event: %s at %.3f d\n", e.type.c_str(), e.t / kSecondsPerDay);
+                secondsToDays(result.tEnd), result.wallSeconds, result.solver.rhsEvals, result.solver.steps,
+                result.control.updates);
+    for (const sim::Event& e : result.events) std::printf("  event: %s at %.3f d\n", sim::toString(e.kind), secondsToDays(e.t));
     if (c.converged) {
-      std::printf("  converged (orbit mean) at %.2f d; strict: %s\n", c.tConverged / kSecondsPerDay,
-                  c.strictConverged ? (std::to_string(c.tStrictConverged / kSecondsPerDay) + " d").c_str() : "no");
+      std::printf("  converged (orbit mean, about the reference origin) at %.2f d; strict: %s\n", secondsToDays(c.tConverged),
+                  c.strictConverged ? (std::to_string(secondsToDays(c.tStrictConverged)) + " d").c_str() : "no");
     } else {
       std::printf("  not converged (orbit-mean criterion)\n");
     }
-    if (c.finalMeanAvailable) std::printf("  final one-orbit mean errors: da = %.1f m, de = %.4f\n", c.finalMeanDa, c.finalMeanDe);
+    if (c.finalMeanAvailable) {
+      std::printf("  final one-orbit mean errors: da = %.1f m, de = %.4f\n", c.finalMeanErrors(0), c.finalMeanErrors(1));
+    }
     std::printf("  wrote %s/trajectory.csv and %s/summary.json\n", outDir.c_str(), outDir.c_str());
   }
-  if (!result.numericalError.empty()) {
-    std::fprintf(stderr, "srpgnc: numerical failure: %s\n", result.numericalError.c_str());
+  if (result.failed()) {
+    std::fprintf(stderr, "srpgnc: %s\n", result.failureMessage().c_str());
     return 3;
   }
   return 0;

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "cvode_integrator.hpp"
-#include "input_error.hpp"
+#include "srpgnc/sim/sim_config.hpp"
+#include "srpgnc/io/input_error.hpp"
 
 namespace {
 
@@ -45,10 +45,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "srpgnc: unknown command '%s'\n", command.c_str());
     printUsage();
     return 2;
-  } catch (const srpgnc::app::InputError& ex) {
+  } catch (const srpgnc::io::InputError& ex) {
     std::fprintf(stderr, "srpgnc: error: %s\n", ex.what());
     return 2;
-  } catch (const srpgnc::app::NumericalError& ex) {
+  } catch (const srpgnc::sim::ConfigError& ex) {
+    std::fprintf(stderr, "srpgnc: error: %s\n", ex.what());
+    return 2;
+  } catch (const srpgnc::sim::NumericalError& ex) {
     std::fprintf(stderr, "srpgnc: numerical failure: %s\n", ex.what());
     return 3;
   } catch (const std::exception& ex) {

@@ -27,10 +27,8 @@ ParamStatus SrpAttitudeLaw::configure(const srp::OpticalCoefficients& coefficien
 }
 
 double SrpAttitudeLaw::costPerG0(const Vec3& chi, double alpha, double beta) const noexcept {
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double lateral = (c_.c1 * ca + c_.c2) * sa;
-  const Vec3 ghat = ca * Vec3(c_.c1 * ca * ca + c_.c2 * ca + c_.c3, -lateral * std::sin(beta), -lateral * std::cos(beta));
-  return -chi.dot(ghat);
+  const srp::SrpForceParts f = srp::srpForceParts(c_, std::cos(alpha), std::sin(alpha));  // Eq. 3
+  return -(chi.x() * f.axial - f.lateral * (chi.y() * std::sin(beta) + chi.z() * std::cos(beta)));
 }
 
 Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexcept {
@@ -48,7 +46,8 @@ Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexce
   const double kx = chi.x() / scale;  // in [-1, 1]
   const double kl = rho / scale;      // in [0, 1]
   const auto gain = [&](double ca, double sa) {
-    return ca * (kx * (c_.c1 * ca * ca + c_.c2 * ca + c_.c3) + kl * (c_.c1 * ca + c_.c2) * sa);
+    const srp::SrpForceParts f = srp::srpForceParts(c_, ca, sa);  // Eq. 3
+    return kx * f.axial + kl * f.lateral;
   };
 
   double bestAlpha = 0.0;

@@ -21,9 +21,7 @@ Status ConstantGain::evaluate(const GainInput& in, GainOutput& out) const noexce
   using namespace orbit;
   out = GainOutput{};
   if (!in.x.allFinite() || !in.xRef.allFinite() || !in.B_ACH.allFinite()) return Status::kNonFinite;
-  Vec5 d = in.x - in.xRef;
-  d(kOmega) = wrapToPi(d(kOmega));
-  d(kRaan) = wrapToPi(d(kRaan));
+  const Vec5 d = wrappedElementErrors(in.x, in.xRef);
   out.error = d;
   Vec5 dx = d;
   dx(kA) /= params_.aUnit;

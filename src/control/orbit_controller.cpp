@@ -15,8 +15,14 @@ ParamStatus OrbitController::configure(const ControllerParams& p) noexcept {
   if (!std::isfinite(p.mu) || !(p.mu > 0.0)) return {Status::kInvalidParameter, "mu", "must be > 0"};
   if (const ParamStatus st = srp_.configure(p.srp); !st.ok()) return st;
   if (const ParamStatus st = law_.configure(srp_.coefficients(), p.alphaMax); !st.ok()) return st;
-  if (const ParamStatus st = constantGain_.configure(p.constantGain); !st.ok()) return st;
-  if (const ParamStatus st = qlawGain_.configure(p.qlaw); !st.ok()) return st;
+  if (p.origin != ElementOrigin::kCentre && p.origin != ElementOrigin::kShifted) {
+    return {Status::kInvalidParameter, "origin", "must be set: kCentre or kShifted (no default; docs/control.md)"};
+  }
+  if (p.gain == GainKind::kConstant) {
+    if (const ParamStatus st = constantGain_.configure(p.constantGain); !st.ok()) return st;
+  } else {
+    if (const ParamStatus st = qlawGain_.configure(p.qlaw); !st.ok()) return st;
+  }
   const OrbitalElements& r = p.reference;
   const double refValues[] = {r.a, r.e, r.i, r.omega, r.raan, p.xOffset};
   for (double v : refValues) {
@@ -32,9 +38,9 @@ ParamStatus OrbitController::configure(const ControllerParams& p) noexcept {
 }
 
 void OrbitController::attitudeFrames(double alpha, double beta, ControllerOutput& out) noexcept {
-  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
-  const Vec3 zP(-ca, sa * sb, sa * cb);  // n^ACH
-  const Vec3 xP(sa, ca * sb, ca * cb);   // dn/dalpha, unit and orthogonal to n
+  const Vec3 zP = srp::panelNormalACH(alpha, beta);
+  // dn/dalpha: unit and orthogonal to n (the normal at alpha + pi/2 with the same beta).
+  const Vec3 xP = srp::panelNormalACH(alpha + 0.5 * kPi, beta);
   const Vec3 yP = zP.cross(xP);
   out.n_ACH = zP;
   out.dcm_P_ACH.row(0) = xP.transpose();
@@ -49,7 +55,7 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   attitudeFrames(0.0, 0.0, out);
   if (!configured_) return Status::kNotConfigured;
   if (!allFinite(in.r_SA_N) || !allFinite(in.v_SA_N) || !allFinite(in.sun.r_AO_N) || !allFinite(in.sun.v_AO_N) ||
-      !std::isfinite(in.sun.d) || !(in.sun.d > 0.0) || !std::isfinite(in.sun.fdot)) {
+      !std::isfinite(in.sun.d) || !(in.sun.d > 0.0)) {
     return Status::kNonFinite;
   }
   const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(in.sun);
@@ -66,18 +72,20 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   gi.xRef = xRef_;
   gi.g0 = out.g0;
   gi.mu = params_.mu;
-  out.elementErrors = gi.x - xRef_;
-  out.elementErrors(kOmega) = wrapToPi(out.elementErrors(kOmega));
-  out.elementErrors(kRaan) = wrapToPi(out.elementErrors(kRaan));
+  out.elementErrors = wrappedElementErrors(gi.x, xRef_);
   if (out.elementsStatus != Status::kOk || gaussMatrixAch(out.elements, params_.mu, gi.B_ACH) != Status::kOk) {
     out.a_srp_ACH = srp_.accelerationACH(0.0, 0.0, in.sun.d);
     return Status::kSingularElements;
   }
   const Gain& gain = params_.gain == GainKind::kQlaw ? static_cast<const Gain&>(qlawGain_) : constantGain_;
   GainOutput go;
-  if (gain.evaluate(gi, go) != Status::kOk) {
+  if (const Status st = gain.evaluate(gi, go); st != Status::kOk) {
     out.a_srp_ACH = srp_.accelerationACH(0.0, 0.0, in.sun.d);
-    return Status::kSingularElements;
+    return st;
+  }
+  if (!go.chi_ACH.allFinite() || !std::isfinite(go.V)) {  // e.g. g0 so small that x^ overflows
+    out.a_srp_ACH = srp_.accelerationACH(0.0, 0.0, in.sun.d);
+    return Status::kNonFinite;
   }
   out.chi_ACH = go.chi_ACH;
   out.V = go.V;
@@ -96,6 +104,41 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   attitudeFrames(cmd.alpha, cmd.beta, out);
   out.a_srp_ACH = srp_.accelerationACH(cmd.alpha, cmd.beta, in.sun.d);
   return status;
+}
+
+ParamStatus designFrozenReference(const FrozenReferenceDesign& d, double mu, const srp::OpticalSrpParams& srpParams,
+                                  ControllerParams& params, FrozenReference& out) noexcept {
+  out = FrozenReference{};
+  ephemeris::HeliocentricOrbit helio;
+  if (const ParamStatus st = helio.configure(d.bodyOrbit); !st.ok()) return st;
+  srp::OpticalSrp srp;
+  if (const ParamStatus st = srp.configure(srpParams); !st.ok()) return st;
+  if (!std::isfinite(d.e) || d.e < 0.0 || d.e >= 1.0) return {Status::kInvalidParameter, "e", "must be in [0, 1) (0: Eq. 21)"};
+  ephemeris::HeliocentricState sun;
+  helio.evaluate(d.epoch, sun);
+  FrozenOrbitParams p;
+  p.a = d.a;
+  p.g0 = srp.g0(sun.d);
+  p.sunDistance = sun.d;
+  p.coefficientSum = srp.coefficients().sum();
+  p.mu = mu;
+  p.muSun = d.bodyOrbit.muSun;
+  p.aSb = d.bodyOrbit.a;
+  p.eSb = d.bodyOrbit.e;
+  p.form = d.form;
+  FrozenOrbitDesign design;
+  if (const ParamStatus st = FrozenTerminatorOrbit::design(p, design); !st.ok()) return st;
+  const double e = d.e > 0.0 ? d.e : design.elements.e;
+  out.elements = FrozenTerminatorOrbit::terminatorElements(d.a, e);
+  out.xOffset = FrozenTerminatorOrbit::xOffset(d.a, e, p.g0, p.coefficientSum, mu);
+  out.eq21E = design.elements.e;
+  out.sunDistance = sun.d;
+  out.g0 = p.g0;
+  params.mu = mu;
+  params.srp = srpParams;
+  params.reference = out.elements;
+  params.xOffset = out.xOffset;
+  return {};
 }
 
 }  // namespace srpgnc::control

@@ -27,6 +27,9 @@ ParamStatus QlawGain::configure(const QlawParams& p) noexcept {
   if (p.b < 0.0) return {Status::kInvalidParameter, "b", "must be >= 0"};
   if (!(p.rpMin > 0.0)) return {Status::kInvalidParameter, "rp_min", "must be > 0"};
   if (p.k < 0.0) return {Status::kInvalidParameter, "k", "must be >= 0"};
+  if (p.angleDerivative != AngleDistanceDerivative::kExact && p.angleDerivative != AngleDistanceDerivative::kPaper) {
+    return {Status::kInvalidParameter, "angle_derivative", "must be set: kPaper or kExact (no default; docs/control.md)"};
+  }
   params_ = p;
   return {};
 }
@@ -34,7 +37,11 @@ ParamStatus QlawGain::configure(const QlawParams& p) noexcept {
 double QlawGain::cosTrueAnomalyOmegaMax(double e) noexcept {
   const double a = (1.0 - e * e) / (2.0 * e * e * e);
   const double s = std::sqrt(a * a + 1.0 / 27.0);
-  return std::cbrt(a + s) - std::cbrt(s - a) - 1.0 / e;
+  // u = cbrt(A + s) - cbrt(s - A) is the real root of u^3 + u = 2 A (Cardano). Both
+  // subtractions cancel for small e (A ~ 1/(2 e^3)): s - A = (1/27)/(s + A) exactly, and with
+  // w = e u, cos f* = u - 1/e = (u^3 - 1/e^3)/(u^2 + u/e + 1/e^2) = -e (w + 1)/(w^2 + w + 1).
+  const double w = e * (std::cbrt(a + s) - std::cbrt((1.0 / 27.0) / (s + a)));
+  return -e * (w + 1.0) / (w * w + w + 1.0);
 }
 
 Status QlawGain::rates(const Vec5& x, double g0, double mu, double b, QlawRates& out) noexcept {
@@ -88,9 +95,7 @@ Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
       dd(j) = 1.0;
     }
   }
-  out.error = d;
-  out.error(kOmega) = wrapToPi(in.x(kOmega) - in.xRef(kOmega));
-  out.error(kRaan) = wrapToPi(in.x(kRaan) - in.xRef(kRaan));
+  out.error = wrappedElementErrors(in.x, in.xRef);
 
   // Scaled distances x^_j = d_j / xdot~_j and Eq. 15's first line (DESIGN.md §4 correction).
   Vec5 xh, dxh;

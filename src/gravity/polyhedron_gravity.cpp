@@ -1,158 +1,39 @@
 #include "srpgnc/gravity/polyhedron_gravity.hpp"
 
-#include <algorithm>
 #include <cmath>
-
-#include "srpgnc/core/constants.hpp"
 
 namespace srpgnc::gravity {
 
-namespace {
-
-struct DirectedEdge {
-  std::int32_t from, to;
-  std::int64_t face;
-  int slot;  //!< edge k of the face goes from vertex k to vertex k + 1
-};
-
-//! Directed edges sorted by their undirected key (min, max), then direction.
-std::vector<DirectedEdge> sortedEdges(std::span<const Face> faces) {
-  std::vector<DirectedEdge> edges;
-  edges.reserve(faces.size() * 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      edges.push_back({faces[f][static_cast<std::size_t>(k)], faces[f][static_cast<std::size_t>((k + 1) % 3)],
-                       static_cast<std::int64_t>(f), k});
-    }
+ParamStatus PolyhedronGravity::configure(const PolyhedronTables& t) noexcept {
+  configured_ = false;
+  if (t.faces.size() < 4 || t.vertices.size() < 4) return {Status::kInvalidParameter, "faces", "must hold at least 4 faces and 4 vertices"};
+  if (2 * t.edges.size() != 3 * t.faces.size()) return {Status::kInvalidParameter, "edges", "must number 3/2 of the faces (closed mesh)"};
+  if (!std::isfinite(t.gRho) || !(t.gRho > 0.0)) return {Status::kInvalidParameter, "gRho", "must be finite and > 0"};
+  const auto inRange = [&t](std::int32_t k) { return k >= 0 && static_cast<std::size_t>(k) < t.vertices.size(); };
+  for (const PolyhedronFace& f : t.faces) {
+    if (!inRange(f.v[0]) || !inRange(f.v[1]) || !inRange(f.v[2])) return {Status::kInvalidParameter, "faces", "vertex index out of range"};
   }
-  std::sort(edges.begin(), edges.end(), [](const DirectedEdge& a, const DirectedEdge& b) {
-    const auto ka = std::minmax(a.from, a.to), kb = std::minmax(b.from, b.to);
-    if (ka != kb) return ka < kb;
-    return a.from < b.from;
-  });
-  return edges;
-}
-
-Vec3 faceNormalArea(std::span<const Vec3> v, const Face& f) {
-  const Vec3& a = v[static_cast<std::size_t>(f[0])];
-  const Vec3& b = v[static_cast<std::size_t>(f[1])];
-  const Vec3& c = v[static_cast<std::size_t>(f[2])];
-  return 0.5 * (b - a).cross(c - a);
-}
-
-}  // namespace
-
-MeshCheck PolyhedronGravity::check(std::span<const Vec3> vertices, std::span<const Face> faces) {
-  if (vertices.size() < 4 || faces.size() < 4) return {Status::kInvalidParameter, "fewer than 4 vertices or faces", -1};
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    if (!vertices[i].allFinite()) {
-      // Name the first face that uses the vertex.
-      for (std::size_t f = 0; f < faces.size(); ++f) {
-        for (std::int32_t idx : faces[f]) {
-          if (static_cast<std::size_t>(idx) == i) return {Status::kNonFinite, "non-finite vertex", static_cast<std::int64_t>(f)};
-        }
-      }
-      return {Status::kNonFinite, "non-finite vertex", -1};
-    }
+  for (const PolyhedronEdge& e : t.edges) {
+    if (!inRange(e.v[0]) || !inRange(e.v[1])) return {Status::kInvalidParameter, "edges", "vertex index out of range"};
   }
-  double extent = 0.0;
-  for (const Vec3& p : vertices) extent = std::max(extent, p.cwiseAbs().maxCoeff());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    for (std::int32_t idx : faces[f]) {
-      if (idx < 0 || static_cast<std::size_t>(idx) >= vertices.size()) {
-        return {Status::kInvalidParameter, "vertex index out of range", static_cast<std::int64_t>(f)};
-      }
-    }
-    if (faces[f][0] == faces[f][1] || faces[f][1] == faces[f][2] || faces[f][0] == faces[f][2] ||
-        faceNormalArea(vertices, faces[f]).norm() <= 1e-14 * extent * extent) {
-      return {Status::kInvalidParameter, "degenerate face (zero area)", static_cast<std::int64_t>(f)};
-    }
-  }
-  const std::vector<DirectedEdge> edges = sortedEdges(faces);
-  // Orientation conflicts are counted per face: a flipped face conflicts on all three edges, its
-  // neighbours on one each, so the face with the most conflicts is named.
-  std::vector<int> conflicts(faces.size(), 0);
-  bool anyConflict = false;
-  for (std::size_t k = 0; k < edges.size();) {
-    std::size_t j = k;
-    const auto key = std::minmax(edges[k].from, edges[k].to);
-    while (j < edges.size() && std::minmax(edges[j].from, edges[j].to) == key) ++j;
-    if (j - k != 2) return {Status::kInvalidParameter, "open or non-manifold (an edge without exactly 2 faces)", edges[k].face};
-    if (edges[k].from == edges[k + 1].from) {
-      ++conflicts[static_cast<std::size_t>(edges[k].face)];
-      ++conflicts[static_cast<std::size_t>(edges[k + 1].face)];
-      anyConflict = true;
-    }
-    k = j;
-  }
-  if (anyConflict) {
-    const auto worst = std::max_element(conflicts.begin(), conflicts.end());
-    return {Status::kInvalidParameter, "inconsistent orientation (an edge used twice in one direction)",
-            static_cast<std::int64_t>(worst - conflicts.begin())};
-  }
-  double signedVolume = 0.0;
-  for (const Face& f : faces) {
-    signedVolume += vertices[static_cast<std::size_t>(f[0])].dot(
-                        vertices[static_cast<std::size_t>(f[1])].cross(vertices[static_cast<std::size_t>(f[2])])) /
-                    6.0;
-  }
-  if (!(signedVolume > 0.0)) return {Status::kInvalidParameter, "faces point inward (negative volume)", 0};
+  tables_ = t;
+  configured_ = true;
   return {};
 }
 
-MeshCheck PolyhedronGravity::build(std::span<const Vec3> vertices, std::span<const Face> faces, double mu) {
-  const MeshCheck ok = check(vertices, faces);
-  if (ok.status != Status::kOk) return ok;
-  if (!std::isfinite(mu) || !(mu > 0.0)) return {Status::kInvalidParameter, "mu must be > 0", -1};
-  vertices_.assign(vertices.begin(), vertices.end());
-  faces_.clear();
-  edges_.clear();
-  volume_ = 0.0;
-  Vec3 moment = Vec3::Zero();
-  std::vector<Vec3> normals;
-  normals.reserve(faces.size());
-  for (const Face& f : faces) {
-    const Vec3& a = vertices_[static_cast<std::size_t>(f[0])];
-    const Vec3& b = vertices_[static_cast<std::size_t>(f[1])];
-    const Vec3& c = vertices_[static_cast<std::size_t>(f[2])];
-    const double tet = a.dot(b.cross(c)) / 6.0;
-    volume_ += tet;
-    moment += tet * (a + b + c) / 4.0;
-    const Vec3 n = (b - a).cross(c - a).normalized();
-    normals.push_back(n);
-    faces_.push_back({{f[0], f[1], f[2]}, n * n.transpose()});
-  }
-  centroid_ = moment / volume_;
-  const std::vector<DirectedEdge> edges = sortedEdges(faces);
-  for (std::size_t k = 0; k < edges.size(); k += 2) {
-    EdgeData e{};
-    e.v[0] = edges[k].from;
-    e.v[1] = edges[k].to;
-    const Vec3 p = vertices_[static_cast<std::size_t>(e.v[0])], q = vertices_[static_cast<std::size_t>(e.v[1])];
-    e.length = (q - p).norm();
-    e.dyad.setZero();
-    for (int side = 0; side < 2; ++side) {
-      const DirectedEdge& d = edges[k + static_cast<std::size_t>(side)];
-      const Vec3& n = normals[static_cast<std::size_t>(d.face)];
-      const Vec3 along = vertices_[static_cast<std::size_t>(d.to)] - vertices_[static_cast<std::size_t>(d.from)];
-      const Vec3 edgeNormal = along.cross(n).normalized();  // in the face plane, pointing out of the face
-      e.dyad += n * edgeNormal.transpose();
-    }
-    edges_.push_back(e);
-  }
-  gRho_ = mu / volume_;
-  return {};
-}
-
-void PolyhedronGravity::evaluate(const Vec3& r, PolyhedronEvaluation& out) const noexcept {
+Status PolyhedronGravity::evaluate(const Vec3& r, PolyhedronEvaluation& out) const noexcept {
   out = PolyhedronEvaluation{};
+  if (!configured_) return Status::kNotConfigured;
+  if (!r.allFinite()) return Status::kNonFinite;
+  const std::span<const Vec3> vertices = tables_.vertices;
+  const double gRho = tables_.gRho;
   // Werner & Scheeres (1997) Eqs. 15-16 in the sign convention U_WS > 0, a = grad U_WS.
   double uEdges = 0.0, uFaces = 0.0, omegaSum = 0.0;
   Vec3 aEdges = Vec3::Zero(), aFaces = Vec3::Zero();
   Mat3 gEdges = Mat3::Zero(), gFaces = Mat3::Zero();
-  for (const EdgeData& e : edges_) {
-    const Vec3 ri = vertices_[static_cast<std::size_t>(e.v[0])] - r;
-    const Vec3 rj = vertices_[static_cast<std::size_t>(e.v[1])] - r;
+  for (const PolyhedronEdge& e : tables_.edges) {
+    const Vec3 ri = vertices[static_cast<std::size_t>(e.v[0])] - r;
+    const Vec3 rj = vertices[static_cast<std::size_t>(e.v[1])] - r;
     const double si = ri.norm(), sj = rj.norm();
     const double le = std::log((si + sj + e.length) / (si + sj - e.length));
     const Vec3 er = e.dyad * ri;
@@ -160,10 +41,10 @@ void PolyhedronGravity::evaluate(const Vec3& r, PolyhedronEvaluation& out) const
     aEdges += er * le;
     gEdges += e.dyad * le;
   }
-  for (const FaceData& f : faces_) {
-    const Vec3 r1 = vertices_[static_cast<std::size_t>(f.v[0])] - r;
-    const Vec3 r2 = vertices_[static_cast<std::size_t>(f.v[1])] - r;
-    const Vec3 r3 = vertices_[static_cast<std::size_t>(f.v[2])] - r;
+  for (const PolyhedronFace& f : tables_.faces) {
+    const Vec3 r1 = vertices[static_cast<std::size_t>(f.v[0])] - r;
+    const Vec3 r2 = vertices[static_cast<std::size_t>(f.v[1])] - r;
+    const Vec3 r3 = vertices[static_cast<std::size_t>(f.v[2])] - r;
     const double l1 = r1.norm(), l2 = r2.norm(), l3 = r3.norm();
     const double omega = 2.0 * std::atan2(r1.dot(r2.cross(r3)),
                                           l1 * l2 * l3 + l1 * r2.dot(r3) + l2 * r3.dot(r1) + l3 * r1.dot(r2));
@@ -173,17 +54,19 @@ void PolyhedronGravity::evaluate(const Vec3& r, PolyhedronEvaluation& out) const
     gFaces += f.dyad * omega;
     omegaSum += omega;
   }
-  out.potential = -0.5 * gRho_ * (uEdges - uFaces);
-  out.acceleration = gRho_ * (-aEdges + aFaces);
-  out.gradient = gRho_ * (gEdges - gFaces);
+  out.potential = -0.5 * gRho * (uEdges - uFaces);
+  out.acceleration = gRho * (-aEdges + aFaces);
+  out.gradient = gRho * (gEdges - gFaces);
   out.solidAngle = omegaSum;
-  out.laplacian = -gRho_ * omegaSum;
+  out.laplacian = -gRho * omegaSum;
+  return Status::kOk;
 }
 
-Vec3 PolyhedronGravity::acceleration(const Vec3& r) const noexcept {
+Status PolyhedronGravity::acceleration(const Vec3& r, Vec3& a) const noexcept {
   PolyhedronEvaluation e;
-  evaluate(r, e);
-  return e.acceleration;
+  const Status st = evaluate(r, e);
+  a = e.acceleration;
+  return st;
 }
 
 }  // namespace srpgnc::gravity

@@ -46,11 +46,8 @@ ParamStatus OpticalSrp::configure(const OpticalSrpParams& p) noexcept {
 
 Vec3 OpticalSrp::unitAccelerationACH(double alpha, double beta) const noexcept {
   assert(alpha >= 0.0 && alpha <= 0.5 * kPi + 1e-12);
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double lateral = (coeff_.c1 * ca + coeff_.c2) * sa;
-  // Eq. 3.
-  return ca * Vec3(coeff_.c1 * ca * ca + coeff_.c2 * ca + coeff_.c3, -lateral * std::sin(beta),
-                   -lateral * std::cos(beta));
+  const SrpForceParts f = srpForceParts(coeff_, std::cos(alpha), std::sin(alpha));  // Eq. 3
+  return {f.axial, -f.lateral * std::sin(beta), -f.lateral * std::cos(beta)};
 }
 
 Vec3 OpticalSrp::accelerationACH(double alpha, double beta, double d) const noexcept {

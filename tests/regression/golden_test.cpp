@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "run_outputs.hpp"
-#include "simulation.hpp"
+#include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/sim/simulate.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;

@@ -11,8 +11,8 @@
 #include <random>
 #include <sstream>
 
-#include "input_error.hpp"
-#include "shape_field.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/shape_field.hpp"
 #include "srpgnc/gravity/point_mass.hpp"
 #include "test_support.hpp"
 

@@ -8,9 +8,9 @@
 
 #include <cmath>
 
-#include "run_outputs.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/io/scenario.hpp"
+#include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "test_support.hpp"
 

@@ -1,6 +1,7 @@
 #pragma once
 //! Frozen terminator orbits with the shifted origin (paper Eqs. 21-22, DESIGN.md §5).
 #include "srpgnc/core/constants.hpp"
+#include "srpgnc/core/enum_table.hpp"
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/orbit/elements.hpp"
 
@@ -11,6 +12,8 @@ enum class FrozenEccentricityForm {
   kPaperMatching,  //!< without the factor (1 - e_sb^2): reproduces Table 4 and e_r = 0.0707 at 2 km
   kPrinted,        //!< Eq. 21 as printed, with a_sb (1 - e_sb^2): 2.1 % lower at Bennu
 };
+inline constexpr std::array<EnumName<FrozenEccentricityForm>, 2> kFrozenEccentricityFormNames{{
+    {FrozenEccentricityForm::kPaperMatching, "paper_matching"}, {FrozenEccentricityForm::kPrinted, "printed"}}};
 
 struct FrozenOrbitParams {
   double a = 0.0;              //!< [m] semi-major axis about the shifted origin, > 0

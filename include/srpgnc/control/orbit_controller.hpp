@@ -6,21 +6,28 @@
 
 #include "srpgnc/control/attitude_law.hpp"
 #include "srpgnc/control/constant_gain.hpp"
+#include "srpgnc/control/frozen_terminator_orbit.hpp"
 #include "srpgnc/control/qlaw_gain.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/orbit/elements.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
+#include "srpgnc/core/enum_table.hpp"
 #include "srpgnc/time/epoch.hpp"
 
 namespace srpgnc::control {
 
 enum class GainKind { kConstant, kQlaw };
+inline constexpr std::array<EnumName<GainKind>, 2> kGainKindNames{{{GainKind::kConstant, "constant"}, {GainKind::kQlaw, "qlaw"}}};
 
-//! Origin of the controller's osculating elements (DESIGN.md §2, §7).
+//! Origin of the controller's osculating elements (DESIGN.md §2, §7). No default: kUnset makes
+//! configure() fail with the field named.
 enum class ElementOrigin {
+  kUnset,    //!< not chosen: configure() fails
   kShifted,  //!< r_SA - x_offset x_ACH: the origin of the reference orbit
   kCentre,   //!< the asteroid centre of mass
 };
+inline constexpr std::array<EnumName<ElementOrigin>, 2> kElementOriginNames{{{ElementOrigin::kCentre, "centre"},
+                                                                             {ElementOrigin::kShifted, "shifted"}}};
 
 struct ControllerParams {
   double mu = 0.0;                      //!< [m^3/s^2] gravitational parameter of the body, > 0
@@ -30,13 +37,12 @@ struct ControllerParams {
   GainKind gain = GainKind::kQlaw;
   ConstantGainParams constantGain{};
   QlawParams qlaw{};
-  ElementOrigin origin = ElementOrigin::kCentre;   //!< default: reproduces S2 with the 16x16 field
+  ElementOrigin origin = ElementOrigin::kUnset;    //!< must be chosen (docs/control.md)
   orbit::OrbitalElements reference{};   //!< target elements about the shifted origin (ACH axes)
   double xOffset = 0.0;                 //!< [m] shifted origin at xOffset x_ACH from the body centre
 };
 
 struct ControllerInput {
-  time::Epoch t;                        //!< [s TDB] time of the measurement
   Vec3 r_SA_N = Vec3::Zero();           //!< [m] spacecraft relative to the body, N axes
   Vec3 v_SA_N = Vec3::Zero();           //!< [m/s] inertial velocity relative to the body, N axes
   ephemeris::HeliocentricState sun{};   //!< heliocentric state of the body at t
@@ -61,14 +67,39 @@ struct ControllerOutput {
   Vec3 a_srp_ACH = Vec3::Zero();                //!< [m/s^2] SRP acceleration of the command
 };
 
+//! A frozen terminator orbit to target (Eqs. 21-22), designed at an epoch.
+struct FrozenReferenceDesign {
+  double a = 0.0;                     //!< [m] semi-major axis about the shifted origin
+  double e = 0.0;                     //!< [-] tabulated e_r (Table 4); 0 takes Eq. 21's value
+  FrozenEccentricityForm form = FrozenEccentricityForm::kPaperMatching;  //!< form of Eq. 21
+  time::Epoch epoch;                  //!< [s TDB] design epoch (Sun distance and g0)
+  ephemeris::HeliocentricElements bodyOrbit{};  //!< heliocentric orbit of the body
+};
+
+//! What the design gives: the reference elements, the origin offset, and the numbers behind them.
+struct FrozenReference {
+  orbit::OrbitalElements elements{};  //!< about the shifted origin (ACH axes), f = 0 (periapsis)
+  double xOffset = 0.0;               //!< [m] Eq. 22 with the e_r used
+  double eq21E = 0.0;                 //!< [-] e_r of Eq. 21 (for the record when e is tabulated)
+  double sunDistance = 0.0;           //!< [m] at the design epoch
+  double g0 = 0.0;                    //!< [m/s^2] sigma P(d) at the design epoch
+};
+
+//! Design a frozen terminator reference for a spacecraft `srp` around a body `mu` and write it
+//! into `params` (reference, xOffset, mu, srp): the one call a user needs before choosing the
+//! gain, origin and derivative. Fails with the field named (a, e, srp.*, bodyOrbit.*, mu).
+[[nodiscard]] ParamStatus designFrozenReference(const FrozenReferenceDesign& design, double mu,
+                                                const srp::OpticalSrpParams& srp, ControllerParams& params,
+                                                FrozenReference& out) noexcept;
+
 class OrbitController {
  public:
   [[nodiscard]] ParamStatus configure(const ControllerParams& params) noexcept;
 
   //! One control update. Status: kOk; kNoControlAuthority (the least harmful attitude is
   //! commanded); kSingularElements (near-circular, near-equatorial or unbound: Sun-facing
-  //! command, chi = 0); kNonFinite (non-finite input: Sun-facing command, all outputs finite);
-  //! kNotConfigured.
+  //! command, chi = 0); kNonFinite (non-finite input, or a gain that overflowed: Sun-facing
+  //! command, all outputs finite); kNotConfigured. The gain's own status is passed on.
   [[nodiscard]] Status step(const ControllerInput& in, ControllerOutput& out) const noexcept;
 
   [[nodiscard]] const ControllerParams& params() const noexcept { return params_; }

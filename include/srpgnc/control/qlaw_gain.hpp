@@ -3,14 +3,22 @@
 #include <array>
 
 #include "srpgnc/control/gain.hpp"
+#include "srpgnc/core/enum_table.hpp"
 
 namespace srpgnc::control {
 
 //! Derivative of the angle distance arccos(cos(x - x_r)) used in Eq. 15 (DESIGN.md §4, §7).
+//! No default: kUnset makes configure() fail with the field named (docs/control.md says why the
+//! choice matters and which one the measurements support).
 enum class AngleDistanceDerivative {
+  kUnset,  //!< not chosen: configure() fails
   kExact,  //!< sign(sin(x - x_r)) (0 at the kinks 0 and pi)
   kPaper,  //!< 1, as Eq. 15 reads literally
 };
+
+//! Names used in YAML and JSON.
+inline constexpr std::array<EnumName<AngleDistanceDerivative>, 2> kAngleDistanceDerivativeNames{{
+    {AngleDistanceDerivative::kPaper, "paper"}, {AngleDistanceDerivative::kExact, "exact"}}};
 
 struct QlawParams {
   double wp = 0.0;                                      //!< [-] penalty weight W_p (Table 3: 0)
@@ -21,7 +29,7 @@ struct QlawParams {
   double b = 0.01;                                      //!< [-] omega blending (Table 3)
   double rpMin = 283.0;                                 //!< [m] minimum periapsis radius r_p,min (Table 3)
   double k = 100.0;                                     //!< [-] penalty steepness (Petropoulos 2005; unused at W_p = 0)
-  AngleDistanceDerivative angleDerivative = AngleDistanceDerivative::kPaper;
+  AngleDistanceDerivative angleDerivative = AngleDistanceDerivative::kUnset;  //!< must be chosen
 };
 
 //! Best-case element rates (Eq. 19, Petropoulos 2005) and their partials (Eq. 20).

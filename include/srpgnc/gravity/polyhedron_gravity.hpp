@@ -2,11 +2,14 @@
 //! Constant-density polyhedron gravity (Werner & Scheeres 1997, Celest. Mech. 65, 313-344):
 //! potential, acceleration, gradient and Laplacian of a closed, outward-oriented triangle mesh.
 //! It is the oracle for the spherical-harmonic field and the model to use inside the Brillouin
-//! sphere. build() allocates the face and edge tables once; evaluate() never allocates.
+//! sphere.
+//!
+//! The flight core only evaluates: it views face and edge tables that the ground built
+//! (`srpgnc::ground::PolyhedronModel` checks a mesh and owns the tables), so nothing here
+//! allocates or throws. The tables must outlive the evaluator.
 #include <array>
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"
@@ -15,11 +18,25 @@ namespace srpgnc::gravity {
 
 using Face = std::array<std::int32_t, 3>;  //!< 0-based vertex indices, counter-clockwise seen from outside
 
-//! Geometry checks of a mesh, with the first offending face.
-struct MeshCheck {
-  Status status = Status::kOk;  //!< kOk, kNonFinite (a vertex), kInvalidParameter (topology)
-  const char* problem = "";     //!< "open (an edge has != 2 faces)", "inconsistent orientation", ...
-  std::int64_t face = -1;       //!< 0-based index of the first offending face (-1: whole mesh)
+//! One face of the table: its vertices and the dyad n n^T of its outward unit normal.
+struct PolyhedronFace {
+  std::array<std::int32_t, 3> v{};  //!< 0-based vertex indices
+  Mat3 dyad = Mat3::Zero();         //!< [-] n n^T
+};
+
+//! One undirected edge: its vertices, the edge dyad n_A n_A,e^T + n_B n_B,e^T and its length.
+struct PolyhedronEdge {
+  std::array<std::int32_t, 2> v{};  //!< 0-based vertex indices
+  Mat3 dyad = Mat3::Zero();         //!< [-] Werner-Scheeres edge dyad E_e
+  double length = 0.0;              //!< [m]
+};
+
+//! Read-only view of the tables of a checked mesh.
+struct PolyhedronTables {
+  std::span<const Vec3> vertices;            //!< [m] mesh frame
+  std::span<const PolyhedronFace> faces;
+  std::span<const PolyhedronEdge> edges;     //!< 3/2 of the faces for a closed triangle mesh
+  double gRho = 0.0;                         //!< [1/s^2] G rho, so that G rho V = mu
 };
 
 struct PolyhedronEvaluation {
@@ -30,41 +47,30 @@ struct PolyhedronEvaluation {
   double solidAngle = 0.0;             //!< [sr] sum of face solid angles: 4 pi inside, 0 outside
 };
 
+//! [m^3] signed volume of the tetrahedron (origin, a, b, c): positive when a, b, c are
+//! counter-clockwise seen from outside (the one formula behind mesh volumes and moments).
+[[nodiscard]] inline double signedTetrahedronVolume(const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
+  return a.dot(b.cross(c)) / 6.0;
+}
+
 class PolyhedronGravity {
  public:
-  //! Check the mesh (closed, consistently oriented, outward, no degenerate face, finite) and
-  //! build the tables; the density is set so that G rho V = mu [m^3/s^2].
-  [[nodiscard]] MeshCheck build(std::span<const Vec3> vertices, std::span<const Face> faces, double mu);
+  //! Take a view of the tables after checking their shape: at least 4 faces, 3F/2 edges, vertex
+  //! indices in range, G rho finite and > 0.
+  [[nodiscard]] ParamStatus configure(const PolyhedronTables& tables) noexcept;
 
-  //! Evaluate at a point r [m] in the mesh frame.
-  void evaluate(const Vec3& r, PolyhedronEvaluation& out) const noexcept;
-  //! [m/s^2] acceleration only.
-  [[nodiscard]] Vec3 acceleration(const Vec3& r) const noexcept;
+  //! Evaluate at a point r [m] in the mesh frame. kNotConfigured before configure(),
+  //! kNonFinite for a non-finite r (outputs zero).
+  [[nodiscard]] Status evaluate(const Vec3& r, PolyhedronEvaluation& out) const noexcept;
+  //! [m/s^2] acceleration only; same statuses as evaluate().
+  [[nodiscard]] Status acceleration(const Vec3& r, Vec3& a) const noexcept;
 
-  [[nodiscard]] double volume() const noexcept { return volume_; }
-  [[nodiscard]] double gRho() const noexcept { return gRho_; }  //!< [1/s^2] G rho
-  [[nodiscard]] const Vec3& centroid() const noexcept { return centroid_; }
-  [[nodiscard]] std::size_t faceCount() const noexcept { return faces_.size(); }
-
-  //! Geometry checks alone (used by build and by the mesh loaders).
-  [[nodiscard]] static MeshCheck check(std::span<const Vec3> vertices, std::span<const Face> faces);
+  [[nodiscard]] std::size_t faceCount() const noexcept { return tables_.faces.size(); }
+  [[nodiscard]] double gRho() const noexcept { return tables_.gRho; }  //!< [1/s^2] G rho
 
  private:
-  struct FaceData {
-    std::int32_t v[3];
-    Mat3 dyad;  //!< n n^T
-  };
-  struct EdgeData {
-    std::int32_t v[2];
-    Mat3 dyad;  //!< n_A n_A,e^T + n_B n_B,e^T
-    double length;
-  };
-  std::vector<Vec3> vertices_;
-  std::vector<FaceData> faces_;
-  std::vector<EdgeData> edges_;
-  double volume_ = 0.0;
-  double gRho_ = 0.0;
-  Vec3 centroid_ = Vec3::Zero();
+  PolyhedronTables tables_{};
+  bool configured_ = false;
 };
 
 }  // namespace srpgnc::gravity

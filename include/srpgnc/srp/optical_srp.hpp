@@ -32,6 +32,17 @@ struct OpticalCoefficients {
   return kP0 / (d * d);
 }
 
+//! Eq. 3 per unit g0 in its two scalar parts, for cos alpha = ca, sin alpha = sa: the axial
+//! component along +x_ACH and the lateral magnitude, directed along -(sin beta, cos beta) in the
+//! (y, z)_ACH plane. The one implementation of Eq. 3 (force, attitude cost, attitude law).
+struct SrpForceParts {
+  double axial = 0.0;    //!< [-] cos a (C1 cos^2 a + C2 cos a + C3)
+  double lateral = 0.0;  //!< [-] cos a (C1 cos a + C2) sin a
+};
+[[nodiscard]] inline SrpForceParts srpForceParts(const OpticalCoefficients& c, double ca, double sa) noexcept {
+  return {ca * (c.c1 * ca * ca + c.c2 * ca + c.c3), ca * (c.c1 * ca + c.c2) * sa};
+}
+
 //! [-] unit panel normal n^ACH for pitch alpha [rad] and clock beta [rad] (text before Eq. 3).
 [[nodiscard]] Vec3 panelNormalACH(double alpha, double beta) noexcept;
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "body_file.hpp"
-#include "epoch_parse.hpp"
-#include "input_error.hpp"
+#include "srpgnc/io/body_file.hpp"
+#include "srpgnc/io/epoch_parse.hpp"
+#include "srpgnc/io/input_error.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
 #include "test_support.hpp"

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "cvode_integrator.hpp"
+#include "srpgnc/sim/cvode_integrator.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/ephemeris/kepler.hpp"
 #include "srpgnc/orbit/elements.hpp"

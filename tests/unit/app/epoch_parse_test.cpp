@@ -2,8 +2,8 @@
 // accepted format (TDB only, valid calendar dates).
 #include <gtest/gtest.h>
 
-#include "epoch_parse.hpp"
-#include "input_error.hpp"
+#include "srpgnc/io/epoch_parse.hpp"
+#include "srpgnc/io/input_error.hpp"
 
 using namespace srpgnc::app;
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "input_error.hpp"
-#include "mesh_file.hpp"
-#include "sha256.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/mesh_file.hpp"
+#include "srpgnc/io/sha256.hpp"
 
 using namespace srpgnc;
 using namespace srpgnc::app;

@@ -7,10 +7,10 @@
 #include <fstream>
 #include <regex>
 
-#include "input_error.hpp"
-#include "run_outputs.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/io/scenario.hpp"
+#include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "test_support.hpp"
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "input_error.hpp"
-#include "sh_file.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/sh_file.hpp"
 
 using namespace srpgnc;
 using namespace srpgnc::app;

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "input_error.hpp"
-#include "yaml_reader.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/yaml_reader.hpp"
 
 using namespace srpgnc::app;
 

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "srpgnc/gravity/shape_harmonics.hpp"
+#include "srpgnc/ground/shape_harmonics.hpp"
 #include "test_meshes.hpp"
 #include "test_support.hpp"
 

@@ -1,0 +1,303 @@
+#include "srpgnc/io/scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "srpgnc/io/epoch_parse.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/core/units.hpp"
+#include "srpgnc/frames/ach_frame.hpp"
+#include "srpgnc/ground/shape_harmonics.hpp"
+#include "srpgnc/io/mesh_file.hpp"
+#include "srpgnc/io/sh_file.hpp"
+#include "srpgnc/io/yaml_reader.hpp"
+
+namespace srpgnc::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolvePath(const std::string& baseDir, const std::string& path) {
+  const fs::path p(path);
+  return (p.is_absolute() ? p : fs::path(baseDir) / p).lexically_normal().string();
+}
+
+std::string requireExistingFile(YamlMap& map, const std::string& key, const std::string& baseDir) {
+  const std::string path = resolvePath(baseDir, map.requireString(key));
+  if (!fs::is_regular_file(path)) map.fail(key, "names a file that does not exist (" + path + ")");
+  return path;
+}
+
+Range angleRange() { return Range::closed(-360.0, 360.0); }
+
+OrbitSpec readOrbit(YamlMap& m) {
+  OrbitSpec o;
+  const std::string type = m.requireChoice("type", {"frozen_terminator", "elements"});
+  o.frozen = type == "frozen_terminator";
+  o.a = kmToM(m.requireDouble("a_km", Range::positive()));
+  if (o.frozen) {
+    if (m.has("e")) o.eccentricity = m.requireDouble("e", Range{0.0, 1.0, true, true});
+    o.form = m.optionalEnum("eq21_form", control::FrozenEccentricityForm::kPaperMatching, control::kFrozenEccentricityFormNames);
+  } else {
+    o.elements.a = o.a;
+    o.elements.e = m.requireDouble("e", Range{0.0, 1.0, true, true});
+    o.elements.i = degToRad(m.requireDouble("i_deg", Range{0.0, 180.0, true, true}));
+    o.elements.omega = degToRad(m.requireDouble("omega_deg", angleRange()));
+    o.elements.raan = degToRad(m.requireDouble("raan_deg", angleRange()));
+    o.elements.f = degToRad(m.optionalDouble("f_deg", 0.0, angleRange()));
+    o.elements.p = orbit::semiLatusRectum(o.elements.a, o.elements.e);
+    o.xOffset = m.optionalDouble("x_offset_m", 0.0, Range::any());
+  }
+  m.finish();
+  return o;
+}
+
+Vec3 vector3(YamlMap& m, const std::string& key) {
+  const std::vector<double> v = m.requireVector(key, 3, Range::any());
+  return Vec3(v[0], v[1], v[2]);
+}
+
+struct ResolvedOrbit {
+  orbit::OrbitalElements elements;  //!< about its origin (ACH axes)
+  double xOffset = 0.0;             //!< [m]
+  double eq21E = 0.0;               //!< [-]
+};
+
+//! A frozen design through the core's designFrozenReference (with the truth spacecraft at the
+//! scenario epoch), or explicit elements as written.
+ResolvedOrbit resolveOrbit(const OrbitSpec& spec, const Scenario& sc, YamlMap& map, const std::string& key) {
+  ResolvedOrbit out;
+  if (!spec.frozen) {
+    out.elements = spec.elements;
+    out.xOffset = spec.xOffset;
+    return out;
+  }
+  control::FrozenReferenceDesign d;
+  d.a = spec.a;
+  d.e = spec.eccentricity.value_or(0.0);
+  d.form = spec.form;
+  d.epoch = sc.config.epoch;
+  d.bodyOrbit = sc.body.orbit;
+  control::ControllerParams scratch;
+  control::FrozenReference ref;
+  if (const ParamStatus st = control::designFrozenReference(d, sc.body.mu, sc.config.truth.srpParams, scratch, ref); !st.ok()) {
+    map.fail(key, std::string("frozen orbit design failed: ") + st.field + " " + st.rule);
+  }
+  out.elements = ref.elements;
+  out.xOffset = ref.xOffset;
+  out.eq21E = ref.eq21E;
+  return out;
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& name, const std::string& baseDir) {
+  YamlMap root = YamlMap::loadString(text, name);
+  Scenario sc;
+  sc.file = name;
+  sc.name = root.requireString("name");
+  sc.description = root.optionalString("description", "");
+  sc.body = loadBodyFile(requireExistingFile(root, "body", baseDir));
+  sim::SimConfig& cfg = sc.config;
+  cfg.epoch = parseEpoch(root.requireString("epoch"), root.where("epoch"));
+  cfg.duration = daysToSeconds(root.requireDouble("duration_day", Range::positive()));
+  cfg.body.mu = sc.body.mu;
+  cfg.body.orbit = sc.body.orbit;
+  cfg.body.rotation = sc.body.rotation;
+
+  // Spacecraft.
+  {
+    YamlMap m = root.requireMap("spacecraft");
+    if (m.has("sigma_m2_per_kg")) {
+      cfg.truth.srpParams.sigma = m.requireDouble("sigma_m2_per_kg", Range::positive());
+      if (m.has("area_m2") || m.has("mass_kg")) m.fail("sigma_m2_per_kg", "conflicts with area_m2/mass_kg: give one or the other");
+    } else {
+      if (!m.has("area_m2") && !m.has("mass_kg")) {
+        throw InputError(m.where("sigma_m2_per_kg") + ": give sigma_m2_per_kg, or area_m2 and mass_kg");
+      }
+      cfg.truth.srpParams.sigma = m.requireDouble("area_m2", Range::positive()) / m.requireDouble("mass_kg", Range::positive());
+    }
+    cfg.truth.srpParams.rho = m.requireDouble("rho", Range::closed(0.0, 1.0));
+    cfg.truth.srpParams.s = m.requireDouble("s", Range::closed(0.0, 1.0));
+    cfg.truth.srpParams.epsFront = m.requireDouble("eps_front", Range::closed(0.0, 1.0));
+    cfg.truth.srpParams.epsBack = m.requireDouble("eps_back", Range::closed(0.0, 1.0));
+    if (cfg.truth.srpParams.epsFront + cfg.truth.srpParams.epsBack <= 0.0) m.fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
+    cfg.truth.srpParams.lambertian = m.optionalDouble("lambertian", kLambertianCoefficient, Range::closed(0.0, 1.0));
+    cfg.controller.alphaMax = degToRad(m.requireDouble("alpha_max_deg", Range{0.0, 90.0, true, false}));
+    m.finish();
+  }
+
+  // Gravity.
+  {
+    YamlMap m = root.requireMap("gravity");
+    cfg.truth.gravity = m.requireEnum("model", sim::kGravityModelNames);
+    if (cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics) {
+      sc.gravityFile = requireExistingFile(m, "file", baseDir);
+      sc.gravityDegree = m.requireInt("degree", 0, kMaxGravityDegree);
+      cfg.truth.field = readShFile(sc.gravityFile, sc.gravityDegree).coefficients;
+      const double muFile = cfg.truth.field.mu;
+      if (std::abs(muFile - sc.body.mu) > 1e-12 * sc.body.mu) {
+        m.fail("file", "has mu = " + std::to_string(muFile) + " m^3/s^2 but the body file has " +
+                           std::to_string(sc.body.mu) + " (" + sc.body.file + ")");
+      }
+    } else if (cfg.truth.gravity == sim::GravityModel::kPolyhedron) {
+      sc.gravityFile = requireExistingFile(m, "shape_file", baseDir);
+      Mesh mesh = loadMesh(sc.gravityFile);
+      // The dynamics are centred on the centre of mass (as the coefficient files are).
+      const Vec3 centroid = ground::massProperties(mesh.vertices, mesh.faces).centroid;
+      for (Vec3& v : mesh.vertices) v -= centroid;
+      auto model = std::make_shared<ground::PolyhedronModel>();
+      if (const ground::MeshCheck check = model->build(mesh.vertices, mesh.faces, sc.body.mu); check.status != Status::kOk) {
+        m.fail("shape_file", std::string("mesh ") + check.problem);
+      }
+      cfg.truth.polyhedron = std::move(model);
+    }
+    m.finish();
+  }
+  {
+    YamlMap m = root.requireMap("perturbations");
+    cfg.truth.solarTide = m.optionalBool("solar_tide", true);
+    cfg.truth.srp = m.optionalBool("srp", true);
+    if (!m.has("solar_tide") || !m.has("srp")) {
+      throw InputError(m.where("solar_tide") + ": both 'solar_tide' and 'srp' must be given (true/false)");
+    }
+    m.finish();
+  }
+
+  {
+    YamlMap m = root.requireMap("reference");
+    sc.reference = readOrbit(m);
+    const ResolvedOrbit ref = resolveOrbit(sc.reference, sc, m, "a_km");
+    cfg.controller.reference = ref.elements;
+    cfg.controller.xOffset = ref.xOffset;
+    sc.referenceEq21E = ref.eq21E;
+  }
+
+  // Initial state.
+  {
+    YamlMap m = root.requireMap("initial_state");
+    const std::string type = m.requireChoice("type", {"frozen_periapsis_plus_dv", "elements", "cartesian"});
+    if (type == "cartesian") {
+      cfg.r0_ACH = vector3(m, "r_ach_m");
+      cfg.v0_ACH = vector3(m, "v_ach_mps");
+    } else {
+      const bool periapsis = type == "frozen_periapsis_plus_dv";
+      OrbitSpec initial;
+      if (m.has("orbit")) {
+        YamlMap o = m.requireMap("orbit");
+        initial = readOrbit(o);
+        if (periapsis && !initial.frozen) m.fail("orbit", "must be a frozen_terminator orbit for type frozen_periapsis_plus_dv");
+        if (!periapsis && initial.frozen) m.fail("orbit", "must be of type elements for type elements");
+      } else if (periapsis) {
+        initial = sc.reference;  // the reference orbit's periapsis
+        if (!initial.frozen) m.fail("type", "needs a frozen reference orbit or an 'orbit' map");
+      } else {
+        throw InputError(m.where("orbit") + ": missing required key 'initial_state.orbit'");
+      }
+      const ResolvedOrbit init = resolveOrbit(initial, sc, m, m.has("orbit") ? "orbit" : "type");
+      orbit::OrbitalElements el = init.elements;
+      if (periapsis) el.f = 0.0;
+      if (orbit::cartesianFromElements(el, sc.body.mu, cfg.r0_ACH, cfg.v0_ACH) != Status::kOk) {
+        m.fail(m.has("orbit") ? "orbit" : "type", "the elements do not give a valid state");
+      }
+      cfg.r0_ACH += Vec3(init.xOffset, 0.0, 0.0);
+    }
+    if (m.has("dv_ach_mps")) cfg.v0_ACH += vector3(m, "dv_ach_mps");
+    m.finish();
+  }
+
+  // Controller.
+  {
+    YamlMap m = root.requireMap("controller");
+    sc.controller = m.requireEnum("type", kControllerKindNames);
+    control::ControllerParams& p = cfg.controller;
+    p.mu = sc.body.mu;  // knowledge = truth for a scenario; campaigns disperse the truth
+    p.srp = cfg.truth.srpParams;
+    p.controlEnabled = sc.controller != ControllerKind::kNone;
+    p.gain = sc.controller == ControllerKind::kConstant ? control::GainKind::kConstant : control::GainKind::kQlaw;
+    // The YAML default of both variant choices is the one docs/control.md's measurements support.
+    p.origin = m.optionalEnum("element_origin", kDefaultElementOrigin, control::kElementOriginNames);
+    p.qlaw.angleDerivative = kDefaultAngleDerivative;
+    if (sc.controller == ControllerKind::kConstant) {
+      if (m.has("k")) {
+        const std::vector<double> k = m.requireVector("k", 5, Range::nonNegative());
+        for (std::size_t j = 0; j < 5; ++j) p.constantGain.k[j] = k[j];
+      }
+      p.constantGain.aUnit = m.optionalChoice("a_unit", "km", {"km", "m"}) == "km" ? kmToM(1.0) : 1.0;
+    } else {
+      control::QlawParams& q = p.qlaw;
+      q.wp = m.optionalDouble("wp", q.wp, Range::nonNegative());
+      if (m.has("w")) {
+        const std::vector<double> w = m.requireVector("w", 5, Range::nonNegative());
+        for (std::size_t j = 0; j < 5; ++j) q.w[j] = w[j];
+      }
+      q.m = m.optionalDouble("m", q.m, Range::positive());
+      q.n = m.optionalDouble("n", q.n, Range::positive());
+      if (std::fmod(q.n, 2.0) != 0.0) m.fail("n", "must be an even number");
+      q.r = m.optionalDouble("r", q.r, Range::positive());
+      q.b = m.optionalDouble("b", q.b, Range::nonNegative());
+      q.rpMin = kmToM(m.optionalDouble("rp_min_km", mToKm(q.rpMin), Range::positive()));
+      q.k = m.optionalDouble("penalty_k", q.k, Range::nonNegative());
+      q.angleDerivative = m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
+    }
+    m.finish();
+  }
+  cfg.controlPeriod = root.requireDouble("control_period_s", Range{1.0, 86400.0, false, false});
+
+  if (auto m = root.optionalMap("integrator")) {
+    sim::IntegratorOptions& o = cfg.integrator;
+    o.method = m->optionalEnum("method", o.method, sim::kIntegratorMethodNames);
+    o.rtol = m->optionalDouble("rtol", o.rtol, Range{1e-14, 1e-3, false, false});
+    o.atolPosition = m->optionalDouble("atol_position_m", o.atolPosition, Range::positive());
+    o.atolVelocity = m->optionalDouble("atol_velocity_mps", o.atolVelocity, Range::positive());
+    o.maxSteps = m->optionalInt("max_steps", static_cast<int>(o.maxSteps), 1, 100000000);
+    m->finish();
+  }
+  if (auto m = root.optionalMap("output")) {
+    cfg.outputCadence = m->optionalDouble("cadence_s", cfg.outputCadence, Range{1.0, 1e7, false, false});
+    m->finish();
+  }
+  if (auto m = root.optionalMap("events")) {
+    cfg.events.escapeRadius = kmToM(m->optionalDouble("escape_radius_km", mToKm(cfg.events.escapeRadius), Range::positive()));
+    cfg.events.escapeOnPositiveEnergy = m->optionalBool("escape_on_positive_energy", true);
+    sc.impactRadius = m->optionalEnum("impact_radius", ImpactRadius::kCircumscribing, kImpactRadiusNames);
+    m->finish();
+  }
+  cfg.events.impactRadius = sc.impactRadius == ImpactRadius::kMean ? sc.body.radiusMean : sc.body.radiusCircumscribing;
+  root.finish();
+  if (cfg.controlPeriod > cfg.duration) root.fail("control_period_s", "is longer than the run (duration_day)");
+  // What the simulation layer checks, blamed on the keys that set it.
+  try {
+    sim::checkConfig(cfg);
+  } catch (const sim::ConfigError& ex) {
+    const std::string what = ex.what();
+    if (what.rfind("events.impactRadius", 0) == 0 && cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics) {
+      throw InputError(sc.file + ": events.impact_radius: the impact radius " + std::to_string(cfg.events.impactRadius) +
+                       " m is below the reference radius " + std::to_string(cfg.truth.field.radius) + " m of " +
+                       sc.gravityFile + " (the series diverges inside it): use a field with a smaller reference radius "
+                       "or the circumscribing impact radius");
+    }
+    if (what.rfind("r0_ACH", 0) == 0) throw InputError(sc.file + ": initial_state: the spacecraft " + what.substr(7));
+    if (what.rfind("events.escapeRadius", 0) == 0) throw InputError(sc.file + ": events.escape_radius_km " + what.substr(20));
+    throw InputError(sc.file + ": " + what);
+  }
+  {
+    control::OrbitController probe;
+    if (const ParamStatus st = probe.configure(cfg.controller); !st.ok()) {
+      throw InputError(sc.file + ": controller: " + st.field + " " + st.rule);
+    }
+  }
+  return sc;
+}
+
+Scenario loadScenario(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScenario(text.str(), file, fs::path(file).parent_path().string());
+}
+
+}  // namespace srpgnc::io

@@ -1,0 +1,244 @@
+#include "srpgnc/io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "srpgnc/io/input_error.hpp"
+
+namespace srpgnc::io {
+
+namespace {
+
+std::string markText(const YAML::Mark& mark) {
+  if (mark.is_null()) return "";
+  return std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ":";
+}
+
+std::string scalarText(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "(empty)";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "(a list)";
+  return "(a map)";
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  const bool aboveLo = loOpen ? v > lo : v >= lo;
+  const bool belowHi = hiOpen ? v < hi : v <= hi;
+  return aboveLo && belowHi;
+}
+
+std::string Range::describe() const {
+  if (std::isinf(hi) && std::isinf(lo)) return "any finite number";
+  if (std::isinf(hi)) return std::string(loOpen ? "> " : ">= ") + formatNumber(lo);
+  if (std::isinf(lo)) return std::string(hiOpen ? "< " : "<= ") + formatNumber(hi);
+  return std::string(loOpen ? "in (" : "in [") + formatNumber(lo) + ", " + formatNumber(hi) + (hiOpen ? ")" : "]");
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t subst = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, subst});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+YamlMap YamlMap::loadString(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& ex) {
+    throw InputError(name + ":" + markText(ex.mark) + " YAML syntax error: " + ex.msg);
+  }
+  if (!root.IsMap()) throw InputError(name + ": the document must be a YAML map of keys");
+  return YamlMap(root, name, "");
+}
+
+YamlMap YamlMap::loadFile(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file + ": cannot open file");
+  } catch (const YAML::Exception& ex) {
+    throw InputError(file + ":" + markText(ex.mark) + " YAML syntax error: " + ex.msg);
+  }
+  if (!root.IsMap()) throw InputError(file + ": the document must be a YAML map of keys");
+  return YamlMap(root, file, "");
+}
+
+std::string YamlMap::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+std::string YamlMap::where(const std::string& key) const {
+  const YAML::Node child = node_[key];
+  const YAML::Mark mark = child.IsDefined() ? child.Mark() : node_.Mark();
+  return file_ + ":" + markText(mark) + " key '" + keyPath(key) + "'";
+}
+
+void YamlMap::fail(const std::string& key, const std::string& what) const {
+  throw InputError(where(key) + ": value " + scalarText(node_[key]) + " " + what);
+}
+
+YAML::Node YamlMap::lookup(const std::string& key, bool required) {
+  known_.insert(key);
+  const YAML::Node child = node_[key];
+  if (required && (!child.IsDefined() || child.IsNull())) {
+    std::string message = file_ + ":" + markText(node_.Mark()) + " missing required key '" + keyPath(key) + "'";
+    for (const auto& entry : node_) {  // a near miss is most likely a typo of this key
+      const std::string other = entry.first.as<std::string>();
+      if (other != key && editDistance(other, key) <= std::max<std::size_t>(2, key.size() / 4)) {
+        message += "; found unknown key '" + keyPath(other) + "' at line " +
+                   std::to_string(entry.first.Mark().line + 1) + " (a typo?)";
+        break;
+      }
+    }
+    throw InputError(message);
+  }
+  return child;
+}
+
+bool YamlMap::has(const std::string& key) {
+  known_.insert(key);
+  const YAML::Node child = node_[key];
+  return child.IsDefined() && !child.IsNull();
+}
+
+double YamlMap::requireDouble(const std::string& key, const Range& range) {
+  const YAML::Node child = lookup(key, true);
+  double v = 0.0;
+  if (!child.IsScalar()) fail(key, "is not a number");
+  try {
+    v = child.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "is not a number");
+  }
+  if (!std::isfinite(v)) fail(key, "is not finite");
+  if (!range.contains(v)) fail(key, "must be " + range.describe());
+  return v;
+}
+
+double YamlMap::optionalDouble(const std::string& key, double fallback, const Range& range) {
+  return has(key) ? requireDouble(key, range) : fallback;
+}
+
+int YamlMap::requireInt(const std::string& key, int lo, int hi) {
+  const YAML::Node child = lookup(key, true);
+  long v = 0;
+  if (!child.IsScalar()) fail(key, "is not an integer");
+  try {
+    v = child.as<long>();
+  } catch (const YAML::Exception&) {
+    fail(key, "is not an integer");
+  }
+  if (v < lo || v > hi) fail(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
+int YamlMap::optionalInt(const std::string& key, int fallback, int lo, int hi) {
+  return has(key) ? requireInt(key, lo, hi) : fallback;
+}
+
+bool YamlMap::optionalBool(const std::string& key, bool fallback) {
+  if (!has(key)) return fallback;
+  const YAML::Node child = node_[key];
+  if (!child.IsScalar()) fail(key, "is not true/false");
+  try {
+    return child.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, "is not true/false");
+  }
+}
+
+std::string YamlMap::requireString(const std::string& key) {
+  const YAML::Node child = lookup(key, true);
+  if (!child.IsScalar()) fail(key, "is not a string");
+  return child.Scalar();
+}
+
+std::string YamlMap::optionalString(const std::string& key, const std::string& fallback) {
+  return has(key) ? requireString(key) : fallback;
+}
+
+std::string YamlMap::requireChoice(const std::string& key, const std::vector<std::string>& choices) {
+  const std::string v = requireString(key);
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+    fail(key, "must be one of: " + list);
+  }
+  return v;
+}
+
+std::string YamlMap::optionalChoice(const std::string& key, const std::string& fallback,
+                                    const std::vector<std::string>& choices) {
+  return has(key) ? requireChoice(key, choices) : fallback;
+}
+
+std::vector<double> YamlMap::requireVector(const std::string& key, std::size_t n, const Range& range) {
+  const YAML::Node child = lookup(key, true);
+  if (!child.IsSequence() || child.size() != n) fail(key, "must be a list of " + std::to_string(n) + " numbers");
+  std::vector<double> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    double v = 0.0;
+    try {
+      v = child[k].as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, "must be a list of " + std::to_string(n) + " numbers (entry " + std::to_string(k) + ")");
+    }
+    if (!std::isfinite(v) || !range.contains(v)) {
+      fail(key, "entry " + std::to_string(k) + " must be " + range.describe());
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+YamlMap YamlMap::requireMap(const std::string& key) {
+  const YAML::Node child = lookup(key, true);
+  if (!child.IsMap()) fail(key, "must be a map of keys");
+  return YamlMap(child, file_, keyPath(key));
+}
+
+std::optional<YamlMap> YamlMap::optionalMap(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  return requireMap(key);
+}
+
+void YamlMap::finish() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (known_.count(key) != 0) continue;
+    std::string best;
+    std::size_t bestDistance = 0;
+    for (const std::string& k : known_) {
+      const std::size_t dist = editDistance(key, k);
+      if (best.empty() || dist < bestDistance) {
+        best = k;
+        bestDistance = dist;
+      }
+    }
+    std::string message = file_ + ":" + markText(entry.first.Mark()) + " unknown key '" + keyPath(key) + "'";
+    if (!best.empty()) message += "; did you mean '" + keyPath(best) + "'?";
+    throw InputError(message);
+  }
+}
+
+}  // namespace srpgnc::io

@@ -1,0 +1,33 @@
+#pragma once
+//! One output row of a run (trajectory.csv; scenarios/README.md documents each column).
+#include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/sim/zero_order_hold.hpp"
+
+namespace srpgnc::sim {
+
+struct Sample {
+  double t = 0.0;                          //!< [s] since the epoch
+  Vec3 r_SA_ACH = Vec3::Zero();            //!< [m] about the centre
+  Vec3 v_SA_ACH = Vec3::Zero();            //!< [m/s] inertial velocity, ACH axes
+  orbit::OrbitalElements elements{};       //!< about the controller's origin (its own signals)
+  Status elementsStatus = Status::kOk;
+  //! About the reference orbit's own origin r - x_offset x_ACH: what convergence is judged on.
+  orbit::OrbitalElements elementsRef{};
+  Status elementsRefStatus = Status::kOk;
+  double alpha = 0.0, beta = 0.0;          //!< [rad] command in force
+  Vec3 chi_ACH = Vec3::Zero();             //!< chi the command in force was computed from
+  double V = 0.0;                          //!< Lyapunov function at the row's state (0 when singular)
+  double vDotControl = 0.0;                //!< [V/s] control part of dV/dt at the row's state, command in force
+  Status controllerStatus = Status::kOk;   //!< controller status at the row's state
+  double dSun = 0.0;                       //!< [m]
+  double g0 = 0.0;                         //!< [m/s^2]
+  double energy = 0.0;                     //!< [m^2/s^2] osculating two-body energy about the centre
+};
+
+//! The sample of state y at t under the command held.
+[[nodiscard]] Sample makeSample(double t, const State6& y, const ZeroOrderHold& hold, const TruthDynamics& dynamics) noexcept;
+
+//! True when every number of the sample is finite.
+[[nodiscard]] bool allFinite(const Sample& s) noexcept;
+
+}  // namespace srpgnc::sim

@@ -1,0 +1,77 @@
+#pragma once
+//! Everything a closed-loop run needs, fully loaded: no file names, no YAML. The I/O layer
+//! (`srpgnc::io::loadScenario`) fills one from a scenario file; a C++ program can fill one by
+//! hand (examples/closed_loop.cpp). Truth and knowledge are separate: the truth dynamics use
+//! `truth`, the controller its own `controller.srp` and `controller.mu`.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/core/capacity.hpp"
+#include "srpgnc/core/enum_table.hpp"
+#include "srpgnc/ephemeris/heliocentric_orbit.hpp"
+#include "srpgnc/frames/body_fixed_frame.hpp"
+#include "srpgnc/gravity/sh_gravity.hpp"
+#include "srpgnc/ground/polyhedron_model.hpp"
+#include "srpgnc/sim/cvode_integrator.hpp"
+
+namespace srpgnc::sim {
+
+//! A configuration that cannot run, naming the field (for example "truth.gravity.field").
+class ConfigError : public std::invalid_argument {
+ public:
+  explicit ConfigError(const std::string& message) : std::invalid_argument(message) {}
+};
+
+enum class GravityModel { kPointMass, kSphericalHarmonics, kPolyhedron };
+inline constexpr std::array<EnumName<GravityModel>, 3> kGravityModelNames{{
+    {GravityModel::kPointMass, "point_mass"},
+    {GravityModel::kSphericalHarmonics, "spherical_harmonics"},
+    {GravityModel::kPolyhedron, "polyhedron"}}};
+
+//! The body as the truth dynamics see it.
+struct BodyModel {
+  double mu = 0.0;                            //!< [m^3/s^2] truth gravitational parameter
+  ephemeris::HeliocentricElements orbit{};    //!< heliocentric orbit (N = ecliptic J2000)
+  frames::BodyRotationParams rotation{};      //!< pole and spin
+};
+
+struct TruthModel {
+  GravityModel gravity = GravityModel::kPointMass;
+  //! Spherical harmonics about the centre of mass, body-fixed axes (degree <= kMaxGravityDegree).
+  gravity::ShCoefficients<kMaxGravityDegree> field{};
+  //! Polyhedron with its origin at the centre of mass (shared: campaigns reuse one model).
+  std::shared_ptr<const ground::PolyhedronModel> polyhedron;
+  bool solarTide = true;                      //!< differential solar gravity
+  bool srp = true;                            //!< optical SRP of the commanded attitude
+  srp::OpticalSrpParams srpParams{};          //!< truth optical properties and sigma
+};
+
+struct EventConfig {
+  double impactRadius = 0.0;                  //!< [m] r below it is an impact, >= the field's reference radius
+  double escapeRadius = 10000.0;              //!< [m] r above it is an escape
+  bool escapeOnPositiveEnergy = true;         //!< osculating two-body energy > 0 is an escape
+};
+
+struct SimConfig {
+  time::Epoch epoch;                          //!< [s TDB] start of the run
+  double duration = 0.0;                      //!< [s] > 0
+  BodyModel body{};
+  TruthModel truth{};
+  Vec3 r0_ACH = Vec3::Zero();                 //!< [m] initial position about the centre, ACH axes at the epoch
+  Vec3 v0_ACH = Vec3::Zero();                 //!< [m/s] initial inertial velocity, ACH axes
+  //! Controller (knowledge: its own mu and srp), with the reference and x_offset. The
+  //! convergence verdict uses controller.reference about controller.xOffset (DESIGN.md §7).
+  control::ControllerParams controller{};
+  double controlPeriod = 300.0;               //!< [s] zero-order-hold period
+  double outputCadence = 600.0;               //!< [s] sample spacing
+  IntegratorOptions integrator{};
+  EventConfig events{};
+  bool keepSamples = true;                    //!< SimResult::samples holds every sample (off: stream only)
+};
+
+//! Check a configuration without running it; throws ConfigError naming the first bad field.
+void checkConfig(const SimConfig& config);
+
+}  // namespace srpgnc::sim

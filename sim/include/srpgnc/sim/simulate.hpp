@@ -1,0 +1,57 @@
+#pragma once
+//! The closed loop: truth dynamics integrated by CVODE in N, the controller's step() at every
+//! control tick with a zero-order hold, samples at the output cadence, events for impact,
+//! escape, numerical failure and non-finite states. No files, no YAML: a SimConfig in, a
+//! SimResult out, samples streamed to an observer.
+#include <vector>
+
+#include "srpgnc/sim/convergence.hpp"
+#include "srpgnc/sim/events.hpp"
+#include "srpgnc/sim/sample.hpp"
+#include "srpgnc/sim/sim_config.hpp"
+
+namespace srpgnc::sim {
+
+//! How a caller sees a run as it goes (CSV writer, progress bar, Python arrays, campaign
+//! statistics). Every method has an empty default.
+class SimObserver {
+ public:
+  virtual ~SimObserver() = default;
+  virtual void onSample(const Sample& /*sample*/) {}
+  virtual void onEvent(const Event& /*event*/) {}
+  //! After each control tick: simulated time so far and the run length [s].
+  virtual void onProgress(double /*t*/, double /*duration*/) {}
+  //! Polled after each tick: true stops the run (an event kStopped; the result is incomplete).
+  virtual bool stopRequested() { return false; }
+};
+
+struct SimResult {
+  std::vector<Sample> samples;            //!< every sample when config.keepSamples
+  std::vector<Event> events;
+  Convergence convergence{};
+  IntegratorStats solver{};
+  ControlStats control{};
+  orbit::OrbitalElements initialCentre{};     //!< initial elements about the body centre
+  orbit::OrbitalElements initialController{}; //!< initial elements about the controller origin
+  orbit::OrbitalElements initialReference{};  //!< initial elements about the reference origin
+  double dEpoch = 0.0;                    //!< [m] Sun distance at the epoch
+  double g0Epoch = 0.0;                   //!< [m/s^2] truth g0 at the epoch
+  double tEnd = 0.0;                      //!< [s] last sample
+  double rMin = 0.0, rMax = 0.0;          //!< [m] over the samples
+  long sampleCount = 0;
+  long insideReferenceSphereEvaluations = 0;
+  double wallSeconds = 0.0;
+  bool complete = true;                   //!< false when stopped by the observer
+
+  //! A numerical failure or a non-finite state: the run's numbers stop there (exit code 3).
+  [[nodiscard]] bool failed() const noexcept;
+  //! The message of the first failure event, "" when none.
+  [[nodiscard]] std::string failureMessage() const;
+};
+
+//! Run the closed loop. Throws ConfigError for a configuration that cannot run (checkConfig);
+//! a numerical failure is an event in the result, never an exception.
+[[nodiscard]] SimResult simulate(const SimConfig& config, SimObserver& observer);
+[[nodiscard]] SimResult simulate(const SimConfig& config);
+
+}  // namespace srpgnc::sim

@@ -1,0 +1,63 @@
+#pragma once
+//! The right-hand side of the truth dynamics in N: body gravity (point mass, spherical harmonics
+//! or polyhedron, evaluated in ACAF), the differential solar gravity and the optical SRP of the
+//! attitude held, with a cache of the time-only terms (the Sun state and the ACH and ACAF frames).
+#include <limits>
+
+#include "srpgnc/ephemeris/heliocentric_orbit.hpp"
+#include "srpgnc/frames/body_fixed_frame.hpp"
+#include "srpgnc/gravity/sh_gravity.hpp"
+#include "srpgnc/sim/sim_config.hpp"
+#include "srpgnc/srp/optical_srp.hpp"
+
+namespace srpgnc::sim {
+
+//! The time-only terms at one t.
+struct TimeTerms {
+  double t = std::numeric_limits<double>::quiet_NaN();  //!< [s] since the epoch
+  ephemeris::HeliocentricState sun{};                    //!< body relative to the Sun
+  Mat3 dcm_ACH_N = Mat3::Identity();
+  Mat3 dcm_ACAF_N = Mat3::Identity();
+};
+
+class TruthDynamics {
+ public:
+  //! Configure every model of `config.truth` and `config.body`; throws ConfigError naming the field.
+  explicit TruthDynamics(const SimConfig& config);
+
+  //! The attitude the SRP force follows (zero-order hold).
+  void hold(double alpha, double beta) noexcept {
+    alpha_ = alpha;
+    beta_ = beta;
+  }
+
+  //! dy/dt = (v, a) at (t, y) in N. Returns 0 (CVODE: success).
+  int rhs(double t, const State6& y, State6& dy) const noexcept;
+
+  //! [m/s^2] total acceleration in N at t for r_N.
+  [[nodiscard]] Vec3 acceleration(double t, const Vec3& r_N) const noexcept;
+
+  //! Time-only terms, cached for the last t: CVODE evaluates the right-hand side several times
+  //! at one t, and the Sun and the body spin depend on t only.
+  [[nodiscard]] const TimeTerms& at(double t) const noexcept;
+
+  //! Right-hand-side evaluations inside the field's reference sphere (trial stages beyond the
+  //! impact root, which the root finder then discards; the impact radius is checked >= R).
+  [[nodiscard]] long insideReferenceSphereEvaluations() const noexcept { return insideSphere_; }
+
+  [[nodiscard]] const srp::OpticalSrp& srp() const noexcept { return srp_; }
+  [[nodiscard]] double mu() const noexcept { return mu_; }
+
+ private:
+  const SimConfig* config_;
+  double mu_;
+  ephemeris::HeliocentricOrbit helio_;
+  frames::BodyFixedFrame spin_;
+  srp::OpticalSrp srp_;
+  gravity::ShGravity<kMaxGravityDegree> sh_;
+  double alpha_ = 0.0, beta_ = 0.0;
+  mutable TimeTerms cache_;
+  mutable long insideSphere_ = 0;
+};
+
+}  // namespace srpgnc::sim

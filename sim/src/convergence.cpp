@@ -1,0 +1,58 @@
+#include "srpgnc/sim/convergence.hpp"
+
+#include <cmath>
+
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/orbit/gauss_equations.hpp"
+
+namespace srpgnc::sim {
+
+namespace {
+Vec5 asVector(const orbit::OrbitalElements& e) {
+  Vec5 x;
+  x << e.a, e.e, e.i, e.omega, e.raan;
+  return x;
+}
+}  // namespace
+
+ConvergenceMonitor::ConvergenceMonitor(const orbit::OrbitalElements& reference, double mu, double cadence)
+    : xRef_(asVector(reference)) {
+  result_.period = kTwoPi * std::sqrt(reference.a * reference.a * reference.a / mu);
+  const long w = std::lround(result_.period / cadence);
+  window_ = w >= 1 ? static_cast<std::size_t>(w) : 1;
+  ring_.assign(window_, Vec5::Zero());
+}
+
+void ConvergenceMonitor::judge(Criterion& c, double t, double meanA, double meanE, bool& ok, double& tStart) const {
+  if (ok) return;
+  const bool inside = std::abs(meanA) < c.tolA && std::abs(meanE) < c.tolE;
+  if (!inside) {
+    c.run = 0;
+    return;
+  }
+  if (c.run == 0) c.runStart = t - result_.period;  // the first window's start
+  ++c.run;
+  // Windows ending at w + 1 consecutive samples hold: one more orbit after the first.
+  if (c.run == static_cast<long>(window_) + 1) {
+    ok = true;
+    tStart = c.runStart;
+  }
+}
+
+void ConvergenceMonitor::add(double t, const orbit::OrbitalElements& elementsRef) {
+  const Vec5 err = orbit::wrappedElementErrors(asVector(elementsRef), xRef_);
+  sum_ += err - ring_[next_];
+  ring_[next_] = err;
+  next_ = (next_ + 1) % window_;
+  if (filled_ <= window_) ++filled_;
+  // Trailing means over (j - w, j] exist from the (w + 1)-th sample on (as sample 0 opens the window).
+  if (filled_ <= window_) return;
+  const Vec5 mean = sum_ / static_cast<double>(window_);
+  judge(loose_, t, mean(0), mean(1), result_.converged, result_.tConverged);
+  judge(strict_, t, mean(0), mean(1), result_.strictConverged, result_.tStrictConverged);
+  result_.tConfirmed = result_.tConverged + 2.0 * result_.period;
+  result_.finalMeanAvailable = true;
+  result_.finalMeanErrors = mean;
+}
+
+}  // namespace srpgnc::sim

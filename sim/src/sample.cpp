@@ -1,0 +1,48 @@
+#include "srpgnc/sim/sample.hpp"
+
+#include <cmath>
+
+namespace srpgnc::sim {
+
+Sample makeSample(double t, const State6& y, const ZeroOrderHold& hold, const TruthDynamics& dynamics) noexcept {
+  const control::ControllerInput in = hold.input(t, y);
+  control::ControllerOutput now;
+  Sample s;
+  s.controllerStatus = hold.controller().step(in, now);
+  const control::ControllerOutput& held = hold.held();
+  const control::ControllerParams& p = hold.controller().params();
+  s.t = t;
+  s.r_SA_ACH = now.r_SA_ACH;
+  s.v_SA_ACH = now.v_SA_ACH;
+  s.elements = now.elements;
+  s.elementsStatus = now.elementsStatus;
+  s.elementsRefStatus = orbit::elementsFromCartesian(s.r_SA_ACH - Vec3(p.xOffset, 0.0, 0.0), s.v_SA_ACH, p.mu, s.elementsRef);
+  s.alpha = held.alpha;
+  s.beta = held.beta;
+  s.chi_ACH = held.chi_ACH;
+  s.V = now.V;
+  // Control part of dV/dt at this state under the command in force (truth SRP of the held attitude).
+  s.vDotControl = -now.chi_ACH.dot(dynamics.srp().accelerationACH(held.alpha, held.beta, in.sun.d));
+  s.dSun = in.sun.d;
+  s.g0 = now.g0;
+  s.energy = 0.5 * s.v_SA_ACH.squaredNorm() - dynamics.mu() / s.r_SA_ACH.norm();
+  return s;
+}
+
+bool allFinite(const Sample& s) noexcept {
+  const orbit::OrbitalElements* els[] = {&s.elements, &s.elementsRef};
+  for (const orbit::OrbitalElements* e : els) {
+    const double v[] = {e->a, e->e, e->i, e->omega, e->raan, e->f};
+    for (double x : v) {
+      if (!std::isfinite(x)) return false;
+    }
+  }
+  const double scalars[] = {s.t, s.alpha, s.beta, s.V, s.vDotControl, s.dSun, s.g0, s.energy};
+  for (double x : scalars) {
+    if (!std::isfinite(x)) return false;
+  }
+  return s.r_SA_ACH.allFinite() && s.v_SA_ACH.allFinite() && s.chi_ACH.allFinite() &&
+         s.controllerStatus != Status::kNonFinite;
+}
+
+}  // namespace srpgnc::sim

@@ -1,0 +1,54 @@
+#include "srpgnc/sim/sim_config.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace srpgnc::sim {
+
+namespace {
+void require(bool ok, const std::string& field, const std::string& rule) {
+  if (!ok) throw ConfigError(field + " " + rule);
+}
+bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+//! Concatenation by append (GCC 12 warns falsely on `"literal" + std::string`).
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::string out;
+  (out.append(parts), ...);
+  return out;
+}
+std::string str(double v) { return std::to_string(v); }
+}  // namespace
+
+void checkConfig(const SimConfig& c) {
+  require(positiveFinite(c.duration), "duration", "must be finite and > 0");
+  require(positiveFinite(c.controlPeriod), "controlPeriod", "must be finite and > 0");
+  require(positiveFinite(c.outputCadence), "outputCadence", "must be finite and > 0");
+  require(positiveFinite(c.body.mu), "body.mu", "must be finite and > 0");
+  require(c.r0_ACH.allFinite() && c.v0_ACH.allFinite(), "r0_ACH/v0_ACH", "must be finite");
+  require(positiveFinite(c.events.impactRadius), "events.impactRadius", "must be finite and > 0");
+  require(positiveFinite(c.events.escapeRadius), "events.escapeRadius", "must be finite and > 0");
+  const double r0 = c.r0_ACH.norm();
+  require(r0 > c.events.impactRadius, "r0_ACH",
+          cat("starts inside the body (|r0| = ", str(r0), " m <= impact radius ", str(c.events.impactRadius), " m)"));
+  require(r0 < c.events.escapeRadius, "events.escapeRadius",
+          cat("(", str(c.events.escapeRadius), " m) must exceed the initial radius ", str(r0), " m"));
+  switch (c.truth.gravity) {
+    case GravityModel::kPointMass: break;
+    case GravityModel::kSphericalHarmonics:
+      require(c.truth.field.degree >= 0 && c.truth.field.degree <= kMaxGravityDegree, "truth.field.degree",
+              cat("must be in [0, ", std::to_string(kMaxGravityDegree), "]"));
+      require(positiveFinite(c.truth.field.radius), "truth.field.radius", "must be finite and > 0");
+      // The series diverges inside its reference sphere: the impact event must come first.
+      require(c.events.impactRadius >= c.truth.field.radius, "events.impactRadius",
+              cat("(", str(c.events.impactRadius), " m) is below the field's reference radius ", str(c.truth.field.radius),
+                  " m: the series would be evaluated where it diverges"));
+      break;
+    case GravityModel::kPolyhedron:
+      require(c.truth.polyhedron != nullptr && c.truth.polyhedron->faceCount() > 0, "truth.polyhedron",
+              "must be a built model");
+      break;
+  }
+}
+
+}  // namespace srpgnc::sim

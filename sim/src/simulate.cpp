@@ -1,0 +1,160 @@
+#include "srpgnc/sim/simulate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "srpgnc/frames/ach_frame.hpp"
+
+namespace srpgnc::sim {
+
+namespace {
+
+//! [-] relative slack when matching the time CVODE returned with a tick or an output time: with a
+//! stop time CVODE returns tout exactly, up to the rounding of k * period.
+constexpr double kTimeMatchRelative = 1e-9;
+bool sameTime(double a, double b) { return std::abs(a - b) <= kTimeMatchRelative * std::max(1.0, std::abs(b)); }
+
+//! Samples at the output cadence (and the final state): checked finite, fed to the convergence
+//! monitor, to the result and to the observer.
+class SampleRecorder {
+ public:
+  SampleRecorder(const SimConfig& config, const ZeroOrderHold& hold, const TruthDynamics& dynamics, SimObserver& observer,
+                 SimResult& result)
+      : config_(config), hold_(hold), dynamics_(dynamics), observer_(observer), result_(result),
+        convergence_(config.controller.reference, config.controller.mu, config.outputCadence) {}
+
+  [[nodiscard]] double nextOutputTime() const noexcept { return static_cast<double>(next_) * config_.outputCadence; }
+
+  //! Record the sample at t; onCadence feeds the convergence windows. False: the sample was not
+  //! finite, an event was recorded and the run must stop.
+  bool record(double t, const State6& y, bool onCadence) {
+    const Sample s = makeSample(t, y, hold_, dynamics_);
+    if (!allFinite(s)) {
+      addEvent(result_, observer_, {EventKind::kNonFiniteState, t, "a sample value is not finite (state, elements or controller)"});
+      return false;
+    }
+    if (onCadence) {
+      convergence_.add(t, s.elementsRef);
+      ++next_;
+    }
+    const double r = s.r_SA_ACH.norm();
+    result_.rMin = result_.sampleCount == 0 ? r : std::min(result_.rMin, r);
+    result_.rMax = std::max(result_.rMax, r);
+    result_.tEnd = t;
+    ++result_.sampleCount;
+    if (config_.keepSamples) result_.samples.push_back(s);
+    observer_.onSample(s);
+    return true;
+  }
+
+  [[nodiscard]] const Convergence& convergence() const noexcept { return convergence_.result(); }
+
+  static void addEvent(SimResult& result, SimObserver& observer, const Event& e) {
+    result.events.push_back(e);
+    observer.onEvent(e);
+  }
+
+ private:
+  const SimConfig& config_;
+  const ZeroOrderHold& hold_;
+  const TruthDynamics& dynamics_;
+  SimObserver& observer_;
+  SimResult& result_;
+  ConvergenceMonitor convergence_;
+  long next_ = 0;
+};
+
+State6 initialState(const SimConfig& c, const TruthDynamics& dynamics, SimResult& res) {
+  const TimeTerms& t0 = dynamics.at(0.0);
+  res.dEpoch = t0.sun.d;
+  res.g0Epoch = dynamics.srp().g0(t0.sun.d);
+  const control::ControllerParams& p = c.controller;
+  const Vec3 controllerOrigin = p.origin == control::ElementOrigin::kShifted ? Vec3(p.xOffset, 0, 0) : Vec3::Zero();
+  (void)orbit::elementsFromCartesian(c.r0_ACH, c.v0_ACH, c.body.mu, res.initialCentre);
+  (void)orbit::elementsFromCartesian(c.r0_ACH - controllerOrigin, c.v0_ACH, p.mu, res.initialController);
+  (void)orbit::elementsFromCartesian(c.r0_ACH - Vec3(p.xOffset, 0, 0), c.v0_ACH, p.mu, res.initialReference);
+  const Vec3 r = t0.dcm_ACH_N.transpose() * c.r0_ACH, v = t0.dcm_ACH_N.transpose() * c.v0_ACH;
+  return {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+}
+
+}  // namespace
+
+bool SimResult::failed() const noexcept {
+  return std::any_of(events.begin(), events.end(), [](const Event& e) {
+    return e.kind == EventKind::kNumericalFailure || e.kind == EventKind::kNonFiniteState;
+  });
+}
+
+std::string SimResult::failureMessage() const {
+  for (const Event& e : events) {
+    if (e.kind == EventKind::kNumericalFailure || e.kind == EventKind::kNonFiniteState) {
+      return std::string(toString(e.kind)) + ": " + e.detail;
+    }
+  }
+  return "";
+}
+
+SimResult simulate(const SimConfig& config) {
+  SimObserver none;
+  return simulate(config, none);
+}
+
+SimResult simulate(const SimConfig& config, SimObserver& observer) {
+  const auto wallStart = std::chrono::steady_clock::now();
+  SimResult res;
+  TruthDynamics dynamics(config);
+  ZeroOrderHold hold(config, dynamics);
+  const EventFunctions events(config.events, config.body.mu);
+  SampleRecorder recorder(config, hold, dynamics, observer, res);
+  CvodeIntegrator integrator(
+      config.integrator, [&dynamics](double t, const State6& y, State6& dy) { return dynamics.rhs(t, y, dy); },
+      events.count(), [&events](double, const State6& y, double* g) { events.evaluate(y, g); });
+  State6 y = initialState(config, dynamics, res);
+  double t = 0.0;
+  bool stopped = false;
+  try {
+    integrator.reset(t, y);
+    hold.update(t, y);
+    stopped = !recorder.record(t, y, true);
+    for (long tick = 1; !stopped; ++tick) {
+      const double tTick = std::min(static_cast<double>(tick) * config.controlPeriod, config.duration);
+      while (!stopped) {  // outputs up to the tick
+        const double tOut = recorder.nextOutputTime();
+        const bool root = integrator.advance(std::min(tOut, tTick), tTick, t, y) == CvodeIntegrator::Outcome::kRoot;
+        if (root) {
+          for (int k = 0; k < events.count(); ++k) {
+            if (integrator.rootsFound()[static_cast<std::size_t>(k)] != 0) {
+              SampleRecorder::addEvent(res, observer, {events.kind(k), t, ""});
+            }
+          }
+          (void)recorder.record(t, y, false);
+          stopped = true;
+        } else if (sameTime(t, tOut)) {
+          stopped = !recorder.record(t, y, true);
+        }
+        if (root || sameTime(t, tTick)) break;
+      }
+      if (stopped || t >= config.duration || sameTime(t, config.duration)) break;
+      hold.update(t, y);
+      integrator.reset(t, y);  // the right-hand side jumps: restart the multistep history
+      observer.onProgress(t, config.duration);
+      if (observer.stopRequested()) {
+        SampleRecorder::addEvent(res, observer, {EventKind::kStopped, t, "stop requested"});
+        res.complete = false;
+        stopped = true;
+      }
+    }
+    if (!stopped && res.tEnd < t - 1e-9) (void)recorder.record(t, y, false);  // final state off the cadence
+  } catch (const NumericalError& ex) {
+    SampleRecorder::addEvent(res, observer, {EventKind::kNumericalFailure, t, ex.what()});
+  }
+  res.convergence = recorder.convergence();
+  res.solver = integrator.stats();
+  res.control = hold.stats();
+  res.insideReferenceSphereEvaluations = dynamics.insideReferenceSphereEvaluations();
+  res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  return res;
+}
+
+}  // namespace srpgnc::sim

@@ -1,0 +1,66 @@
+#include "srpgnc/sim/truth_dynamics.hpp"
+
+#include "srpgnc/frames/ach_frame.hpp"
+#include "srpgnc/gravity/point_mass.hpp"
+#include "srpgnc/gravity/solar_tide.hpp"
+
+namespace srpgnc::sim {
+
+namespace {
+void require(const ParamStatus& st, const std::string& where) {
+  if (!st.ok()) throw ConfigError(where + "." + st.field + " " + st.rule);
+}
+}  // namespace
+
+TruthDynamics::TruthDynamics(const SimConfig& config) : config_(&config), mu_(config.body.mu) {
+  checkConfig(config);
+  require(helio_.configure(config.body.orbit), "body.orbit");
+  require(spin_.configure(config.body.rotation), "body.rotation");
+  require(srp_.configure(config.truth.srpParams), "truth.srpParams");
+  if (config.truth.gravity == GravityModel::kSphericalHarmonics) require(sh_.configure(config.truth.field), "truth.field");
+}
+
+const TimeTerms& TruthDynamics::at(double t) const noexcept {
+  if (t != cache_.t) {
+    const time::Epoch epoch = config_->epoch.plusSeconds(t);
+    helio_.evaluate(epoch, cache_.sun);
+    cache_.dcm_ACH_N = frames::AchFrame::fromHeliocentricState(cache_.sun).dcm_ACH_N;
+    if (config_->truth.gravity != GravityModel::kPointMass) cache_.dcm_ACAF_N = spin_.dcm_ACAF_N(epoch);
+    cache_.t = t;
+  }
+  return cache_;
+}
+
+Vec3 TruthDynamics::acceleration(double t, const Vec3& r_N) const noexcept {
+  const TimeTerms& c = at(t);
+  const TruthModel& truth = config_->truth;
+  Vec3 a_N = Vec3::Zero();
+  switch (truth.gravity) {
+    case GravityModel::kPointMass:
+      a_N = gravity::pointMassAcceleration(mu_, r_N);
+      break;
+    case GravityModel::kSphericalHarmonics: {
+      Vec3 a_ACAF = Vec3::Zero();
+      if (sh_.acceleration(c.dcm_ACAF_N * r_N, a_ACAF) == Status::kInsideReferenceSphere) ++insideSphere_;
+      a_N = c.dcm_ACAF_N.transpose() * a_ACAF;
+      break;
+    }
+    case GravityModel::kPolyhedron: {
+      Vec3 a_ACAF = Vec3::Zero();
+      (void)truth.polyhedron->gravity().acceleration(c.dcm_ACAF_N * r_N, a_ACAF);  // non-finite r: a = 0, caught by the sample check
+      a_N = c.dcm_ACAF_N.transpose() * a_ACAF;
+      break;
+    }
+  }
+  if (truth.solarTide) a_N += gravity::solarTidalAcceleration(config_->body.orbit.muSun, r_N, c.sun.r_AO_N);
+  if (truth.srp) a_N += c.dcm_ACH_N.transpose() * srp_.accelerationACH(alpha_, beta_, c.sun.d);
+  return a_N;
+}
+
+int TruthDynamics::rhs(double t, const State6& y, State6& dy) const noexcept {
+  const Vec3 a = acceleration(t, Vec3(y[0], y[1], y[2]));
+  dy = {y[3], y[4], y[5], a.x(), a.y(), a.z()};
+  return 0;
+}
+
+}  // namespace srpgnc::sim
