@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 # The default scenario (paper S2) is embedded in the executable so that `srpgnc run` works with
 # no argument; its relative paths resolve against the scenario's folder in this source tree.
 set(SRPGNC_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/scenarios/paper/s2_stationkeeping_qlaw.yaml)
@@ -11,3 +12,7 @@ add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.c
 target_include_directories(srpgnc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(srpgnc_cli PROPERTIES OUTPUT_NAME srpgnc)
 target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings)
+
+# Studies behind the numbers in docs/ (run by hand; not part of ctest).
+add_executable(capture_study studies/capture_study.cpp)
+target_link_libraries(capture_study PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "srpgnc/ground/polyhedron_model.hpp"
 #include "srpgnc/io/sh_file.hpp"
 #include "srpgnc/gravity/polyhedron_gravity.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
@@ -13,7 +14,7 @@ using namespace srpgnc;
 
 namespace {
 gravity::ShGravity<16> bennuField(int degree) {
-  const app::ShFile f = app::readShFile(std::string(SRPGNC_SOURCE_DIR) + "/data/bennu/bennu_radar_16x16.csv", degree);
+  const io::ShFile f = io::readShFile(std::string(SRPGNC_SOURCE_DIR) + "/data/bennu/bennu_radar_16x16.csv", degree);
   gravity::ShGravity<16> g;
   (void)g.configure(f.coefficients);
   return g;
@@ -45,12 +46,14 @@ BENCHMARK(BM_ShAccelerationAndGradient);
 
 static void BM_Polyhedron(benchmark::State& state) {
   const test::TestMesh m = test::ellipsoid(280.0, 270.0, 250.0, static_cast<int>(state.range(0)));
-  gravity::PolyhedronGravity poly;
-  (void)poly.build(m.vertices, m.faces, 4.0);
-  Vec3 r(1200.0, -800.0, 1500.0);
+  ground::PolyhedronModel model;
+  (void)model.build(m.vertices, m.faces, 4.0);
+  const gravity::PolyhedronGravity& poly = model.gravity();
+  Vec3 r(1200.0, -800.0, 1500.0), a;
   for (auto _ : state) {
     benchmark::DoNotOptimize(r);
-    benchmark::DoNotOptimize(poly.acceleration(r));
+    benchmark::DoNotOptimize(poly.acceleration(r, a));
+    benchmark::DoNotOptimize(a);
   }
   state.counters["faces"] = static_cast<double>(m.faces.size());
   state.counters["ns_per_face"] = benchmark::Counter(static_cast<double>(m.faces.size()),

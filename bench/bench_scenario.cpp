@@ -11,16 +11,16 @@
 using namespace srpgnc;
 
 static void runScenario(benchmark::State& state, const char* file) {
-  const app::Scenario sc = app::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/" + file);
-  app::SimulationResult r;
+  const io::Scenario sc = io::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/" + file);
+  sim::SimResult r;
   for (auto _ : state) {
-    r = app::simulate(sc);
+    r = sim::simulate(sc.config);
     benchmark::DoNotOptimize(r.samples.data());
   }
-  state.counters["rhs_evals"] = static_cast<double>(r.stats.rhsEvals);
-  state.counters["steps"] = static_cast<double>(r.stats.steps);
-  state.counters["control_updates"] = static_cast<double>(r.controlUpdates);
-  state.counters["ns_per_rhs"] = 1e9 * r.wallSeconds / static_cast<double>(r.stats.rhsEvals);
+  state.counters["rhs_evals"] = static_cast<double>(r.solver.rhsEvals);
+  state.counters["steps"] = static_cast<double>(r.solver.steps);
+  state.counters["control_updates"] = static_cast<double>(r.control.updates);
+  state.counters["ns_per_rhs"] = 1e9 * r.wallSeconds / static_cast<double>(r.solver.rhsEvals);
 }
 
 static void BM_S2_35day_16x16(benchmark::State& state) { runScenario(state, "s2_stationkeeping_qlaw.yaml"); }
@@ -30,13 +30,13 @@ BENCHMARK(BM_S2_35day_point_mass)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // Pieces of the right-hand side other than gravity.
 static void BM_HeliocentricEvaluate(benchmark::State& state) {
-  const app::Scenario sc = app::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/s2_point_mass.yaml");
+  const io::Scenario sc = io::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/s2_point_mass.yaml");
   ephemeris::HeliocentricOrbit orbit;
   (void)orbit.configure(sc.body.orbit);
   ephemeris::HeliocentricState s;
   double t = 0.0;
   for (auto _ : state) {
-    orbit.evaluate(sc.epoch.plusSeconds(t), s);
+    orbit.evaluate(sc.config.epoch.plusSeconds(t), s);
     benchmark::DoNotOptimize(s);
     t += 10.0;
   }
@@ -44,12 +44,12 @@ static void BM_HeliocentricEvaluate(benchmark::State& state) {
 BENCHMARK(BM_HeliocentricEvaluate);
 
 static void BM_BodyFrame(benchmark::State& state) {
-  const app::Scenario sc = app::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/s2_point_mass.yaml");
+  const io::Scenario sc = io::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/s2_point_mass.yaml");
   frames::BodyFixedFrame f;
   (void)f.configure(sc.body.rotation);
   double t = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(f.dcm_ACAF_N(sc.epoch.plusSeconds(t)));
+    benchmark::DoNotOptimize(f.dcm_ACAF_N(sc.config.epoch.plusSeconds(t)));
     t += 10.0;
   }
 }

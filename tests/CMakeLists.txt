@@ -23,25 +23,29 @@ srpgnc_add_test_exe(test_frames LABEL unit SOURCES
     unit/frames/ach_frame_test.cpp
     unit/frames/body_fixed_frame_test.cpp)
 srpgnc_add_test_exe(test_srp LABEL unit SOURCES unit/srp/optical_srp_test.cpp)
-srpgnc_add_test_exe(test_gravity LABEL unit SOURCES
+srpgnc_add_test_exe(test_gravity LABEL unit LIBS srpgnc::sim SOURCES
     unit/gravity/point_mass_test.cpp
     unit/gravity/solar_tide_test.cpp
     unit/gravity/sh_gravity_test.cpp
-    unit/gravity/polyhedron_gravity_test.cpp
-    unit/gravity/shape_harmonics_test.cpp)
+    unit/gravity/polyhedron_gravity_test.cpp)
 srpgnc_add_test_exe(test_orbit LABEL unit SOURCES
     unit/orbit/elements_test.cpp
     unit/orbit/gauss_equations_test.cpp)
-srpgnc_add_test_exe(test_app LABEL unit LIBS srpgnc_app SOURCES
-    unit/app/yaml_reader_test.cpp
-    unit/app/epoch_parse_test.cpp
-    unit/app/body_file_test.cpp
-    unit/app/cli_test.cpp
-    unit/app/mesh_file_test.cpp
-    unit/app/sh_file_test.cpp
-    unit/app/scenario_test.cpp
-    unit/app/cvode_integrator_test.cpp)
-add_dependencies(test_app srpgnc_cli)
+srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
+    unit/io/yaml_reader_test.cpp
+    unit/io/epoch_parse_test.cpp
+    unit/io/body_file_test.cpp
+    unit/io/cli_test.cpp
+    unit/io/mesh_file_test.cpp
+    unit/io/sh_file_test.cpp
+    unit/io/scenario_test.cpp)
+add_dependencies(test_io srpgnc_cli)
+srpgnc_add_test_exe(test_sim LABEL unit LIBS srpgnc::io SOURCES
+    unit/sim/cvode_integrator_test.cpp
+    unit/sim/convergence_test.cpp
+    unit/sim/simulate_test.cpp
+    unit/sim/shape_harmonics_test.cpp)
+add_dependencies(test_sim srpgnc_cli)
 
 # Packaging: install, then find_package(srpgnc) from a separate project.
 add_test(NAME packaging.find_package
@@ -57,7 +61,7 @@ srpgnc_add_test_exe(test_control LABEL unit SOURCES
 # Allocation counting replaces the global operator new: its own executable.
 srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
 
-srpgnc_add_test_exe(test_gravity_regression LABEL regression LIBS srpgnc_app SOURCES regression/gravity_fields_test.cpp)
-srpgnc_add_test_exe(test_paper_scenarios LABEL regression LIBS srpgnc_app SOURCES
+srpgnc_add_test_exe(test_gravity_regression LABEL regression LIBS srpgnc::io SOURCES regression/gravity_fields_test.cpp)
+srpgnc_add_test_exe(test_paper_scenarios LABEL regression LIBS srpgnc::io SOURCES
     regression/paper_scenarios_test.cpp
     regression/golden_test.cpp)

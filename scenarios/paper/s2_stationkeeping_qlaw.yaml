@@ -1,11 +1,12 @@
 # S2 — stationkeeping with the state-dependent (Q-law) gain.
 # Reproduces Oguri & McMahon, "Stationkeeping control", Figs. 7, 8 (right) and 9 (right):
 # +5 mm/s along +y_ACH at the reference periapsis, 35 days, Q-law gain of Table 3.
-# DESIGN.md §7: this case sits on a stability boundary. With the 16x16 field, the options that
-# reproduce the paper's convergence are the literal Eq. 15 angle derivative with the controller's
-# elements about the body centre (the library defaults); the literal derivative with the shifted
-# origin converges only with point-mass gravity (s2_point_mass.yaml) and not with the 16x16 field
-# (s2_paper_shifted.yaml); see the other s2_* variants for the robust neighbours.
+# DESIGN.md §7: this case sits on a stability boundary. With the 16x16 field it converges with the
+# exact angle derivative and the controller's elements about the body centre (the YAML default,
+# chosen by the capture study in docs/control.md) and with the literal Eq. 15 derivative about the
+# centre (s2_paper_centre.yaml); the literal derivative with the shifted origin converges only
+# with point-mass gravity (s2_point_mass.yaml), not with the 16x16 field (s2_paper_shifted.yaml);
+# see the other s2_* variants for the robust neighbours.
 name: s2_stationkeeping_qlaw
 description: "Paper S2: Q-law stationkeeping on the 2 km frozen terminator orbit, +5 mm/s insertion error (Figs. 7-9)"
 body: ../bodies/bennu.yaml
@@ -41,7 +42,7 @@ controller:                     # Table 3
   r: 2
   b: 0.01
   rp_min_km: 0.283
-  angle_derivative: paper       # literal Eq. 15 (d/dx of the angle distance = 1)
+  angle_derivative: exact       # sign(sin(x - x_r)): the exact gradient of the angle distance
   element_origin: centre        # elements about the body centre (DESIGN.md §7 option)
 control_period_s: 300
 integrator:

@@ -12,7 +12,8 @@
 #include "test_support.hpp"
 
 using namespace srpgnc;
-using namespace srpgnc::app;
+using namespace srpgnc::io;
+using namespace srpgnc::sim;
 
 namespace {
 std::vector<std::vector<std::string>> readCsv(const std::string& path) {
@@ -31,26 +32,52 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path) {
 TEST(Golden, S2TwoDayTrajectoryMatchesTheCommittedOne) {
   const auto dir = test::sourceDir() / "tests/regression/golden";
   const Scenario sc = loadScenario((dir / "s2_2day.yaml").string());
-  const SimulationResult r = simulate(sc);
   const auto out = std::filesystem::temp_directory_path() / "srpgnc_golden_trajectory.csv";
-  writeTrajectoryCsv(out.string(), r);
+  TrajectoryCsvWriter writer(out.string());
+  const SimResult r = simulate(sc.config, writer);
+  writer.close();
+  ASSERT_FALSE(r.failed());
   const auto golden = readCsv((dir / "s2_2day_trajectory.csv").string());
   const auto fresh = readCsv(out.string());
   ASSERT_EQ(golden.size(), fresh.size());
   ASSERT_EQ(golden[0], fresh[0]);  // same columns
   // Per-column tolerances: [m], [m/s], [-], [rad]; the run is deterministic, the tolerances
-  // absorb compiler and libm differences only.
-  const std::map<std::string, double> tol = {
-      {"t_s", 1e-9},       {"x_ACH_m", 1e-3},   {"y_ACH_m", 1e-3},   {"z_ACH_m", 1e-3},     {"vx_ACH_mps", 1e-9},
-      {"vy_ACH_mps", 1e-9}, {"vz_ACH_mps", 1e-9}, {"a_m", 1e-3},      {"e", 1e-9},           {"i_rad", 1e-9},
-      {"omega_rad", 1e-8},  {"raan_rad", 1e-9},  {"alpha_rad", 1e-7}, {"beta_rad", 1e-7},   {"d_sun_m", 1.0},
-      {"g0_mps2", 1e-18},   {"r_m", 1e-3}};
+  // absorb compiler and libm differences only. Every column has one: a column without a
+  // tolerance fails the test. V, chi and vdot_control are the controller's own signals (V spans
+  // 1e9..1e12 here, so relative), elements_status is text and must match exactly.
+  const std::map<std::string, double> absTol = {
+      {"t_s", 1e-9},        {"x_ACH_m", 1e-3},    {"y_ACH_m", 1e-3},   {"z_ACH_m", 1e-3},   {"vx_ACH_mps", 1e-9},
+      {"vy_ACH_mps", 1e-9}, {"vz_ACH_mps", 1e-9}, {"a_m", 1e-3},       {"e", 1e-9},         {"i_rad", 1e-9},
+      {"omega_rad", 1e-8},  {"raan_rad", 1e-9},   {"alpha_rad", 1e-7}, {"beta_rad", 1e-7},  {"d_sun_m", 1.0},
+      {"g0_mps2", 1e-18},   {"t_day", 1e-12},     {"f_rad", 1e-8},     {"r_m", 1e-3},       {"energy_m2ps2", 1e-12},
+      {"a_ref_m", 1e-3},    {"e_ref", 1e-9},      {"i_ref_rad", 1e-9}, {"omega_ref_rad", 1e-8}, {"raan_ref_rad", 1e-9}};
+  const std::map<std::string, double> relTol = {{"V", 1e-6}, {"chi_x", 1e-6}, {"chi_y", 1e-6}, {"chi_z", 1e-6},
+                                                {"vdot_control", 1e-6}};
+  for (const std::string& column : golden[0]) {
+    EXPECT_TRUE(absTol.count(column) + relTol.count(column) == 1 || column == "elements_status")
+        << "column " << column << " has no tolerance";
+  }
+  // Relative columns are compared against the column's largest magnitude (chi has components
+  // that are rounding noise next to the others).
+  std::vector<double> colMax(golden[0].size(), 0.0);
   for (std::size_t i = 1; i < golden.size(); ++i) {
+    for (std::size_t k = 0; k + 1 < golden[0].size(); ++k) colMax[k] = std::max(colMax[k], std::abs(std::stod(golden[i][k])));
+  }
+  for (std::size_t i = 1; i < golden.size(); ++i) {
+    ASSERT_EQ(golden[i].size(), golden[0].size());
+    ASSERT_EQ(fresh[i].size(), golden[0].size());
     for (std::size_t k = 0; k < golden[0].size(); ++k) {
-      const auto it = tol.find(golden[0][k]);
-      if (it == tol.end()) continue;
+      const std::string& column = golden[0][k];
+      if (column == "elements_status") {
+        EXPECT_EQ(fresh[i][k], golden[i][k]) << "row " << i;
+        continue;
+      }
       const double g = std::stod(golden[i][k]), f = std::stod(fresh[i][k]);
-      EXPECT_NEAR(f, g, it->second) << "row " << i << " column " << golden[0][k];
+      if (const auto a = absTol.find(column); a != absTol.end()) {
+        EXPECT_NEAR(f, g, a->second) << "row " << i << " column " << column;
+      } else if (const auto rt = relTol.find(column); rt != relTol.end()) {
+        EXPECT_NEAR(f, g, rt->second * colMax[k]) << "row " << i << " column " << column;
+      }
     }
   }
 }

@@ -13,11 +13,12 @@
 
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/shape_field.hpp"
+#include "srpgnc/ground/polyhedron_model.hpp"
 #include "srpgnc/gravity/point_mass.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
-using namespace srpgnc::app;
+using namespace srpgnc::io;
 
 namespace {
 std::string bennuShape() {
@@ -60,8 +61,8 @@ TEST(GravityFields, ErosFileRegeneratesFromItsShape) {
 TEST(GravityFields, BennuSeriesAgainstPolyhedron) {
   SRPGNC_REQUIRE_SHARED();
   const ShapeField shape = computeShapeField(bennuShape(), 1, 4.0, 0.0);  // mesh and mass only
-  gravity::PolyhedronGravity poly;
-  ASSERT_EQ(poly.build(shape.mesh.vertices, shape.mesh.faces, 4.0).status, Status::kOk);
+  ground::PolyhedronModel model;
+  ASSERT_EQ(model.build(shape.mesh.vertices, shape.mesh.faces, 4.0).status, Status::kOk);
   const Vec3 com = shape.mass.centroid;
   std::mt19937 rng(test::testSeed());
   std::normal_distribution<double> n01(0.0, 1.0);
@@ -82,7 +83,8 @@ TEST(GravityFields, BennuSeriesAgainstPolyhedron) {
         const Vec3 r = radii[j] * 290.0 * d;
         Vec3 a;
         ASSERT_EQ(sh.acceleration(r, a), Status::kOk);
-        const Vec3 ap = poly.acceleration(com + r);
+        Vec3 ap;
+        ASSERT_EQ(model.gravity().acceleration(com + r, ap), Status::kOk);
         worst = std::max(worst, (a - ap).norm() / gravity::pointMassAcceleration(4.0, r).norm());
       }
       table[static_cast<std::size_t>(degree)][static_cast<std::size_t>(j)] = worst;

@@ -1,65 +1,93 @@
 // The paper's scenarios end to end, each checking its claim. Oracles: the paper's statements
-// (S0 escapes in ~8 d; S1 bound, not converged; S2 converges; S3 completes in ~10 d; S4 in ~5 d)
-// and the independent point-mass implementation quoted in DESIGN.md §7 and issue 5 (S0 energy
-// positive at ~8.1 d; +5.0 mm/s exact/shifted escapes at ~18 d; +4.9 bound; +5.1 exact/shifted
-// escapes; S3/S4 converged at ~10 d / ~5.5 d, which matches our "confirmed" time: window start
-// plus two orbits). Tolerances state how close "within reason" is.
+// (S0 escapes in ~8 d; S1 bound, not converged; S2 converges "almost perfectly"; S3 completes in
+// ~10 d; S4 in ~5 d) and the independent point-mass implementation quoted in DESIGN.md §7 (S0
+// energy positive at ~8.1 d; +5.0 mm/s exact/shifted escapes at ~18 d; +4.9 bound; +5.1
+// exact/shifted escapes; elements about the centre stay bound and converge; S3/S4 converged at
+// ~10 d / ~5.5 d, which matches our "confirmed" time: window start plus two orbits).
+// Convergence is always judged about the reference orbit's own origin (DESIGN.md §7). On every
+// row of every run: alpha <= alpha_max and all values finite (the loop's own contract).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
-#include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/core/units.hpp"
+#include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/ground/shape_harmonics.hpp"
+#include "srpgnc/io/mesh_file.hpp"
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/sim/simulate.hpp"
-#include "srpgnc/core/constants.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
-using namespace srpgnc::app;
+using namespace srpgnc::io;
+using namespace srpgnc::sim;
 
 namespace {
 struct ScenarioRun {
   Scenario sc;
-  SimulationResult r;
-  Convergence c;
-  [[nodiscard]] double confirmedDay() const { return c.tConfirmed / kSecondsPerDay; }
-  [[nodiscard]] double endDay() const { return r.samples.back().t / kSecondsPerDay; }
+  SimResult r;
+  [[nodiscard]] const Convergence& c() const { return r.convergence; }
+  [[nodiscard]] double confirmedDay() const { return secondsToDays(r.convergence.tConfirmed); }
+  [[nodiscard]] double endDay() const { return secondsToDays(r.tEnd); }
 };
 
-ScenarioRun run(const std::string& file) {
-  ScenarioRun out{loadScenario((test::sourceDir() / "scenarios/paper" / file).string()), {}, {}};
-  out.r = simulate(out.sc);
-  out.c = convergenceOf(out.sc, out.r);
-  EXPECT_TRUE(out.r.numericalError.empty()) << out.r.numericalError;
+ScenarioRun run(const std::string& file, const std::function<void(Scenario&)>& change = {}) {
+  ScenarioRun out{loadScenario((test::sourceDir() / "scenarios/paper" / file).string()), {}};
+  if (change) change(out.sc);
+  out.r = simulate(out.sc.config);
+  EXPECT_FALSE(out.r.failed()) << out.r.failureMessage();
+  const double alphaMax = out.sc.config.controller.alphaMax;
   for (const Sample& s : out.r.samples) {
-    EXPECT_TRUE(s.r_ACH.allFinite() && std::isfinite(s.V) && std::isfinite(s.elements.a));
+    EXPECT_TRUE(allFinite(s)) << "t = " << s.t;
+    EXPECT_LE(s.alpha, alphaMax * (1.0 + 1e-12)) << "t = " << s.t;  // the cone constraint on every row
   }
+  const Convergence& c = out.r.convergence;
   std::printf("%s: end %.3f d, events %zu%s, converged %s", file.c_str(), out.endDay(), out.r.events.size(),
-              out.r.events.empty() ? "" : (" (" + out.r.events[0].type + ")").c_str(), out.c.converged ? "yes" : "no");
-  if (out.c.converged) std::printf(" (window start %.2f d, confirmed %.2f d)", out.c.tConverged / kSecondsPerDay, out.confirmedDay());
+              out.r.events.empty() ? "" : (std::string(" (") + toString(out.r.events[0].kind) + ")").c_str(),
+              c.converged ? "yes" : "no");
+  if (c.converged) std::printf(" (window start %.2f d, confirmed %.2f d)", secondsToDays(c.tConverged), out.confirmedDay());
+  if (c.strictConverged) std::printf(", strict %.2f d", secondsToDays(c.tStrictConverged));
+  if (c.finalMeanAvailable) {
+    const Vec5& d = c.finalMeanErrors;
+    std::printf(", final mean errors da %.2f m de %.5f di %.5f dw %.5f dR %.5f", d(0), d(1), d(2), d(3), d(4));
+  }
   std::printf(", wall %.3f s\n", out.r.wallSeconds);
   return out;
 }
 
-bool hasEvent(const ScenarioRun& r, const std::string& prefix) {
+bool hasEvent(const ScenarioRun& r, EventKind kind) {
   for (const Event& e : r.r.events) {
-    if (e.type.rfind(prefix, 0) == 0) return true;
+    if (e.kind == kind) return true;
   }
   return false;
+}
+bool escaped(const ScenarioRun& r) { return hasEvent(r, EventKind::kEscapeEnergy) || hasEvent(r, EventKind::kEscapeRadius); }
+
+//! The five final one-orbit-mean errors (about the reference origin) within bounds: (a, e) in
+//! multiples of the loose criterion, the angles in radians.
+void expectFinalErrorsWithin(const ScenarioRun& r, double aeMultiple, double angleBound) {
+  ASSERT_TRUE(r.c().finalMeanAvailable);
+  const Vec5& d = r.c().finalMeanErrors;
+  EXPECT_LT(std::abs(d(0)), aeMultiple * kConvergedDa);
+  EXPECT_LT(std::abs(d(1)), aeMultiple * kConvergedDe);
+  EXPECT_LT(std::abs(d(2)), angleBound);
+  EXPECT_LT(std::abs(d(3)), angleBound);
+  EXPECT_LT(std::abs(d(4)), angleBound);
 }
 }  // namespace
 
 TEST(PaperScenarios, S0UncontrolledEscapesInAboutEightDays) {
   const ScenarioRun r = run("s0_uncontrolled.yaml");
-  ASSERT_TRUE(hasEvent(r, "escape_energy"));
-  EXPECT_NEAR(r.r.events[0].t / kSecondsPerDay, 8.1, 0.4);  // independent: 8.1 d (point mass); 16x16: 8.04 d
+  ASSERT_TRUE(hasEvent(r, EventKind::kEscapeEnergy));
+  EXPECT_NEAR(secondsToDays(r.r.events[0].t), 8.1, 0.4);  // independent: 8.1 d (point mass); 16x16: 8.04 d
 }
 
 TEST(PaperScenarios, S1ConstantGainStaysBoundButDoesNotConverge) {
   const ScenarioRun r = run("s1_stationkeeping_constant_gain.yaml");
   EXPECT_TRUE(r.r.events.empty());
   EXPECT_NEAR(r.endDay(), 35.0, 1e-9);
-  EXPECT_FALSE(r.c.converged);
+  EXPECT_FALSE(r.c().converged);
 }
 
 TEST(PaperScenarios, S2QlawConvergesWithTheSixteenBySixteenField) {
@@ -67,28 +95,53 @@ TEST(PaperScenarios, S2QlawConvergesWithTheSixteenBySixteenField) {
   const ScenarioRun r = run("s2_stationkeeping_qlaw.yaml");
   EXPECT_TRUE(r.r.events.empty());
   EXPECT_NEAR(r.endDay(), 35.0, 1e-9);
-  ASSERT_TRUE(r.c.converged);
-  EXPECT_LT(r.confirmedDay(), 30.0);
-  ASSERT_TRUE(r.c.finalMeanAvailable);
-  EXPECT_LT(std::abs(r.c.finalMeanDa), 50.0);
-  EXPECT_LT(std::abs(r.c.finalMeanDe), 0.01);
+  ASSERT_TRUE(r.c().converged);
+  EXPECT_TRUE(r.c().strictConverged);
+  EXPECT_LT(r.confirmedDay(), 35.0);   // known to hold within the run
+  // Still inside the criterion at the end (the paper's Fig. 8: a few hundredths of a radian);
+  // measured: window start 21.3 d, strict 22.9 d, da 10.4 m, de 0.0003, di 0.009, domega 0.012 rad.
+  expectFinalErrorsWithin(r, 1.0, 0.1);
 }
 
-TEST(PaperScenarios, S2LiteralDerivativeShiftedOriginIsBoundButNotConvergedWithTheField) {
-  const ScenarioRun r = run("s2_paper_shifted.yaml");
+TEST(PaperScenarios, S2LiteralDerivativeAboutTheCentreConvergesToo) {
+  // DESIGN.md §7: elements about the centre converge with either derivative.
+  const ScenarioRun r = run("s2_paper_centre.yaml");
   EXPECT_TRUE(r.r.events.empty());
-  EXPECT_FALSE(r.c.converged);
-  double vMax = 0.0;
-  for (const Sample& s : r.r.samples) vMax = std::max(vMax, s.V);
-  EXPECT_LT(r.r.samples.back().V, 0.1 * vMax);  // V still falls by an order of magnitude
+  ASSERT_TRUE(r.c().converged);
+  EXPECT_TRUE(r.c().strictConverged);
+  expectFinalErrorsWithin(r, 1.0, 0.1);
+}
+
+TEST(PaperScenarios, ConvergenceVerdictDoesNotDependOnTheControllerOrigin) {
+  // DESIGN.md §7: the verdict is judged about the reference origin. Oracle: the elements of
+  // r - x_offset x_ACH computed here from each sample's state. With the controller's elements
+  // about the shifted origin they are also the controller's own; about the centre they differ
+  // (S2 starts with a = 2707.2 m about the centre and 2675.6 m about the shifted origin).
+  const ScenarioRun shifted = run("s2_paper_shifted.yaml");
+  const ScenarioRun centre = run("s2_stationkeeping_qlaw.yaml");
+  for (const ScenarioRun* r : {&shifted, &centre}) {
+    const double xOffset = r->sc.config.controller.xOffset;
+    for (const Sample& s : r->r.samples) {
+      orbit::OrbitalElements el;
+      (void)orbit::elementsFromCartesian(s.r_SA_ACH - Vec3(xOffset, 0.0, 0.0), s.v_SA_ACH, r->sc.body.mu, el);
+      ASSERT_EQ(el.a, s.elementsRef.a);
+      ASSERT_EQ(el.e, s.elementsRef.e);
+    }
+  }
+  for (const Sample& s : shifted.r.samples) ASSERT_EQ(s.elements.a, s.elementsRef.a);
+  EXPECT_GT(centre.r.samples.front().elements.a - centre.r.samples.front().elementsRef.a, 30.0);
 }
 
 TEST(PaperScenarios, S2PointMassConvergesAsTheIndependentImplementation) {
+  // Oracle: the independent implementation stays bound and converges with elements about the
+  // centre (DESIGN.md §7); the strict criterion and the five final errors say how well.
   const ScenarioRun r = run("s2_point_mass.yaml");
   EXPECT_TRUE(r.r.events.empty());
-  ASSERT_TRUE(r.c.converged);
-  EXPECT_GT(r.c.tConverged / kSecondsPerDay, 10.0);
-  EXPECT_LT(r.c.tConverged / kSecondsPerDay, 20.0);
+  ASSERT_TRUE(r.c().converged);
+  // It converges (window start 15.8 d) but does not hold: at 35 d the last orbit's mean is
+  // da 58 m, de 0.021, domega 0.157 rad. Asserted so that a change in either direction is seen.
+  expectFinalErrorsWithin(r, 3.0, 0.3);
+  EXPECT_GT(std::abs(r.c().finalMeanErrors(1)), kConvergedDe);
 }
 
 TEST(PaperScenarios, S2RobustNeighbours) {
@@ -96,54 +149,89 @@ TEST(PaperScenarios, S2RobustNeighbours) {
   EXPECT_TRUE(bound.r.events.empty());
   EXPECT_NEAR(bound.endDay(), 35.0, 1e-9);
   const ScenarioRun escape = run("s2_dv5p1_exact_shifted_escape.yaml");
-  EXPECT_TRUE(hasEvent(escape, "escape"));
+  EXPECT_TRUE(escaped(escape));
   const ScenarioRun boundary = run("s2_exact_shifted.yaml");
-  ASSERT_TRUE(hasEvent(boundary, "escape"));
-  EXPECT_NEAR(boundary.r.events[0].t / kSecondsPerDay, 18.0, 2.5);  // independent: ~18 d (point mass)
+  ASSERT_TRUE(escaped(boundary));
+  EXPECT_NEAR(secondsToDays(boundary.r.events[0].t), 18.0, 2.5);  // independent: ~18 d (point mass)
 }
 
 TEST(PaperScenarios, S3TransferOsirisRexCompletesInAboutTenDays) {
   const ScenarioRun r = run("s3_transfer_osirisrex.yaml");
   EXPECT_TRUE(r.r.events.empty());
-  ASSERT_TRUE(r.c.converged);
+  ASSERT_TRUE(r.c().converged);
   EXPECT_NEAR(r.confirmedDay(), 10.0, 1.5);
+  EXPECT_TRUE(r.c().strictConverged);  // measured: strict window start 8.9 d
+  // Completed, then held loosely by the same law (holding a transfer's target is issue 13): at
+  // 35 d da 6.3 m, de 0.017, angles <= 0.06 rad.
+  expectFinalErrorsWithin(r, 2.0, 0.1);
 }
 
 TEST(PaperScenarios, S4TransferHayabusaCompletesInAboutFiveDays) {
   const ScenarioRun r = run("s4_transfer_hayabusa.yaml");
   EXPECT_TRUE(r.r.events.empty());
-  ASSERT_TRUE(r.c.converged);
+  ASSERT_TRUE(r.c().converged);
   EXPECT_NEAR(r.confirmedDay(), 5.5, 1.0);
+  EXPECT_TRUE(r.c().strictConverged);  // measured: strict window start 4.0 d
+  // At 20 d: da 1.6 m, de 0.0065, domega -0.163 rad (omega is the slowest element here).
+  expectFinalErrorsWithin(r, 1.0, 0.3);
   const ScenarioRun s3 = run("s3_transfer_osirisrex.yaml");
-  EXPECT_LT(r.c.tConverged, s3.c.tConverged);  // the larger sigma transfers faster
+  EXPECT_LT(r.c().tConverged, s3.c().tConverged);  // the larger sigma transfers faster
 }
 
 TEST(PaperScenarios, HalvingRtolMovesTheFinalS2PositionByLessThanOneMetre) {
-  Scenario sc = loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
-  const SimulationResult a = simulate(sc);
-  sc.integrator.rtol *= 0.5;
-  const SimulationResult b = simulate(sc);
-  ASSERT_FALSE(a.samples.empty());
-  ASSERT_FALSE(b.samples.empty());
-  ASSERT_EQ(a.samples.back().t, b.samples.back().t);
-  const double d = (a.samples.back().r_ACH - b.samples.back().r_ACH).norm();
-  std::printf("S2 35 d: |r(rtol) - r(rtol/2)| = %.3f m (rhs evals %ld vs %ld)\n", d, a.stats.rhsEvals, b.stats.rhsEvals);
+  // Oracle: the integration error itself (halving rtol); measured 0.23 m at 35 d.
+  const ScenarioRun a = run("s2_stationkeeping_qlaw.yaml");
+  const ScenarioRun b = run("s2_stationkeeping_qlaw.yaml", [](Scenario& sc) { sc.config.integrator.rtol *= 0.5; });
+  ASSERT_EQ(a.r.samples.back().t, b.r.samples.back().t);
+  const double d = (a.r.samples.back().r_SA_ACH - b.r.samples.back().r_SA_ACH).norm();
+  std::printf("S2 35 d: |r(rtol) - r(rtol/2)| = %.3f m (rhs evals %ld vs %ld)\n", d, a.r.solver.rhsEvals, b.r.solver.rhsEvals);
   EXPECT_LT(d, 1.0);
+}
+
+TEST(PaperScenarios, PointMassTrajectoryInAchDoesNotDependOnTheSpinRate) {
+  // Oracle: a run-level property. With point-mass gravity the body's spin enters nothing, so S2
+  // flown with Bennu's spin and with a spin 7 times faster gives the same ACH trajectory to the
+  // integration tolerance (identical here: the spin matrix is not even evaluated).
+  const ScenarioRun a = run("s2_point_mass.yaml", [](Scenario& sc) { sc.config.duration = daysToSeconds(2.0); });
+  const ScenarioRun b = run("s2_point_mass.yaml", [](Scenario& sc) {
+    sc.config.duration = daysToSeconds(2.0);
+    sc.config.body.rotation.spinRate *= 7.0;
+  });
+  ASSERT_EQ(a.r.samples.size(), b.r.samples.size());
+  for (std::size_t k = 0; k < a.r.samples.size(); ++k) {
+    EXPECT_LT((a.r.samples[k].r_SA_ACH - b.r.samples[k].r_SA_ACH).norm(), 1e-6);
+  }
+}
+
+TEST(PaperScenarios, SpinRateChangesTheTrajectoryWithTheField) {
+  // The counterpart of the property above: the same change with the 16x16 field must move the
+  // trajectory (the field rotates with the body), or the test above proves nothing.
+  const ScenarioRun a = run("s2_stationkeeping_qlaw.yaml", [](Scenario& sc) { sc.config.duration = daysToSeconds(2.0); });
+  const ScenarioRun b = run("s2_stationkeeping_qlaw.yaml", [](Scenario& sc) {
+    sc.config.duration = daysToSeconds(2.0);
+    sc.config.body.rotation.spinRate *= 7.0;
+  });
+  EXPECT_GT((a.r.samples.back().r_SA_ACH - b.r.samples.back().r_SA_ACH).norm(), 1e-2);  // measured 0.033 m
 }
 
 TEST(PaperScenarios, PolyhedronGravityAgreesWithTheSeriesOutsideTheBrillouinSphere) {
   // Oracle: the polyhedron of the same shape (independent method); at r >= 6 R the 16x16 series
   // differs from it by < 1e-9 of the point-mass term, so half a day of S2 must agree to ~mm.
   SRPGNC_REQUIRE_SHARED();
-  Scenario sh = loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
-  sh.duration = 0.5 * kSecondsPerDay;
-  Scenario poly = sh;
-  poly.gravity = GravityModel::kPolyhedron;
-  poly.gravityFile =
-      (test::sharedDir() / "data/bennu/radar_nolan2013_EAR_A_I0037_5_BENNUSHAPE_V1_0/data/101955bennu.tab").string();
-  const SimulationResult a = simulate(sh), b = simulate(poly);
-  ASSERT_EQ(a.samples.size(), b.samples.size());
-  const double d = (a.samples.back().r_ACH - b.samples.back().r_ACH).norm();
+  const auto half = [](Scenario& sc) { sc.config.duration = daysToSeconds(0.5); };
+  const ScenarioRun a = run("s2_stationkeeping_qlaw.yaml", half);
+  Mesh mesh = loadMesh(
+      (test::sharedDir() / "data/bennu/radar_nolan2013_EAR_A_I0037_5_BENNUSHAPE_V1_0/data/101955bennu.tab").string());
+  const Vec3 centroid = ground::massProperties(mesh.vertices, mesh.faces).centroid;
+  for (Vec3& v : mesh.vertices) v -= centroid;  // the dynamics are about the centre of mass
+  auto model = std::make_shared<ground::PolyhedronModel>();
+  ASSERT_EQ(model->build(mesh.vertices, mesh.faces, a.sc.body.mu).status, Status::kOk);
+  SimConfig poly = a.sc.config;
+  poly.truth.gravity = GravityModel::kPolyhedron;
+  poly.truth.polyhedron = model;
+  const SimResult b = simulate(poly);
+  ASSERT_EQ(a.r.samples.size(), b.samples.size());
+  const double d = (a.r.samples.back().r_SA_ACH - b.samples.back().r_SA_ACH).norm();
   std::printf("S2 0.5 d: |r_SH - r_polyhedron| = %.3e m (polyhedron run %.2f s)\n", d, b.wallSeconds);
-  EXPECT_LT(d, 1e-2);
+  EXPECT_LT(d, 1e-2);  // measured 2e-10 m
 }

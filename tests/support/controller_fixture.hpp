@@ -19,14 +19,14 @@ inline control::ControllerParams stationkeepingParams() {
   p.reference = control::FrozenTerminatorOrbit::terminatorElements(2000.0, 0.0707);
   p.xOffset = 167.77;
   p.origin = control::ElementOrigin::kShifted;  // the tests compare with elements about this origin
+  p.qlaw.angleDerivative = control::AngleDistanceDerivative::kPaper;
   return p;
 }
 
 //! Reference periapsis plus 5 mm/s along +y_ACH at 2025-01-01 TDB, in N axes.
 inline control::ControllerInput stationkeepingInput(double dvY = 0.005) {
   control::ControllerInput in;
-  in.t = time::Epoch::fromJulianDate(2460676.5);
-  bennuHeliocentricOrbit().evaluate(in.t, in.sun);
+  bennuHeliocentricOrbit().evaluate(time::Epoch::fromJulianDate(2460676.5), in.sun);
   const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(in.sun);
   const double a = 2000.0, e = 0.0707;
   const double vp = std::sqrt(4.0 * (1.0 + e) / (a * (1.0 - e)));

@@ -181,7 +181,10 @@ TEST(QlawGain, PaperAngleDerivativeDiffersOnlyWhereSinDeltaIsNegative) {
 
 TEST(QlawGain, SingularAndBadInput) {
   QlawGain gain;
-  ASSERT_TRUE(gain.configure(QlawParams{}).ok());
+  EXPECT_STREQ(gain.configure(QlawParams{}).field, "angle_derivative");  // no silent default
+  QlawParams params;
+  params.angleDerivative = AngleDistanceDerivative::kPaper;
+  ASSERT_TRUE(gain.configure(params).ok());
   GainInput in;
   in.xRef = reference();
   in.g0 = kG0;

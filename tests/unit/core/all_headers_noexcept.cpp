@@ -19,7 +19,6 @@
 #include "srpgnc/gravity/point_mass.hpp"
 #include "srpgnc/gravity/polyhedron_gravity.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
-#include "srpgnc/ground/shape_harmonics.hpp"
 #include "srpgnc/gravity/solar_tide.hpp"
 #include "srpgnc/orbit/elements.hpp"
 #include "srpgnc/orbit/gauss_equations.hpp"

@@ -83,9 +83,3 @@ TEST(GaussEquations, SingularElementsGiveStatusAndZeroMatrix) {
   OrbitalElements hyperbolic{-2000.0, 1.3, 1.0, 0.0, 0.0, 0.3, 0.0};
   EXPECT_EQ(gaussMatrixRtn(hyperbolic, 4.0, B), Status::kSingularElements);
 }
-
-TEST(GaussEquations, DriftIsNodeRegressionAtTheTrueAnomalyRate) {
-  const Vec5 n = elementDriftAch(2.3e-7);
-  EXPECT_DOUBLE_EQ(n(kRaan), -2.3e-7);
-  EXPECT_DOUBLE_EQ(n.head<4>().norm(), 0.0);
-}

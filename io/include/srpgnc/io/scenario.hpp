@@ -22,7 +22,7 @@ inline constexpr std::array<EnumName<ControllerKind>, 3> kControllerKindNames{{
 //! YAML defaults of the controller variant (the library has none): the variant the capture
 //! study in docs/control.md supports best.
 inline constexpr control::ElementOrigin kDefaultElementOrigin = control::ElementOrigin::kCentre;
-inline constexpr control::AngleDistanceDerivative kDefaultAngleDerivative = control::AngleDistanceDerivative::kPaper;
+inline constexpr control::AngleDistanceDerivative kDefaultAngleDerivative = control::AngleDistanceDerivative::kExact;
 
 //! An orbit given as a frozen terminator design (Eqs. 21-22) or as explicit elements.
 struct OrbitSpec {

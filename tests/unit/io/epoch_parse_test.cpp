@@ -5,7 +5,7 @@
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
 
-using namespace srpgnc::app;
+using namespace srpgnc::io;
 
 TEST(EpochParse, KnownEpochs) {
   EXPECT_DOUBLE_EQ(parseEpoch("2000-01-01T12:00:00 TDB", "t").tdbSecondsJ2000, 0.0);

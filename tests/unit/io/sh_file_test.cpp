@@ -9,7 +9,7 @@
 #include "srpgnc/io/sh_file.hpp"
 
 using namespace srpgnc;
-using namespace srpgnc::app;
+using namespace srpgnc::io;
 
 namespace {
 std::string tempPath(const std::string& name) {

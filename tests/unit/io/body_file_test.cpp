@@ -14,7 +14,7 @@
 #include "test_support.hpp"
 
 using namespace srpgnc;
-using namespace srpgnc::app;
+using namespace srpgnc::io;
 
 namespace {
 std::string bennuFile() { return (test::sourceDir() / "scenarios/bodies/bennu.yaml").string(); }

@@ -11,7 +11,7 @@
 #include "srpgnc/io/sha256.hpp"
 
 using namespace srpgnc;
-using namespace srpgnc::app;
+using namespace srpgnc::io;
 
 namespace {
 std::string writeTemp(const std::string& name, const std::string& text) {

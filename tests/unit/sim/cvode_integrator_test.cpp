@@ -15,7 +15,7 @@
 #include "test_support.hpp"
 
 using namespace srpgnc;
-using namespace srpgnc::app;
+using namespace srpgnc::sim;
 
 namespace {
 constexpr double kMu = 4.0;

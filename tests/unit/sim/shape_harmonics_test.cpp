@@ -7,17 +7,19 @@
 
 #include <cmath>
 
+#include "srpgnc/ground/polyhedron_model.hpp"
 #include "srpgnc/ground/shape_harmonics.hpp"
 #include "test_meshes.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
 using namespace srpgnc::gravity;
+using namespace srpgnc::ground;
 
 namespace {
 ShCoefficients<16> field(const test::TestMesh& m, const Vec3& origin, int degree, double radius) {
   ShCoefficients<16> c;
-  shCoefficientsFromPolyhedron<16>(m.vertices, m.faces, origin, degree, radius, 4.0, c);
+  EXPECT_EQ(shCoefficientsFromPolyhedron<16>(m.vertices, m.faces, origin, degree, radius, 4.0, c), Status::kOk);
   return c;
 }
 }  // namespace
@@ -104,13 +106,27 @@ TEST(ShapeHarmonics, SeriesMatchesThePolyhedronOutsideTheBrillouinSphere) {
   ShCoefficients<16> c = field(m, mp.centroid, 16, 300.0);
   ShGravity<16> sh;
   ASSERT_TRUE(sh.configure(c).ok());
-  PolyhedronGravity poly;
-  ASSERT_EQ(poly.build(m.vertices, m.faces, 4.0).status, Status::kOk);
+  PolyhedronModel model;
+  ASSERT_EQ(model.build(m.vertices, m.faces, 4.0).status, Status::kOk);
   for (const Vec3& dir : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 1, 1).normalized(), Vec3(-1, 2, -0.5).normalized()}) {
     const Vec3 r = mp.centroid + 600.0 * dir;  // 2 R
     Vec3 a;
     ASSERT_EQ(sh.acceleration(r - mp.centroid, a), Status::kOk);
-    const Vec3 ap = poly.acceleration(r);
+    Vec3 ap;
+    ASSERT_EQ(model.gravity().acceleration(r, ap), Status::kOk);
     EXPECT_LT((a - ap).norm(), 1e-7 * ap.norm()) << dir.transpose();
   }
+}
+
+TEST(ShapeHarmonics, RuntimeDegreeAboveTheCapacityIsAStatusNotAnOverflow) {
+  // Before: degree 17 into ShCoefficients<16> wrote past the arrays. Now a status, output untouched.
+  const test::TestMesh m = test::cube(100.0);
+  ShCoefficients<4> c;
+  c.mu = 123.0;
+  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), 5, 200.0, 4.0, c), Status::kInvalidParameter);
+  EXPECT_EQ(c.mu, 123.0);
+  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), -1, 200.0, 4.0, c), Status::kInvalidParameter);
+  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), 4, 0.0, 4.0, c), Status::kInvalidParameter);
+  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), 4, 200.0, 4.0, c), Status::kOk);
+  EXPECT_NEAR(c.c(0, 0), 1.0, 1e-14);  // and a valid call still gives Cbar00 = 1
 }

@@ -7,7 +7,7 @@
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/yaml_reader.hpp"
 
-using namespace srpgnc::app;
+using namespace srpgnc::io;
 
 namespace {
 std::string errorOf(const std::function<void()>& fn) {

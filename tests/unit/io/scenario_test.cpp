@@ -15,7 +15,8 @@
 #include "test_support.hpp"
 
 using namespace srpgnc;
-using namespace srpgnc::app;
+using namespace srpgnc::io;
+using namespace srpgnc::sim;
 
 namespace {
 std::string paperDir() { return (test::sourceDir() / "scenarios/paper").string(); }
@@ -43,14 +44,22 @@ std::string errorOf(const std::string& text) {
 TEST(Scenario, PaperFileLoadsWithItsValues) {
   const Scenario sc = parseScenario(s2Text(), "s2.yaml", paperDir());
   EXPECT_EQ(sc.name, "s2_stationkeeping_qlaw");
-  EXPECT_NEAR(sc.srp.sigma, 1.0 / 74.0, 1e-15);
-  EXPECT_NEAR(sc.alphaMax, 15.0 * kDegToRad, 1e-15);
+  const sim::SimConfig& c = sc.config;
+  EXPECT_NEAR(c.truth.srpParams.sigma, 1.0 / 74.0, 1e-15);
+  EXPECT_NEAR(c.controller.srp.sigma, 1.0 / 74.0, 1e-15);
+  EXPECT_NEAR(c.controller.alphaMax, 15.0 * kDegToRad, 1e-15);
   EXPECT_EQ(sc.gravityDegree, 16);
-  EXPECT_NEAR(sc.duration, 35.0 * 86400.0, 1e-6);
+  EXPECT_EQ(c.truth.field.degree, 16);
+  EXPECT_NEAR(c.duration, 35.0 * 86400.0, 1e-6);
   EXPECT_NEAR(sc.reference.a, 2000.0, 1e-12);
   EXPECT_NEAR(*sc.reference.eccentricity, 0.0707, 1e-15);
-  EXPECT_NEAR(sc.dv_ACH.y(), 0.005, 1e-15);
-  EXPECT_NEAR(sc.controllerParams.qlaw.rpMin, 283.0, 1e-9);
+  EXPECT_NEAR(c.controller.reference.e, 0.0707, 1e-15);
+  EXPECT_NEAR(c.controller.qlaw.rpMin, 283.0, 1e-9);
+  // Initial state: the reference periapsis (-a(1 - e) z_ACH from the shifted origin) + 5 mm/s.
+  EXPECT_NEAR(c.r0_ACH.z(), -2000.0 * (1.0 - 0.0707), 1e-9);
+  EXPECT_NEAR(c.r0_ACH.x(), c.controller.xOffset, 1e-9);
+  const double vp = std::sqrt(4.0 * (1.0 + 0.0707) / (2000.0 * (1.0 - 0.0707)));
+  EXPECT_NEAR(c.v0_ACH.y(), vp + 0.005, 1e-12);
 }
 
 TEST(Scenario, SyntaxErrorGivesLineAndColumn) {
@@ -114,9 +123,32 @@ TEST(Scenario, OrbitThatHitsTheBodyIsAnImpactEvent) {
                          "initial_state:\n  type: cartesian\n  r_ach_m: [0.0, 0.0, -400.0]\n  v_ach_mps: [0.0, 0.01, 0.0]");
   t = t.replace(t.find("duration_day: 35"), 16, "duration_day: 2");
   const Scenario sc = parseScenario(t, "impact.yaml", paperDir());
-  const SimulationResult r = simulate(sc);
+  const sim::SimResult r = sim::simulate(sc.config);
   ASSERT_EQ(r.events.size(), 1u);
-  EXPECT_EQ(r.events[0].type, "impact");
-  EXPECT_NEAR(r.samples.back().r_ACH.norm(), 290.0, 1e-3);  // stopped on the circumscribing sphere
-  EXPECT_TRUE(r.numericalError.empty());
+  EXPECT_EQ(r.events[0].kind, sim::EventKind::kImpact);
+  EXPECT_NEAR(r.samples.back().r_SA_ACH.norm(), 290.0, 1e-3);  // stopped on the circumscribing sphere
+  EXPECT_FALSE(r.failed());
+}
+
+TEST(Scenario, ImpactRadiusInsideTheFieldsReferenceSphereIsRejected) {
+  // The 16x16 series diverges below R = 290 m; the mean radius (246 m) would let it be used there.
+  const std::string msg = errorOf(edited("  impact_radius: circumscribing", "  impact_radius: mean"));
+  EXPECT_NE(msg.find("events.impact_radius"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("below the reference radius 290"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("bennu_radar_16x16.csv"), std::string::npos) << msg;
+}
+
+TEST(Scenario, EscapeRadiusBelowTheStartIsRejected) {
+  const std::string msg = errorOf(edited("  escape_radius_km: 10", "  escape_radius_km: 1"));
+  EXPECT_NE(msg.find("escape_radius_km"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("must exceed the initial radius"), std::string::npos) << msg;
+}
+
+TEST(Scenario, ControllerVariantDefaultsAreTheDocumentedOnes) {
+  // The library has no default (configure() fails unset); the YAML fills the documented one.
+  std::string t = edited("  angle_derivative: exact       # sign(sin(x - x_r)): the exact gradient of the angle distance\n", "");
+  t = t.replace(t.find("  element_origin: centre"), std::string("  element_origin: centre").size(), "");
+  const Scenario sc = parseScenario(t, "s2.yaml", paperDir());
+  EXPECT_EQ(sc.config.controller.origin, kDefaultElementOrigin);
+  EXPECT_EQ(sc.config.controller.qlaw.angleDerivative, kDefaultAngleDerivative);
 }

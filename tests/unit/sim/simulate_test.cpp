@@ -1,0 +1,129 @@
+// Oracles: the loop's own contracts checked from outside. The observer sees exactly the samples
+// the result keeps (and all of them when the result keeps none); a stop request ends the run
+// at the next tick as an incomplete run; a controller whose knowledge makes the gain overflow
+// (sigma so small that g0 underflows) is a non_finite_state event, never a finite-looking
+// sample; a configuration that cannot run is a ConfigError naming the field. The run is built
+// without any YAML: a SimConfig filled in C++ as a user would.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/core/units.hpp"
+#include "srpgnc/sim/simulate.hpp"
+#include "bennu_fixture.hpp"
+
+using namespace srpgnc;
+using namespace srpgnc::sim;
+
+namespace {
+//! S2 with point-mass gravity, two days, built by hand.
+SimConfig s2PointMass(double days = 2.0) {
+  SimConfig c;
+  c.epoch = time::Epoch::fromJulianDate(2460676.5);
+  c.duration = daysToSeconds(days);
+  c.body.mu = 4.0;
+  c.body.orbit = test::bennuHorizons2011();
+  c.body.rotation.pole = frames::PoleModel::kAlongAchZ;
+  c.body.rotation.spinRate = kTwoPi / hoursToSeconds(4.29);
+  c.truth.srpParams = {1.0 / 74.0, 0.5, 2.0 / 3.0, 0.5, 0.5, kLambertianCoefficient};
+  control::FrozenReferenceDesign d;
+  d.a = 2000.0;
+  d.e = 0.0707;
+  d.epoch = c.epoch;
+  d.bodyOrbit = c.body.orbit;
+  control::FrozenReference ref;
+  EXPECT_TRUE(control::designFrozenReference(d, c.body.mu, c.truth.srpParams, c.controller, ref).ok());
+  c.controller.alphaMax = degToRad(15.0);
+  c.controller.origin = control::ElementOrigin::kCentre;
+  c.controller.qlaw.angleDerivative = control::AngleDistanceDerivative::kPaper;
+  Vec3 r, v;
+  orbit::OrbitalElements el = ref.elements;
+  EXPECT_EQ(orbit::cartesianFromElements(el, c.body.mu, r, v), Status::kOk);
+  c.r0_ACH = r + Vec3(ref.xOffset, 0.0, 0.0);
+  c.v0_ACH = v + Vec3(0.0, 0.005, 0.0);
+  c.events.impactRadius = 290.0;
+  return c;
+}
+
+class Recorder final : public SimObserver {
+ public:
+  std::vector<Sample> samples;
+  std::vector<Event> events;
+  long progress = 0;
+  long stopAfter = -1;
+  void onSample(const Sample& s) override { samples.push_back(s); }
+  void onEvent(const Event& e) override { events.push_back(e); }
+  void onProgress(double, double) override { ++progress; }
+  bool stopRequested() override { return stopAfter >= 0 && progress >= stopAfter; }
+};
+}  // namespace
+
+TEST(Simulate, ObserverSeesExactlyTheKeptSamples) {
+  SimConfig c = s2PointMass();
+  Recorder rec;
+  const SimResult kept = simulate(c, rec);
+  ASSERT_FALSE(kept.failed());
+  ASSERT_EQ(rec.samples.size(), kept.samples.size());
+  EXPECT_EQ(kept.sampleCount, static_cast<long>(kept.samples.size()));
+  for (std::size_t k = 0; k < rec.samples.size(); ++k) EXPECT_EQ(rec.samples[k].r_SA_ACH, kept.samples[k].r_SA_ACH);
+  // 2 days at 600 s: samples 0, 600, ..., 172800 s.
+  EXPECT_EQ(kept.samples.size(), 289u);
+  EXPECT_EQ(rec.progress, 575);  // ticks 1..575 (the last tick ends the run)
+  c.keepSamples = false;
+  Recorder streamed;
+  const SimResult lean = simulate(c, streamed);
+  EXPECT_TRUE(lean.samples.empty());
+  ASSERT_EQ(streamed.samples.size(), rec.samples.size());
+  EXPECT_EQ(streamed.samples.back().r_SA_ACH, rec.samples.back().r_SA_ACH);
+  EXPECT_EQ(lean.tEnd, kept.tEnd);
+}
+
+TEST(Simulate, StopRequestEndsAnIncompleteRun) {
+  Recorder rec;
+  rec.stopAfter = 10;
+  const SimResult r = simulate(s2PointMass(), rec);
+  EXPECT_FALSE(r.complete);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].kind, EventKind::kStopped);
+  EXPECT_NEAR(r.events[0].t, 10 * 300.0, 1e-9);
+  EXPECT_FALSE(r.failed());
+}
+
+TEST(Simulate, NonFiniteControllerSignalIsAnEventNotAZero) {
+  // Before: such runs finished with exit 0 and zeros in the CSV.
+  SimConfig c = s2PointMass();
+  c.controller.srp.sigma = 1e-308;  // knowledge only: g0 underflows, the Q-law's x^ overflows
+  Recorder rec;
+  const SimResult r = simulate(c, rec);
+  ASSERT_TRUE(r.failed());
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events.back().kind, EventKind::kNonFiniteState);
+  for (const Sample& s : rec.samples) EXPECT_TRUE(allFinite(s));
+  EXPECT_NE(r.failureMessage().find("non_finite_state"), std::string::npos);
+}
+
+TEST(Simulate, ConfigurationErrorsNameTheField) {
+  const auto message = [](const std::function<void(SimConfig&)>& change) -> std::string {
+    SimConfig c = s2PointMass();
+    change(c);
+    try {
+      (void)simulate(c);
+    } catch (const ConfigError& ex) {
+      return ex.what();
+    }
+    return "(no error)";
+  };
+  EXPECT_NE(message([](SimConfig& c) { c.controller.origin = control::ElementOrigin::kUnset; }).find("controller.origin"),
+            std::string::npos);
+  EXPECT_NE(message([](SimConfig& c) { c.duration = NAN; }).find("duration"), std::string::npos);
+  EXPECT_NE(message([](SimConfig& c) { c.r0_ACH = Vec3(100.0, 0.0, 0.0); }).find("starts inside the body"), std::string::npos);
+  EXPECT_NE(message([](SimConfig& c) {
+              c.truth.gravity = GravityModel::kSphericalHarmonics;
+              c.truth.field.mu = 4.0;
+              c.truth.field.radius = 300.0;
+            }).find("below the field's reference radius"),
+            std::string::npos);
+  EXPECT_NE(message([](SimConfig& c) { c.truth.gravity = GravityModel::kPolyhedron; }).find("truth.polyhedron"), std::string::npos);
+}
