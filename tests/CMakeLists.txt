@@ -50,7 +50,7 @@ add_dependencies(test_sim srpgnc_cli)
 # Packaging: install, then find_package(srpgnc) from a separate project.
 add_test(NAME packaging.find_package
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "consumer: .* ok")
+set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "closed loop: ok.*consumer: .* ok")
 
 srpgnc_add_test_exe(test_control LABEL unit SOURCES
     unit/control/attitude_law_test.cpp

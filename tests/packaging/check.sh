@@ -8,4 +8,5 @@ trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" > /dev/null
 cmake -S "$source_dir/tests/packaging/consumer" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
 cmake --build "$work/build" > /dev/null
+"$work/build/consumer_closed_loop"
 "$work/build/consumer"

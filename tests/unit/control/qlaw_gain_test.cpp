@@ -216,3 +216,21 @@ TEST(QlawGain, SingularAndBadInput) {
     EXPECT_STREQ(st.field, b.field);
   }
 }
+
+TEST(QlawGain, OmegaMaxAnomalyMatchesAnIndependentCubicRootWithoutCancellation) {
+  // Oracle: x = cos f* is the real root in [-1, 0] of e^2 x^3 + 3 e x^2 + (3 + e^2) x + 2 e = 0
+  // (u = x + 1/e solves Cardano's u^3 + u = 2 A, A = (1 - e^2)/(2 e^3)), found here by bisection
+  // in long double: no cube roots, no subtraction of large numbers. Before the fix the printed
+  // form was 50 % wrong at e = 1e-3 (s - A cancels).
+  for (const double e : {1e-4, 3e-4, 1e-3, 1e-2, 0.0707, 0.1, 0.3, 0.5, 0.7, 0.9}) {
+    const long double el = e;
+    const auto cubic = [el](long double x) { return ((el * el * x + 3.0L * el) * x + (3.0L + el * el)) * x + 2.0L * el; };
+    long double lo = -1.0L, hi = 0.0L;  // cubic(-1) = -(1 - e)^3... < 0 and cubic(0) = 2 e > 0
+    for (int it = 0; it < 200; ++it) {
+      const long double mid = 0.5L * (lo + hi);
+      (cubic(mid) < 0.0L ? lo : hi) = mid;
+    }
+    const double oracle = static_cast<double>(0.5L * (lo + hi));
+    EXPECT_NEAR(QlawGain::cosTrueAnomalyOmegaMax(e), oracle, 1e-13 * std::abs(oracle)) << "e = " << e;  // measured <= 4e-16 rel
+  }
+}
