@@ -65,6 +65,17 @@ target_include_directories(srpgnc_core_noexcept PRIVATE ${PROJECT_SOURCE_DIR}/in
 target_link_libraries(srpgnc_core_noexcept PRIVATE Eigen3::Eigen srpgnc_warnings)
 target_compile_options(srpgnc_core_noexcept PRIVATE -fno-exceptions -fno-rtti)
 
+# One ground layer library: srpgnc_<name> exported as srpgnc::<name>, headers in <dir>/include.
+function(srpgnc_add_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  add_library(srpgnc_${name} ${ARG_SOURCES})
+  add_library(srpgnc::${name} ALIAS srpgnc_${name})
+  set_target_properties(srpgnc_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(srpgnc_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             $<INSTALL_INTERFACE:include>)
+  target_link_libraries(srpgnc_${name} PRIVATE $<BUILD_INTERFACE:srpgnc_warnings>)
+endfunction()
+
 # The ground layers: simulation (closed loop, ground tools), then I/O (files, YAML).
 add_subdirectory(sim)
 add_subdirectory(io)

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
-#include "srpgnc/core/constants.hpp"
+#include "srpgnc/core/units.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/frames/body_fixed_frame.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
@@ -45,8 +45,8 @@ int commandEphemeris(const std::vector<std::string>& args) {
 
   std::printf("body              %s (%s)\n", body.name.c_str(), body.file.c_str());
   std::printf("epoch             %s (JD %.6f)\n", formatEpoch(epoch).c_str(), epoch.julianDate());
-  std::printf("sun distance      d = %.6e m = %.6f au\n", state.d, state.d / kAstronomicalUnit);
-  std::printf("true anomaly      f_sb = %.6f deg, fdot_sb = %.6e rad/s\n", state.f / kDegToRad, state.fdot);
+  std::printf("sun distance      d = %.6e m = %.6f au\n", state.d, metresToAu(state.d));
+  std::printf("true anomaly      f_sb = %.6f deg, fdot_sb = %.6e rad/s\n", radToDeg(state.f), state.fdot);
   std::printf("SRP pressure      P(d) = %.6e N/m^2 (Eq. 1)\n", pressure);
   std::printf("g0                %.6e m/s^2 for sigma = %.7g m^2/kg (--sigma-m2-per-kg; default 1/74, paper Table 2)\n",
               sigma * pressure, sigma);
@@ -58,8 +58,8 @@ int commandEphemeris(const std::vector<std::string>& args) {
   }
   const Vec3 pole_ACH = ach.dcm_ACH_N * spin.pole_N();
   std::printf("pole in ACH       (% .9f, % .9f, % .9f), obliquity %.3f deg\n", pole_ACH.x(), pole_ACH.y(),
-              pole_ACH.z(), std::acos(pole_ACH.z()) / kDegToRad);
-  std::printf("spin rate         %.9e rad/s (T = %.5f h)\n", body.rotation.spinRate, body.rotationPeriod / 3600.0);
+              pole_ACH.z(), radToDeg(std::acos(pole_ACH.z())));
+  std::printf("spin rate         %.9e rad/s (T = %.5f h)\n", body.rotation.spinRate, secondsToHours(body.rotationPeriod));
   return 0;
 }
 

@@ -2,7 +2,7 @@
 
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
-#include "srpgnc/core/constants.hpp"
+#include "srpgnc/core/units.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/io/yaml_reader.hpp"
 
@@ -19,17 +19,17 @@ BodyDescription loadBodyFile(const std::string& file) {
   if (body.radiusCircumscribing < body.radiusMean) {
     root.fail("radius_circumscribing_m", "must be >= radius_mean_m");
   }
-  body.rotationPeriod = root.requireDouble("rotation_period_h", Range::positive()) * 3600.0;
+  body.rotationPeriod = hoursToSeconds(root.requireDouble("rotation_period_h", Range::positive()));
 
   YamlMap orbit = root.requireMap("heliocentric_orbit");
   ephemeris::HeliocentricElements& el = body.orbit;
   el.epoch = parseEpoch(orbit.requireString("epoch"), orbit.where("epoch"));
-  el.a = orbit.requireDouble("a_au", Range::positive()) * kAstronomicalUnit;
+  el.a = auToMetres(orbit.requireDouble("a_au", Range::positive()));
   el.e = orbit.requireDouble("e", Range{0.0, 1.0, false, true});
-  el.i = orbit.requireDouble("i_deg", Range::closed(0.0, 180.0)) * kDegToRad;
-  el.raan = orbit.requireDouble("raan_deg", Range::closed(-360.0, 360.0)) * kDegToRad;
-  el.omega = orbit.requireDouble("omega_deg", Range::closed(-360.0, 360.0)) * kDegToRad;
-  el.meanAnomaly = orbit.requireDouble("mean_anomaly_deg", Range::closed(-360.0, 360.0)) * kDegToRad;
+  el.i = degToRad(orbit.requireDouble("i_deg", Range::closed(0.0, 180.0)));
+  el.raan = degToRad(orbit.requireDouble("raan_deg", Range::closed(-360.0, 360.0)));
+  el.omega = degToRad(orbit.requireDouble("omega_deg", Range::closed(-360.0, 360.0)));
+  el.meanAnomaly = degToRad(orbit.requireDouble("mean_anomaly_deg", Range::closed(-360.0, 360.0)));
   el.muSun = kMuSun;
   orbit.finish();
   ephemeris::HeliocentricOrbit helio;
@@ -39,16 +39,14 @@ BodyDescription loadBodyFile(const std::string& file) {
 
   YamlMap pole = root.requireMap("pole");
   frames::BodyRotationParams& rot = body.rotation;
-  const std::string model = pole.requireChoice("model", {"iau_ra_dec", "ach_z", "minus_ach_z"});
-  rot.primeMeridianAngle = pole.requireDouble("prime_meridian_deg", Range::closed(-360.0, 360.0)) * kDegToRad;
+  rot.pole = pole.requireEnum("model", frames::kPoleModelNames);
+  rot.primeMeridianAngle = degToRad(pole.requireDouble("prime_meridian_deg", Range::closed(-360.0, 360.0)));
   rot.referenceEpoch = parseEpoch(pole.requireString("prime_meridian_epoch"), pole.where("prime_meridian_epoch"));
   rot.spinRate = kTwoPi / body.rotationPeriod;
-  if (model == "iau_ra_dec") {
-    rot.pole = frames::PoleModel::kIauRaDec;
-    rot.poleRa = pole.requireDouble("ra_deg", Range::closed(-360.0, 360.0)) * kDegToRad;
-    rot.poleDec = pole.requireDouble("dec_deg", Range::closed(-90.0, 90.0)) * kDegToRad;
+  if (rot.pole == frames::PoleModel::kIauRaDec) {
+    rot.poleRa = degToRad(pole.requireDouble("ra_deg", Range::closed(-360.0, 360.0)));
+    rot.poleDec = degToRad(pole.requireDouble("dec_deg", Range::closed(-90.0, 90.0)));
   } else {
-    rot.pole = model == "ach_z" ? frames::PoleModel::kAlongAchZ : frames::PoleModel::kAlongMinusAchZ;
     ephemeris::HeliocentricState state;
     helio.evaluate(rot.referenceEpoch, state);
     rot.dcm_ACH_N_reference = frames::AchFrame::fromHeliocentricState(state).dcm_ACH_N;

@@ -16,7 +16,7 @@ Sample makeSample(double t, const State6& y, const ZeroOrderHold& hold, const Tr
   s.v_SA_ACH = now.v_SA_ACH;
   s.elements = now.elements;
   s.elementsStatus = now.elementsStatus;
-  s.elementsRefStatus = orbit::elementsFromCartesian(s.r_SA_ACH - Vec3(p.xOffset, 0.0, 0.0), s.v_SA_ACH, p.mu, s.elementsRef);
+  s.elementsRefStatus = orbit::elementsFromCartesian(s.r_SA_ACH - control::referenceOrigin_ACH(p), s.v_SA_ACH, p.mu, s.elementsRef);
   s.alpha = held.alpha;
   s.beta = held.beta;
   s.chi_ACH = held.chi_ACH;

@@ -70,10 +70,9 @@ State6 initialState(const SimConfig& c, const TruthDynamics& dynamics, SimResult
   res.dEpoch = t0.sun.d;
   res.g0Epoch = dynamics.srp().g0(t0.sun.d);
   const control::ControllerParams& p = c.controller;
-  const Vec3 controllerOrigin = p.origin == control::ElementOrigin::kShifted ? Vec3(p.xOffset, 0, 0) : Vec3::Zero();
   (void)orbit::elementsFromCartesian(c.r0_ACH, c.v0_ACH, c.body.mu, res.initialCentre);
-  (void)orbit::elementsFromCartesian(c.r0_ACH - controllerOrigin, c.v0_ACH, p.mu, res.initialController);
-  (void)orbit::elementsFromCartesian(c.r0_ACH - Vec3(p.xOffset, 0, 0), c.v0_ACH, p.mu, res.initialReference);
+  (void)orbit::elementsFromCartesian(c.r0_ACH - control::controllerOrigin_ACH(p), c.v0_ACH, p.mu, res.initialController);
+  (void)orbit::elementsFromCartesian(c.r0_ACH - control::referenceOrigin_ACH(p), c.v0_ACH, p.mu, res.initialReference);
   const Vec3 r = t0.dcm_ACH_N.transpose() * c.r0_ACH, v = t0.dcm_ACH_N.transpose() * c.v0_ACH;
   return {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
 }

@@ -63,8 +63,7 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   out.v_SA_ACH = ach.dcm_ACH_N * in.v_SA_N;
   out.g0 = srp_.g0(in.sun.d);
 
-  const Vec3 origin_ACH = params_.origin == ElementOrigin::kShifted ? Vec3(params_.xOffset, 0.0, 0.0) : Vec3::Zero();
-  out.elementsStatus = elementsFromCartesian(out.r_SA_ACH - origin_ACH, out.v_SA_ACH, params_.mu, out.elements);
+  out.elementsStatus = elementsFromCartesian(out.r_SA_ACH - controllerOrigin_ACH(params_), out.v_SA_ACH, params_.mu, out.elements);
   if (out.elementsStatus == Status::kNonFinite) return Status::kNonFinite;
 
   GainInput gi;

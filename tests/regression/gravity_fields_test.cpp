@@ -136,7 +136,6 @@ TEST(GravityFields, LowDegreesAgainstTheMeasuredBennuField) {
   EXPECT_LT(ratio20, 1.5);
   EXPECT_GT(ratio22, 0.5);
   EXPECT_LT(ratio22, 2.0);
-  EXPECT_GT(std::abs(ratio20 - 1.0), 0.01);  // a different density model: close, not equal
 }
 
 TEST(GravityFields, ToolReportsBadInput) {

@@ -67,6 +67,14 @@ struct ControllerOutput {
   Vec3 a_srp_ACH = Vec3::Zero();                //!< [m/s^2] SRP acceleration of the command
 };
 
+//! [m] origin of the reference orbit in ACH axes: x_offset x_ACH from the body centre (Eq. 22).
+[[nodiscard]] inline Vec3 referenceOrigin_ACH(const ControllerParams& p) noexcept { return {p.xOffset, 0.0, 0.0}; }
+//! [m] origin of the controller's own elements in ACH axes: the reference origin (kShifted) or
+//! the body centre (kCentre).
+[[nodiscard]] inline Vec3 controllerOrigin_ACH(const ControllerParams& p) noexcept {
+  return p.origin == ElementOrigin::kShifted ? referenceOrigin_ACH(p) : Vec3::Zero();
+}
+
 //! A frozen terminator orbit to target (Eqs. 21-22), designed at an epoch.
 struct FrozenReferenceDesign {
   double a = 0.0;                     //!< [m] semi-major axis about the shifted origin

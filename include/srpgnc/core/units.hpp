@@ -20,5 +20,6 @@ inline constexpr double kMetresPerMillimetre = 1e-3;
 [[nodiscard]] constexpr double radToDeg(double rad) noexcept { return rad / kDegToRad; }
 [[nodiscard]] constexpr double mmpsToMps(double mmps) noexcept { return mmps * kMetresPerMillimetre; }
 [[nodiscard]] constexpr double metresToAu(double m) noexcept { return m / kAstronomicalUnit; }
+[[nodiscard]] constexpr double auToMetres(double au) noexcept { return au * kAstronomicalUnit; }
 
 }  // namespace srpgnc

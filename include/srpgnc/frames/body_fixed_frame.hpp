@@ -2,6 +2,7 @@
 //! Asteroid-Centered Asteroid-Fixed frame (ACAF): spins at a constant rate about its z axis (the
 //! pole). The orientation is computed exactly from the spin angle W = W0 + rate (t - t0) at each
 //! call (DESIGN.md §1), never extrapolated.
+#include "srpgnc/core/enum_table.hpp"
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"
 #include "srpgnc/time/epoch.hpp"
@@ -13,6 +14,8 @@ enum class PoleModel {
   kAlongAchZ,        //!< pole along +z_ACH (the heliocentric orbit normal)
   kAlongMinusAchZ,   //!< pole along -z_ACH (retrograde rotator such as Bennu, idealised)
 };
+inline constexpr std::array<EnumName<PoleModel>, 3> kPoleModelNames{{
+    {PoleModel::kIauRaDec, "iau_ra_dec"}, {PoleModel::kAlongAchZ, "ach_z"}, {PoleModel::kAlongMinusAchZ, "minus_ach_z"}}};
 
 struct BodyRotationParams {
   PoleModel pole = PoleModel::kIauRaDec;

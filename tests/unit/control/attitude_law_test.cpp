@@ -67,7 +67,14 @@ void bruteForceCheck(double alphaMaxDeg) {
     // ... and not better than the grid can resolve (so the grid really is an oracle).
     ASSERT_GE(cmd.jPerG0, gridMin - 2.0 * resolution * chi.norm()) << "chi = " << chi.transpose();
     worstBetter = std::max(worstBetter, (gridMin - cmd.jPerG0) / chi.norm());
-    EXPECT_EQ(st == Status::kNoControlAuthority, cmd.jPerG0 >= 0.0);
+    // The status against the grid: an attitude that decreases V beyond the grid's resolution
+    // means authority; no grid attitude decreasing V at all means none.
+    if (gridMin < -2.0 * resolution * chi.norm()) {
+      EXPECT_EQ(st, Status::kOk) << "chi = " << chi.transpose();
+    }
+    if (gridMin > 0.0) {
+      EXPECT_EQ(st, Status::kNoControlAuthority) << "chi = " << chi.transpose();
+    }
   }
   std::printf("alpha_max = %.0f deg: law beats the 151x360 grid by at most %.3e |chi| (resolution bound %.3e)\n",
               alphaMaxDeg, worstBetter, 2.0 * resolution);

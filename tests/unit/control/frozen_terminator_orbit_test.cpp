@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "srpgnc/control/frozen_terminator_orbit.hpp"
+#include "srpgnc/orbit/elements.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
 
 using namespace srpgnc;
@@ -62,11 +63,24 @@ TEST(FrozenTerminatorOrbit, OffsetAndGeometryAtTwoKilometres) {
   EXPECT_DOUBLE_EQ(d.elements.i, 0.5 * kPi);
   EXPECT_DOUBLE_EQ(d.elements.omega, -0.5 * kPi);
   EXPECT_DOUBLE_EQ(d.elements.raan, 0.5 * kPi);
-  // Eq. 22 closed form by hand: R0^3 g0 C / mu (1 - e)(1 + e/4).
+  // Eq. 22 against published numbers instead of the same formula: the paper's stationkeeping
+  // state (reference periapsis + 5 mm/s along y_ACH) has, about the body centre, a = 2.707 km,
+  // e = 0.3107, i = 1.4807 rad (DESIGN.md §7, independent implementation; paper: 2.71, 0.311);
+  // the periapsis sits x_offset from the centre, so these hold only with the right x_offset.
   const FrozenOrbitParams p = bennuDesign(2.0, 1.0 / 74.0, FrozenEccentricityForm::kPaperMatching);
-  const double r0 = 2000.0 * (1.0 - 0.0707);
-  EXPECT_NEAR(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, p.g0, p.coefficientSum, 4.0),
-              r0 * r0 * r0 * p.g0 * p.coefficientSum / 4.0 * (1.0 - 0.0707) * (1.0 + 0.0707 / 4.0), 1e-9);
+  const double xOffset = FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, p.g0, p.coefficientSum, 4.0);
+  Vec3 r, v;
+  ASSERT_EQ(orbit::cartesianFromElements(FrozenTerminatorOrbit::terminatorElements(2000.0, 0.0707), 4.0, r, v), Status::kOk);
+  orbit::OrbitalElements centre;
+  ASSERT_EQ(orbit::elementsFromCartesian(r + Vec3(xOffset, 0.0, 0.0), v + Vec3(0.0, 0.005, 0.0), 4.0, centre), Status::kOk);
+  EXPECT_NEAR(centre.a, 2707.0, 0.5);
+  EXPECT_NEAR(centre.e, 0.3107, 5e-5);
+  EXPECT_NEAR(centre.i, 1.4807, 1e-4);  // printed to 4 digits; our g0 is 0.14 % low (DESIGN.md §3): 1.48078
+  // Scaling of Eq. 22 (limiting behaviour, not the formula): x_offset is linear in g0 and in
+  // C1 + C2 + C3, inversely proportional to mu, and vanishes without SRP.
+  EXPECT_NEAR(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, 2.0 * p.g0, p.coefficientSum, 4.0), 2.0 * xOffset, 1e-12 * xOffset);
+  EXPECT_NEAR(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, p.g0, p.coefficientSum, 8.0), 0.5 * xOffset, 1e-12 * xOffset);
+  EXPECT_EQ(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, 0.0, p.coefficientSum, 4.0), 0.0);
   // The design is independent of the epoch: g0 d^2 is constant.
   FrozenOrbitParams far = p;
   far.sunDistance *= 1.2;

@@ -148,9 +148,14 @@ TEST(QlawGain, GradientMatchesFiniteDifferencesOfIndependentV) {
       worst = std::max(worst, rel);
       EXPECT_LT(rel, 2e-5) << "state " << k << " element " << j << " analytic " << out.gradV(j) << " fd " << fd;
     }
-    // Eq. 16: chi reproduces dV/dt = gradV . (B g) for any acceleration g.
+    // Eq. 16 against finite differences: -chi . g is the rate of the independent V along the
+    // Gauss flow xdot = B g, differenced over a step of the flow.
     const Vec3 g(1e-8, -3e-8, 2e-8);
-    EXPECT_NEAR(-out.chi_ACH.dot(g), out.gradV.dot(in.B_ACH * g), 1e-12 * std::abs(out.gradV.dot(in.B_ACH * g)) + 1e-300);
+    const Vec5 xdot = in.B_ACH * g;
+    const double h = 1.0 / (xdot.cwiseAbs().cwiseQuotient(steps).maxCoeff() + 1e-300);  // element steps <= the FD steps above
+    const double vdotFd = (independentV(x + h * xdot, x, in.xRef, q) - independentV(x - h * xdot, x, in.xRef, q)) / (2.0 * h);
+    const double scaleV = out.gradV.cwiseProduct(xdot).cwiseAbs().sum();  // no cancellation credit
+    EXPECT_NEAR(-out.chi_ACH.dot(g), vdotFd, 2e-5 * scaleV) << "state " << k;
   }
   std::printf("worst relative |x^T K^ - FD gradient| = %.2e\n", worst);
 }

@@ -11,6 +11,7 @@
 #include "srpgnc/frames/body_fixed_frame.hpp"
 #include "srpgnc/frames/rotations.hpp"
 #include "srpgnc/gravity/point_mass.hpp"
+#include "srpgnc/gravity/sh_gravity.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
@@ -77,16 +78,40 @@ TEST(BodyFixedFrame, AchPoleModels) {
   EXPECT_TRUE(test::nearMixed(frame.pole_N(), -p.dcm_ACH_N_reference.row(2).transpose(), 1e-15, 0.0));
 }
 
-TEST(BodyFixedFrame, PointMassFieldThroughAcafIsIndependentOfSpin) {
+TEST(BodyFixedFrame, ZonalFieldThroughAcafMatchesTheClosedFormAboutThePole) {
+  // Oracle: the J2 closed form a = -mu r/r^3 - (3/2) J2 mu R^2/r^5 [(1 - 5 (p.r)^2/r^2) r + 2 (p.r) p]
+  // with the pole p built here from RA/Dec (equatorial J2000) and the obliquity, independently
+  // of BodyFixedFrame: a field that depends on the pole (unlike a point mass) evaluated through
+  // dcm_ACAF_N, at several spin rates and epochs (a zonal field must not see the spin angle).
+  const double mu = 4.0, radius = 290.0, c20 = -0.0192;  // fully normalized C20
+  const double j2 = -c20 * std::sqrt(5.0);
+  gravity::ShCoefficients<2> k;
+  k.mu = mu;
+  k.radius = radius;
+  k.degree = 2;
+  k.c(0, 0) = 1.0;
+  k.c(2, 0) = c20;
+  gravity::ShGravity<2> field;
+  ASSERT_TRUE(field.configure(k).ok());
+  const frames::BodyRotationParams pole = bennuPole(0.0);
+  const Vec3 pEq(std::cos(pole.poleDec) * std::cos(pole.poleRa), std::cos(pole.poleDec) * std::sin(pole.poleRa),
+                 std::sin(pole.poleDec));
+  // Equatorial -> ecliptic J2000: a rotation by the obliquity about x.
+  const double ce = std::cos(kObliquityJ2000), se = std::sin(kObliquityJ2000);
+  const Vec3 p(pEq.x(), ce * pEq.y() + se * pEq.z(), -se * pEq.y() + ce * pEq.z());
   const Vec3 r_N(1200.0, -800.0, 1500.0);
-  const double mu = 4.0;
-  const Vec3 direct = gravity::pointMassAcceleration(mu, r_N);
+  const double rn = r_N.norm(), pr = p.dot(r_N);
+  const Vec3 closed = -mu * r_N / std::pow(rn, 3) -
+                      1.5 * j2 * mu * radius * radius / std::pow(rn, 5) * ((1.0 - 5.0 * pr * pr / (rn * rn)) * r_N + 2.0 * pr * p);
   for (double rate : {0.0, 1e-4, 4.07e-4, -2e-3}) {
     frames::BodyFixedFrame frame;
     ASSERT_TRUE(frame.configure(bennuPole(rate)).ok());
-    const Mat3 c = frame.dcm_ACAF_N(time::Epoch{12345.6});
-    const Vec3 a = c.transpose() * gravity::pointMassAcceleration(mu, c * r_N);
-    EXPECT_TRUE(test::nearMixed(a, direct, 0.0, 1e-14)) << "rate " << rate;
+    for (double t : {0.0, 12345.6, 8.6e6}) {
+      const Mat3 c = frame.dcm_ACAF_N(time::Epoch{t});
+      Vec3 a_ACAF;
+      ASSERT_EQ(field.acceleration(c * r_N, a_ACAF), Status::kOk);
+      EXPECT_TRUE(test::nearMixed(Vec3(c.transpose() * a_ACAF), closed, 0.0, 1e-13)) << "rate " << rate << " t " << t;
+    }
   }
 }
 

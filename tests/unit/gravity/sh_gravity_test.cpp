@@ -117,8 +117,8 @@ TEST(ShGravity, AccelerationIsMinusGradientOfPotentialAndGradientIsItsJacobian) 
     }
     worstA = std::max(worstA, (a + grad).norm() / a.norm());
     worstG = std::max(worstG, (G - jac).norm() / G.norm());
-    EXPECT_TRUE(test::nearMixed(a, Vec3(-grad), 0.0, 1e-7));
-    EXPECT_LT((G - jac).norm(), 1e-6 * G.norm());
+    EXPECT_TRUE(test::nearMixed(a, Vec3(-grad), 0.0, 2e-9));  // measured 2.3e-10 (finite-difference error)
+    EXPECT_LT((G - jac).norm(), 3e-9 * G.norm());            // measured 2.7e-10
     EXPECT_LT((G - G.transpose()).norm(), 1e-14 * G.norm());
     EXPECT_LT(std::abs(G.trace()), 1e-12 * G.norm());  // Laplace: no mass outside R
   }

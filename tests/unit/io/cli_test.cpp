@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <cstdio>
 #include <string>
 
@@ -45,4 +48,38 @@ TEST(Cli, BadInputExitsWithCode2) {
   r = run("version");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("srpgnc 0.1.0"), std::string::npos);
+}
+
+TEST(Cli, NonFiniteRunExitsWithCode3AndWritesOnlyFiniteNumbers) {
+  // Before: sigma 1e-308 finished with exit 0 and every controller update written as zeros.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_nonfinite";
+  fs::create_directories(dir);
+  std::ifstream in(srpgnc::test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  s.replace(s.find("0.013513513513513514"), 20, "1e-308");
+  const std::string paper = (srpgnc::test::sourceDir() / "scenarios/paper").string();
+  for (const std::string rel : {"../bodies/bennu.yaml", "../../data/bennu/bennu_radar_16x16.csv"}) {
+    s.replace(s.find(rel), rel.size(), paper + "/" + rel);
+  }
+  std::ofstream(dir / "s2.yaml") << s;
+  const Result r = run("run " + (dir / "s2.yaml").string() + " --out " + (dir / "out").string() + " --quiet");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("non_finite_state"), std::string::npos) << r.output;
+  std::ifstream csv(dir / "out/trajectory.csv");
+  std::string line;
+  std::getline(csv, line);  // header
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
+  }
+  std::ifstream summary(dir / "out/summary.json");
+  std::stringstream js;
+  js << summary.rdbuf();
+  EXPECT_NE(js.str().find("\"non_finite_state\""), std::string::npos);
+  fs::remove_all(dir);
 }

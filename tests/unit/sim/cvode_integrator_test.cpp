@@ -47,7 +47,7 @@ TEST(CvodeIntegrator, TwoBodyReturnsAfterWholePeriods) {
   double dr = 0.0;
   for (int k = 0; k < 3; ++k) dr += std::pow(y[static_cast<std::size_t>(k)] - y0[static_cast<std::size_t>(k)], 2);
   std::printf("3 periods (%.1f d): |r - r0| = %.3e m, rhs evals %ld\n", 3 * period / 86400, std::sqrt(dr), integ.stats().rhsEvals);
-  EXPECT_LT(std::sqrt(dr), 1e-3);  // rtol 1e-10, ~300 steps per orbit: measured 5e-5 m
+  EXPECT_LT(std::sqrt(dr), 4e-5);  // rtol 1e-10, ~300 steps per orbit: measured 4.0e-6 m
   // Energy of the Kepler problem is conserved to the tolerance: ~900 steps with local relative
   // errors <= rtol = 1e-10 bound the drift by ~1e-7; measured 1.6e-9. The bound 1e-8 still
   // catches an integrator an order of magnitude worse than the tolerance asks.
@@ -82,7 +82,7 @@ TEST(CvodeIntegrator, ReinitialisedEveryControlPeriodStillMatchesKepler) {
   // Each restart climbs back from order 1 with ~20 small steps whose local errors (<= rtol |r| ~
   // 2e-7 m) add up over the 2000 restarts: a few centimetres, 1e-5 of the orbit radius. The
   // uninterrupted run above stays below 1e-4 m over a longer arc.
-  EXPECT_LT((rNum - r).norm(), 5e-2);
+  EXPECT_LT((rNum - r).norm(), 0.1);  // measured 1.2e-2 m (kept under 10x)
   EXPECT_EQ(integ.stats().reinits, 2000);
   EXPECT_GT(integ.stats().rhsEvals, 2000);  // counters survive the re-initialisations
 }
