@@ -16,3 +16,5 @@ target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings)
 # Studies behind the numbers in docs/ (run by hand; not part of ctest).
 add_executable(capture_study studies/capture_study.cpp)
 target_link_libraries(capture_study PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
+add_executable(work_precision studies/work_precision.cpp)
+target_link_libraries(work_precision PRIVATE srpgnc::io srpgnc_warnings)

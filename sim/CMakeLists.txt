@@ -3,6 +3,7 @@
 find_package(SUNDIALS 6.4 REQUIRED)
 srpgnc_add_layer(sim SOURCES
     src/cvode_integrator.cpp
+    src/erk_integrator.cpp
     src/sim_config.cpp
     src/events.cpp
     src/truth_dynamics.cpp
@@ -13,5 +14,5 @@ srpgnc_add_layer(sim SOURCES
     src/polyhedron_model.cpp
     src/shape_harmonics.cpp)
 target_link_libraries(srpgnc_sim PUBLIC srpgnc::srpgnc PRIVATE
-    SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared
+    SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared
     SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)

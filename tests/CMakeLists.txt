@@ -41,7 +41,7 @@ srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
     unit/io/scenario_test.cpp)
 add_dependencies(test_io srpgnc_cli)
 srpgnc_add_test_exe(test_sim LABEL unit LIBS srpgnc::io SOURCES
-    unit/sim/cvode_integrator_test.cpp
+    unit/sim/integrator_test.cpp
     unit/sim/convergence_test.cpp
     unit/sim/simulate_test.cpp
     unit/sim/shape_harmonics_test.cpp)

@@ -252,6 +252,12 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     o.rtol = m->optionalDouble("rtol", o.rtol, Range{1e-14, 1e-3, false, false});
     o.atolPosition = m->optionalDouble("atol_position_m", o.atolPosition, Range::positive());
     o.atolVelocity = m->optionalDouble("atol_velocity_mps", o.atolVelocity, Range::positive());
+    if (m->has("fixed_step_s") || o.method == sim::IntegratorOptions::Method::kRk4) {
+      o.fixedStep = m->requireDouble("fixed_step_s", Range{1e-3, 86400.0, true, true});
+      if (o.method == sim::IntegratorOptions::Method::kCvodeAdams || o.method == sim::IntegratorOptions::Method::kCvodeBdf) {
+        m->fail("fixed_step_s", "applies to the erk_* methods and rk4 only (CVODE chooses its own steps)");
+      }
+    }
     o.maxSteps = m->optionalInt("max_steps", static_cast<int>(o.maxSteps), 1, 100000000);
     m->finish();
   }

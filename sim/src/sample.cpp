@@ -4,11 +4,9 @@
 
 namespace srpgnc::sim {
 
-Sample makeSample(double t, const State6& y, const ZeroOrderHold& hold, const TruthDynamics& dynamics) noexcept {
-  const control::ControllerInput in = hold.input(t, y);
-  control::ControllerOutput now;
+Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDynamics& dynamics) noexcept {
   Sample s;
-  s.controllerStatus = hold.controller().step(in, now);
+  const control::ControllerOutput& now = hold.evaluate(t, y, s.controllerStatus);
   const control::ControllerOutput& held = hold.held();
   const control::ControllerParams& p = hold.controller().params();
   s.t = t;
@@ -22,8 +20,9 @@ Sample makeSample(double t, const State6& y, const ZeroOrderHold& hold, const Tr
   s.chi_ACH = held.chi_ACH;
   s.V = now.V;
   // Control part of dV/dt at this state under the command in force (truth SRP of the held attitude).
-  s.vDotControl = -now.chi_ACH.dot(dynamics.srp().accelerationACH(held.alpha, held.beta, in.sun.d));
-  s.dSun = in.sun.d;
+  const double d = dynamics.at(t).sun.d;
+  s.vDotControl = -now.chi_ACH.dot(dynamics.srp().accelerationACH(held.alpha, held.beta, d));
+  s.dSun = d;
   s.g0 = now.g0;
   s.energy = 0.5 * s.v_SA_ACH.squaredNorm() - dynamics.mu() / s.r_SA_ACH.norm();
   return s;

@@ -25,6 +25,8 @@ void checkConfig(const SimConfig& c) {
   require(positiveFinite(c.controlPeriod), "controlPeriod", "must be finite and > 0");
   require(positiveFinite(c.outputCadence), "outputCadence", "must be finite and > 0");
   require(positiveFinite(c.body.mu), "body.mu", "must be finite and > 0");
+  require(c.integrator.method != IntegratorOptions::Method::kRk4 || positiveFinite(c.integrator.fixedStep),
+          "integrator.fixedStep", "must be finite and > 0 for rk4");
   require(c.r0_ACH.allFinite() && c.v0_ACH.allFinite(), "r0_ACH/v0_ACH", "must be finite");
   require(positiveFinite(c.events.impactRadius), "events.impactRadius", "must be finite and > 0");
   require(positiveFinite(c.events.escapeRadius), "events.escapeRadius", "must be finite and > 0");

@@ -19,7 +19,7 @@ bool sameTime(double a, double b) { return std::abs(a - b) <= kTimeMatchRelative
 //! monitor, to the result and to the observer.
 class SampleRecorder {
  public:
-  SampleRecorder(const SimConfig& config, const ZeroOrderHold& hold, const TruthDynamics& dynamics, SimObserver& observer,
+  SampleRecorder(const SimConfig& config, ZeroOrderHold& hold, const TruthDynamics& dynamics, SimObserver& observer,
                  SimResult& result)
       : config_(config), hold_(hold), dynamics_(dynamics), observer_(observer), result_(result),
         convergence_(config.controller.reference, config.controller.mu, config.outputCadence) {}
@@ -57,7 +57,7 @@ class SampleRecorder {
 
  private:
   const SimConfig& config_;
-  const ZeroOrderHold& hold_;
+  ZeroOrderHold& hold_;
   const TruthDynamics& dynamics_;
   SimObserver& observer_;
   SimResult& result_;
@@ -106,24 +106,26 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
   ZeroOrderHold hold(config, dynamics);
   const EventFunctions events(config.events, config.body.mu);
   SampleRecorder recorder(config, hold, dynamics, observer, res);
-  CvodeIntegrator integrator(
+  const std::unique_ptr<Integrator> integrator = makeIntegrator(
       config.integrator, [&dynamics](double t, const State6& y, State6& dy) { return dynamics.rhs(t, y, dy); },
       events.count(), [&events](double, const State6& y, double* g) { events.evaluate(y, g); });
   State6 y = initialState(config, dynamics, res);
   double t = 0.0;
   bool stopped = false;
   try {
-    integrator.reset(t, y);
+    integrator->reset(t, y);
     hold.update(t, y);
+    observer.onControlUpdate(t, hold.held());
     stopped = !recorder.record(t, y, true);
     for (long tick = 1; !stopped; ++tick) {
       const double tTick = std::min(static_cast<double>(tick) * config.controlPeriod, config.duration);
+      dynamics.beginSegment(t, tTick);
       while (!stopped) {  // outputs up to the tick
         const double tOut = recorder.nextOutputTime();
-        const bool root = integrator.advance(std::min(tOut, tTick), tTick, t, y) == CvodeIntegrator::Outcome::kRoot;
+        const bool root = integrator->advance(std::min(tOut, tTick), tTick, t, y) == Integrator::Outcome::kRoot;
         if (root) {
           for (int k = 0; k < events.count(); ++k) {
-            if (integrator.rootsFound()[static_cast<std::size_t>(k)] != 0) {
+            if (integrator->rootsFound()[static_cast<std::size_t>(k)] != 0) {
               SampleRecorder::addEvent(res, observer, {events.kind(k), t, ""});
             }
           }
@@ -136,7 +138,8 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
       }
       if (stopped || t >= config.duration || sameTime(t, config.duration)) break;
       hold.update(t, y);
-      integrator.reset(t, y);  // the right-hand side jumps: restart the multistep history
+      observer.onControlUpdate(t, hold.held());
+      integrator->reset(t, y);  // the right-hand side jumps: restart the multistep history
       observer.onProgress(t, config.duration);
       if (observer.stopRequested()) {
         SampleRecorder::addEvent(res, observer, {EventKind::kStopped, t, "stop requested"});
@@ -149,7 +152,7 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
     SampleRecorder::addEvent(res, observer, {EventKind::kNumericalFailure, t, ex.what()});
   }
   res.convergence = recorder.convergence();
-  res.solver = integrator.stats();
+  res.solver = integrator->stats();
   res.control = hold.stats();
   res.insideReferenceSphereEvaluations = dynamics.insideReferenceSphereEvaluations();
   res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();

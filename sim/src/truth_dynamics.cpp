@@ -20,10 +20,37 @@ TruthDynamics::TruthDynamics(const SimConfig& config) : config_(&config), mu_(co
   if (config.truth.gravity == GravityModel::kSphericalHarmonics) require(sh_.configure(config.truth.field), "truth.field");
 }
 
+void TruthDynamics::beginSegment(double t0, double t1) noexcept {
+  segment_.t0 = t0;
+  segment_.t1 = t1;
+  helio_.evaluate(config_->epoch.plusSeconds(t0), segment_.s0);
+  helio_.evaluate(config_->epoch.plusSeconds(t1), segment_.s1);
+}
+
+ephemeris::HeliocentricState TruthDynamics::sunAt(double t) const noexcept {
+  ephemeris::HeliocentricState s;
+  const Segment& g = segment_;
+  const double h = g.t1 - g.t0;
+  if (!(h > 0.0) || t < g.t0 || t > g.t1) {
+    helio_.evaluate(config_->epoch.plusSeconds(t), s);
+    return s;
+  }
+  // Cubic Hermite on [t0, t1] from the exact positions and velocities at the ends.
+  const double u = (t - g.t0) / h, u2 = u * u, u3 = u2 * u;
+  const double h00 = 2.0 * u3 - 3.0 * u2 + 1.0, h10 = u3 - 2.0 * u2 + u, h01 = -2.0 * u3 + 3.0 * u2, h11 = u3 - u2;
+  const double d00 = 6.0 * u2 - 6.0 * u, d10 = 3.0 * u2 - 4.0 * u + 1.0, d01 = -d00, d11 = 3.0 * u2 - 2.0 * u;
+  s.r_AO_N = h00 * g.s0.r_AO_N + h10 * h * g.s0.v_AO_N + h01 * g.s1.r_AO_N + h11 * h * g.s1.v_AO_N;
+  s.v_AO_N = (d00 * g.s0.r_AO_N + d01 * g.s1.r_AO_N) / h + d10 * g.s0.v_AO_N + d11 * g.s1.v_AO_N;
+  s.d = s.r_AO_N.norm();
+  s.fdot = s.r_AO_N.cross(s.v_AO_N).norm() / (s.d * s.d);
+  s.f = g.s0.f + u * (g.s1.f - g.s0.f);  // diagnostics only (the anomaly advances ~1e-4 rad per segment)
+  return s;
+}
+
 const TimeTerms& TruthDynamics::at(double t) const noexcept {
   if (t != cache_.t) {
     const time::Epoch epoch = config_->epoch.plusSeconds(t);
-    helio_.evaluate(epoch, cache_.sun);
+    cache_.sun = sunAt(t);
     cache_.dcm_ACH_N = frames::AchFrame::fromHeliocentricState(cache_.sun).dcm_ACH_N;
     if (config_->truth.gravity != GravityModel::kPointMass) cache_.dcm_ACAF_N = spin_.dcm_ACAF_N(epoch);
     cache_.t = t;

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/orbit/elements.hpp"
@@ -178,14 +179,44 @@ TEST(PaperScenarios, S4TransferHayabusaCompletesInAboutFiveDays) {
   EXPECT_LT(r.c().tConverged, s3.c().tConverged);  // the larger sigma transfers faster
 }
 
-TEST(PaperScenarios, HalvingRtolMovesTheFinalS2PositionByLessThanOneMetre) {
-  // Oracle: the integration error itself (halving rtol); measured 0.23 m at 35 d.
-  const ScenarioRun a = run("s2_stationkeeping_qlaw.yaml");
-  const ScenarioRun b = run("s2_stationkeeping_qlaw.yaml", [](Scenario& sc) { sc.config.integrator.rtol *= 0.5; });
-  ASSERT_EQ(a.r.samples.back().t, b.r.samples.back().t);
-  const double d = (a.r.samples.back().r_SA_ACH - b.r.samples.back().r_SA_ACH).norm();
-  std::printf("S2 35 d: |r(rtol) - r(rtol/2)| = %.3f m (rhs evals %ld vs %ld)\n", d, a.r.solver.rhsEvals, b.r.solver.rhsEvals);
-  EXPECT_LT(d, 1.0);
+TEST(PaperScenarios, S2WithCvodeConvergesToo) {
+  // The design card's integrator stays first class: the same closed loop with CVODE Adams.
+  const ScenarioRun r = run("s2_cvode_adams.yaml");
+  EXPECT_TRUE(r.r.events.empty());
+  ASSERT_TRUE(r.c().converged);
+  expectFinalErrorsWithin(r, 1.0, 0.1);
+}
+
+TEST(PaperScenarios, OpenLoopReplayMatchesAConvergedReference) {
+  // Oracle: a converged reference. S2's own command sequence (5 days) replayed open loop, so
+  // that every integrator solves the same ODE; the reference is Fehlberg 7(8) at fixed 15 s
+  // steps, itself within 1e-7 m of 7.5 s steps over 35 days (bin/work_precision).
+  class Recorder final : public SimObserver {
+   public:
+    std::vector<std::array<double, 2>> commands;
+    void onControlUpdate(double, const control::ControllerOutput& out) override { commands.push_back({out.alpha, out.beta}); }
+  };
+  const auto five = [](Scenario& sc) { sc.config.duration = daysToSeconds(5.0); };
+  const ScenarioRun closed = run("s2_stationkeeping_qlaw.yaml", five);
+  Recorder rec;
+  (void)simulate(closed.sc.config, rec);
+  SimConfig open = closed.sc.config;
+  open.commandSchedule = std::make_shared<const std::vector<std::array<double, 2>>>(rec.commands);
+  const auto finalPosition = [&open](IntegratorOptions::Method m, double fixedStep) {
+    SimConfig c = open;
+    c.integrator.method = m;
+    c.integrator.fixedStep = fixedStep;
+    const SimResult r = simulate(c);
+    EXPECT_FALSE(r.failed());
+    return r.samples.back().r_SA_ACH;
+  };
+  const Vec3 ref = finalPosition(IntegratorOptions::Method::kErkFehlberg78, 15.0);
+  const double dp54 = (finalPosition(IntegratorOptions::Method::kErkDp54, 0.0) - ref).norm();
+  const double adams = (finalPosition(IntegratorOptions::Method::kCvodeAdams, 0.0) - ref).norm();
+  std::printf("S2 5 d open-loop replay against fehlberg78 at 15 s: erk_dp54 %.2e m, cvode_adams %.2e m\n", dp54, adams);
+  EXPECT_LT(dp54, 1.3e-8);  // measured 1.3e-9 m (35 d: 9e-8 m)
+  EXPECT_LT(adams, 5e-2);  // measured 5.3e-3 m: CVODE's restart error (35 d: 1.7 m)
+  EXPECT_LT(dp54, 1e-3 * adams);
 }
 
 TEST(PaperScenarios, PointMassTrajectoryInAchDoesNotDependOnTheSpinRate) {

@@ -12,6 +12,8 @@
 #include "srpgnc/control/orbit_controller.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/sim/simulate.hpp"
+#include "srpgnc/sim/truth_dynamics.hpp"
+#include "srpgnc/frames/ach_frame.hpp"
 #include "bennu_fixture.hpp"
 
 using namespace srpgnc;
@@ -126,4 +128,35 @@ TEST(Simulate, ConfigurationErrorsNameTheField) {
             }).find("below the field's reference radius"),
             std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.truth.gravity = GravityModel::kPolyhedron; }).find("truth.polyhedron"), std::string::npos);
+}
+
+TEST(TruthDynamics, SegmentInterpolationOfTheSunChangesNothingTheDynamicsSee) {
+  // Oracle: the exact two-body ephemeris at interior times of 300 s segments. What the dynamics
+  // use are the Sun direction x_ACH (SRP direction, tide) and the orbit normal z_ACH (the SRP
+  // clock angle), and the distance (1/d^2): all must agree to 1e-12 rad / relative. Measured:
+  // |dr| 2.0e-3 m (1.5e-14 of d) and |dv| 1.0e-5 m/s (3e-10 of the speed).
+  const SimConfig c = s2PointMass();
+  TruthDynamics dyn(c);
+  ephemeris::HeliocentricOrbit helio;
+  ASSERT_TRUE(helio.configure(c.body.orbit).ok());
+  double worstR = 0.0, worstV = 0.0, worstAxis = 0.0;
+  for (double t0 : {0.0, 1.5e6, 2.9e6}) {
+    dyn.beginSegment(t0, t0 + 300.0);
+    for (double dt : {37.0, 150.0, 299.0}) {
+      ephemeris::HeliocentricState exact;
+      helio.evaluate(c.epoch.plusSeconds(t0 + dt), exact);
+      const TimeTerms& terms = dyn.at(t0 + dt);
+      const Mat3 dcmExact = frames::AchFrame::fromHeliocentricState(exact).dcm_ACH_N;
+      worstR = std::max(worstR, (terms.sun.r_AO_N - exact.r_AO_N).norm());
+      worstV = std::max(worstV, (terms.sun.v_AO_N - exact.v_AO_N).norm());
+      worstAxis = std::max(worstAxis, (terms.dcm_ACH_N - dcmExact).cwiseAbs().maxCoeff());
+      EXPECT_NEAR(terms.sun.d, exact.d, 1e-12 * exact.d);
+      EXPECT_NEAR(terms.sun.fdot, exact.fdot, 1e-8 * exact.fdot);
+    }
+  }
+  std::printf("Sun interpolation over 300 s: |dr| <= %.2e m, |dv| <= %.2e m/s, ACH axes <= %.2e rad\n", worstR, worstV,
+              worstAxis);
+  EXPECT_LT(worstAxis, 1e-12);
+  EXPECT_LT(worstR, 2e-2);
+  EXPECT_LT(worstV, 1e-4);
 }

@@ -24,8 +24,9 @@ struct Sample {
   double energy = 0.0;                     //!< [m^2/s^2] osculating two-body energy about the centre
 };
 
-//! The sample of state y at t under the command held.
-[[nodiscard]] Sample makeSample(double t, const State6& y, const ZeroOrderHold& hold, const TruthDynamics& dynamics) noexcept;
+//! The sample of state y at t under the command held (the controller's diagnostics at the row's
+//! state come from hold.evaluate(), shared with a control update at the same tick).
+[[nodiscard]] Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDynamics& dynamics) noexcept;
 
 //! True when every number of the sample is finite.
 [[nodiscard]] bool allFinite(const Sample& s) noexcept;

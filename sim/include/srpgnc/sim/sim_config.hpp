@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "srpgnc/control/orbit_controller.hpp"
 #include "srpgnc/core/capacity.hpp"
@@ -14,7 +15,7 @@
 #include "srpgnc/frames/body_fixed_frame.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
 #include "srpgnc/ground/polyhedron_model.hpp"
-#include "srpgnc/sim/cvode_integrator.hpp"
+#include "srpgnc/sim/integrator.hpp"
 
 namespace srpgnc::sim {
 
@@ -69,6 +70,10 @@ struct SimConfig {
   IntegratorOptions integrator{};
   EventConfig events{};
   bool keepSamples = true;                    //!< SimResult::samples holds every sample (off: stream only)
+  //! Open-loop replay: when set, update k holds (alpha, beta) = (*commandSchedule)[k] [rad]
+  //! instead of the controller's command (the controller still runs for the diagnostics). The
+  //! schedule must cover every update; used to compare integrators on one command sequence.
+  std::shared_ptr<const std::vector<std::array<double, 2>>> commandSchedule;
 };
 
 //! Check a configuration without running it; throws ConfigError naming the first bad field.

@@ -19,6 +19,8 @@ class SimObserver {
   virtual ~SimObserver() = default;
   virtual void onSample(const Sample& /*sample*/) {}
   virtual void onEvent(const Event& /*event*/) {}
+  //! After each control update at t [s]: the controller's output (the command now held).
+  virtual void onControlUpdate(double /*t*/, const control::ControllerOutput& /*output*/) {}
   //! After each control tick: simulated time so far and the run length [s].
   virtual void onProgress(double /*t*/, double /*duration*/) {}
   //! Polled after each tick: true stops the run (an event kStopped; the result is incomplete).

@@ -38,8 +38,15 @@ class TruthDynamics {
   [[nodiscard]] Vec3 acceleration(double t, const Vec3& r_N) const noexcept;
 
   //! Time-only terms, cached for the last t: CVODE evaluates the right-hand side several times
-  //! at one t, and the Sun and the body spin depend on t only.
+  //! at one t, and the Sun and the body spin depend on t only. Within the segment of
+  //! beginSegment() the Sun state is the cubic Hermite interpolant of its exact ends (error
+  //! ~h^4/384 |d^4 r/dt^4|, about 1e-8 m for a 300 s segment: far below the rounding of the
+  //! 1.3e11 m heliocentric position); the spin angle is always exact.
   [[nodiscard]] const TimeTerms& at(double t) const noexcept;
+
+  //! The control segment [t0, t1] about to be integrated: the Sun state is evaluated exactly at
+  //! both ends, once.
+  void beginSegment(double t0, double t1) noexcept;
 
   //! Right-hand-side evaluations inside the field's reference sphere (trial stages beyond the
   //! impact root, which the root finder then discards; the impact radius is checked >= R).
@@ -57,6 +64,11 @@ class TruthDynamics {
   gravity::ShGravity<kMaxGravityDegree> sh_;
   double alpha_ = 0.0, beta_ = 0.0;
   mutable TimeTerms cache_;
+  struct Segment {
+    double t0 = 0.0, t1 = -1.0;  //!< [s] empty until beginSegment()
+    ephemeris::HeliocentricState s0{}, s1{};
+  } segment_;
+  [[nodiscard]] ephemeris::HeliocentricState sunAt(double t) const noexcept;
   mutable long insideSphere_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 //! The control update of the loop: at each tick the controller's step() on the true state (plus
-//! the Sun state of the epoch), and the command it returns held until the next tick.
+//! the Sun state of the epoch), and the command it returns held until the next tick (or, for an
+//! open-loop replay, the scheduled command).
 #include <array>
 
 #include "srpgnc/control/orbit_controller.hpp"
@@ -22,10 +23,14 @@ class ZeroOrderHold {
   //! Configures the controller from config.controller; throws ConfigError naming the field.
   ZeroOrderHold(const SimConfig& config, TruthDynamics& dynamics);
 
-  //! Step the controller at (t, y) and hold its command in the dynamics. Returns the status.
+  //! The controller's output at the state y at t. The last evaluation is kept, so that the
+  //! sample and the update of one tick step the controller once.
+  const control::ControllerOutput& evaluate(double t, const State6& y, Status& status) noexcept;
+
+  //! Evaluate at (t, y) and hold the command in the dynamics. Returns the controller's status.
   Status update(double t, const State6& y) noexcept;
 
-  //! The controller's input for the state y at t (also used by the samples).
+  //! The controller's input for the state y at t.
   [[nodiscard]] control::ControllerInput input(double t, const State6& y) const noexcept;
 
   [[nodiscard]] const control::ControllerOutput& held() const noexcept { return held_; }
@@ -33,10 +38,17 @@ class ZeroOrderHold {
   [[nodiscard]] const ControlStats& stats() const noexcept { return stats_; }
 
  private:
+  const SimConfig& config_;
   TruthDynamics& dynamics_;
   control::OrbitController controller_;
   control::ControllerOutput held_{};
   ControlStats stats_{};
+  // The last evaluation.
+  bool cached_ = false;
+  double cachedT_ = 0.0;
+  State6 cachedY_{};
+  control::ControllerOutput cachedOut_{};
+  Status cachedStatus_ = Status::kOk;
 };
 
 }  // namespace srpgnc::sim

@@ -1,0 +1,197 @@
+// Oracles, for every integration method: Kepler's two-body motion (after whole periods the
+// state returns; energy is constant; with re-initialisations every 300 s the result still
+// matches the closed-form propagation), a root function against the closed-form crossing, and
+// the failure contract (a NaN right-hand side is a named NumericalError; too few steps is a
+// named failure, mapped by the CLI to exit code 3). Tolerances are per method, each within 10x of
+// what is measured (printed).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/ephemeris/kepler.hpp"
+#include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/sim/integrator.hpp"
+#include "test_support.hpp"
+
+using namespace srpgnc;
+using namespace srpgnc::sim;
+using Method = IntegratorOptions::Method;
+
+namespace {
+constexpr double kMu = 4.0;
+int twoBody(double, const State6& x, State6& dx) {
+  const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  const double k = -kMu / (r * r * r);
+  dx = {x[3], x[4], x[5], k * x[0], k * x[1], k * x[2]};
+  return 0;
+}
+State6 initial(orbit::OrbitalElements& el) {
+  el = orbit::OrbitalElements{2000.0, 0.2, 1.2, 0.4, -0.7, 0.3, 0.0};
+  Vec3 r, v;
+  EXPECT_EQ(orbit::cartesianFromElements(el, kMu, r, v), Status::kOk);
+  return {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+}
+double distance(const State6& a, const State6& b) {
+  return std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
+}
+
+//! One method with the bounds its measured errors set (about 10x above them).
+struct Case {
+  Method method;
+  double fixedStep;       //!< [s] (rk4 only)
+  double returnBound;     //!< [m] |r - r0| after 3 periods
+  double energyBound;     //!< [-] relative energy drift after 3 periods
+  double reinitBound;     //!< [m] |r - r_Kepler| after 2000 restarts
+};
+const Case kCases[] = {
+    // method                  step   return  energy  restarts       measured (return, energy, restarts)
+    {Method::kCvodeAdams, 0.0, 4e-5, 7e-9, 0.12},      // 4.0e-6 m, 6.8e-10, 1.2e-2 m
+    {Method::kCvodeBdf, 0.0, 2e-2, 7e-7, 0.4},         // 2.2e-3 m, 7.1e-8, 3.9e-2 m
+    {Method::kErkDp54, 0.0, 2e-4, 7e-9, 5e-8},         // 2.0e-5 m, 6.6e-10, 5.1e-9 m
+    {Method::kErkVerner65, 0.0, 0.15, 5e-6, 8e-4},     // 1.3e-2 m, 4.4e-7, 7.8e-5 m (ARKODE 6.4's pair is loose here)
+    {Method::kErkFehlberg78, 0.0, 7e-6, 3e-10, 3e-9},  // 6.8e-7 m, 2.6e-11, 2.5e-10 m
+    {Method::kRk4, 30.0, 2e-4, 6e-9, 7e-5},            // 1.9e-5 m, 5.8e-10, 7.1e-6 m
+};
+
+IntegratorOptions optionsFor(const Case& c) {
+  IntegratorOptions o;
+  o.method = c.method;
+  o.fixedStep = c.fixedStep;
+  return o;
+}
+
+class EveryMethod : public ::testing::TestWithParam<Case> {};
+}  // namespace
+
+TEST_P(EveryMethod, TwoBodyReturnsAfterWholePeriods) {
+  const Case& c = GetParam();
+  orbit::OrbitalElements el;
+  const State6 y0 = initial(el);
+  const double period = kTwoPi * std::sqrt(std::pow(el.a, 3) / kMu);
+  const auto integ = makeIntegrator(optionsFor(c), twoBody, 0, {});
+  integ->reset(0.0, y0);
+  State6 y{};
+  double t = 0.0;
+  ASSERT_EQ(integ->advance(3.0 * period, 3.0 * period, t, y), Integrator::Outcome::kReached);
+  EXPECT_NEAR(t, 3.0 * period, 1e-6);
+  const auto energy = [](const State6& x) {
+    return 0.5 * (x[3] * x[3] + x[4] * x[4] + x[5] * x[5]) - kMu / std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  };
+  const double drift = std::abs(energy(y) - energy(y0)) / std::abs(energy(y0));
+  std::printf("%s: 3 periods (%.1f d): |r - r0| = %.3e m, energy drift %.2e, rhs evals %ld\n",
+              nameOf(kIntegratorMethodNames, c.method), 3 * period / 86400, distance(y, y0), drift, integ->stats().rhsEvals);
+  EXPECT_LT(distance(y, y0), c.returnBound);
+  EXPECT_LT(drift, c.energyBound);
+}
+
+TEST_P(EveryMethod, ReinitialisedEveryControlPeriodStillMatchesKepler) {
+  const Case& c = GetParam();
+  orbit::OrbitalElements el;
+  const State6 y0 = initial(el);
+  const auto integ = makeIntegrator(optionsFor(c), twoBody, 0, {});
+  State6 y = y0;
+  double t = 0.0;
+  integ->reset(0.0, y);
+  for (int k = 1; k <= 2000; ++k) {  // 2000 x 300 s ~ 7 days
+    ASSERT_EQ(integ->advance(300.0 * k, 300.0 * k, t, y), Integrator::Outcome::kReached);
+    integ->reset(t, y);
+  }
+  // Closed form: advance the mean anomaly.
+  const double n = std::sqrt(kMu / std::pow(el.a, 3));
+  const double e0 = ephemeris::eccentricAnomalyFromTrue(el.f, el.e);
+  const double m = ephemeris::meanAnomalyFromEccentric(e0, el.e) + n * t;
+  orbit::OrbitalElements elT = el;
+  elT.f = ephemeris::trueAnomalyFromEccentric(ephemeris::eccentricAnomalyFromMean(m, el.e), el.e);
+  Vec3 r, v;
+  ASSERT_EQ(orbit::cartesianFromElements(elT, kMu, r, v), Status::kOk);
+  const State6 kepler{r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+  std::printf("%s: 7 d with 2000 re-initialisations: |r - r_kepler| = %.3e m, %ld rhs evals\n",
+              nameOf(kIntegratorMethodNames, c.method), distance(y, kepler), integ->stats().rhsEvals);
+  EXPECT_LT(distance(y, kepler), c.reinitBound);
+  EXPECT_EQ(integ->stats().reinits, 2000);
+  EXPECT_GT(integ->stats().rhsEvals, 2000);  // counters survive the re-initialisations
+}
+
+TEST_P(EveryMethod, RootStopsAtTheCrossing) {
+  const Case& c = GetParam();
+  orbit::OrbitalElements el;
+  const State6 y0 = initial(el);
+  // Root: r = 1900 m (between periapsis 1600 m and apoapsis 2400 m).
+  const auto integ = makeIntegrator(optionsFor(c), twoBody, 1, [](double, const State6& x, double* g) {
+    g[0] = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - 1900.0;
+  });
+  integ->reset(0.0, y0);
+  State6 y{};
+  double t = 0.0;
+  ASSERT_EQ(integ->advance(1e6, 1e6, t, y), Integrator::Outcome::kRoot);
+  EXPECT_NE(integ->rootsFound()[0], 0);
+  EXPECT_NEAR(std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]), 1900.0, 1e-3);
+  // Closed form of the crossing time: r = p/(1 + e cos f) = 1900 m on the way out from f0 = 0.3.
+  const double p = el.a * (1.0 - el.e * el.e);
+  const double f = std::acos((p / 1900.0 - 1.0) / el.e);
+  const double nMean = std::sqrt(kMu / std::pow(el.a, 3));
+  const auto meanAt = [&](double ff) {
+    return ephemeris::meanAnomalyFromEccentric(ephemeris::eccentricAnomalyFromTrue(ff, el.e), el.e);
+  };
+  EXPECT_NEAR(t, (meanAt(f) - meanAt(el.f)) / nMean, 1e-2);  // [s]
+}
+
+TEST_P(EveryMethod, FailingRightHandSideIsANamedError) {
+  const Case& c = GetParam();
+  orbit::OrbitalElements el;
+  const State6 y0 = initial(el);
+  const auto integ = makeIntegrator(optionsFor(c), [](double t, const State6& x, State6& dx) {
+    twoBody(t, x, dx);
+    if (t > 1000.0) dx[3] = NAN;  // injected failure
+    return 0;
+  }, 0, {});
+  integ->reset(0.0, y0);
+  State6 y{};
+  double t = 0.0;
+  try {
+    (void)integ->advance(5000.0, 5000.0, t, y);
+    FAIL() << "no error";
+  } catch (const NumericalError& ex) {
+    const bool cvode = c.method == Method::kCvodeAdams || c.method == Method::kCvodeBdf;
+    EXPECT_NE(std::string(ex.what()).find(cvode ? "CVode failed: CV_" : "ERKStepEvolve failed: ARK_"), std::string::npos)
+        << ex.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::ValuesIn(kCases), [](const ::testing::TestParamInfo<Case>& param) {
+  return std::string(nameOf(kIntegratorMethodNames, param.param.method));
+});
+
+TEST(Integrators, TooFewStepsIsExitCode3FromTheCli) {
+  for (const std::string method : {"cvode_adams", "erk_dp54"}) {
+    const auto dir = test::sourceDir() / "scenarios/paper";
+    std::ifstream in(dir / "s2_stationkeeping_qlaw.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::size_t at = text.find("  method: ");
+    text.replace(at, text.find('\n', at) - at, "  method: " + method + "\n  max_steps: 2");
+    text.replace(text.find("body: ../bodies/bennu.yaml"), 26, "body: " + (dir / "../bodies/bennu.yaml").string());
+    text.replace(text.find("file: ../../data/bennu/bennu_radar_16x16.csv"), 44,
+                 "file: " + (dir / "../../data/bennu/bennu_radar_16x16.csv").string());
+    const auto path = std::filesystem::temp_directory_path() / ("srpgnc_fail_" + method + ".yaml");
+    std::ofstream(path) << text;
+    const auto outDir = std::filesystem::temp_directory_path() / ("srpgnc_fail_run_" + method);
+    const std::string cmd = std::string(SRPGNC_CLI) + " run " + path.string() + " --out " + outDir.string() + " --quiet 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string output;
+    char buf[512];
+    while (fgets(buf, sizeof buf, pipe) != nullptr) output += buf;
+    const int status = pclose(pipe);
+    EXPECT_EQ(WEXITSTATUS(status), 3) << output;
+    EXPECT_NE(output.find("TOO_MUCH_WORK"), std::string::npos) << output;
+    // Outputs are written for the data produced, with no NaN.
+    std::ifstream csv(outDir / "trajectory.csv");
+    std::string all((std::istreambuf_iterator<char>(csv)), {});
+    EXPECT_FALSE(all.empty());
+    EXPECT_EQ(all.find("nan"), std::string::npos);
+    EXPECT_TRUE(std::filesystem::exists(outDir / "summary.json"));
+  }
+}
