@@ -44,6 +44,7 @@ set(SRPGNC_CORE_SOURCES
     src/control/qlaw_gain.cpp
     src/control/frozen_terminator_orbit.cpp
     src/control/orbit_controller.cpp
+    src/gravity/sh_gravity_avx2.cpp
     src/gravity/polyhedron_gravity.cpp
 )
 

@@ -5,6 +5,7 @@
 //! Montenbruck & Gill 2000, §3.2): exact on the polar axis, no trigonometry, no heap.
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <cassert>
 #include <cmath>
 #include <complex>
@@ -47,6 +48,15 @@ class ShGravity {
   //! [m/s^2] acceleration at r [m], both in ACAF. kInsideReferenceSphere when |r| < R (the
   //! series may diverge there; the value is still returned), kNonFinite for r = 0 or NaN.
   [[nodiscard]] Status acceleration(const Vec3& r, Vec3& a) const noexcept;
+  //! The previous kernel (per-order partial sums), kept as an independent check of acceleration().
+  [[nodiscard]] Status accelerationReference(const Vec3& r, Vec3& a) const noexcept;
+
+  //! The acceleration kernel for one instruction set: inlined into acceleration() (portable)
+  //! and into shAccelerationAvx2() (compiled for AVX2 + FMA, chosen at configure() when the CPU
+  //! has them).
+  [[gnu::always_inline]] static inline Status kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept;
+  //! The same for degree == N, with every row's length known at compile time.
+  [[gnu::always_inline]] static inline Status kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noexcept;
   //! [m^2/s^2] potential with the sign of point_mass.hpp (U = -mu/r + ...; a = -grad U).
   [[nodiscard]] Status potential(const Vec3& r, double& u) const noexcept;
   //! Acceleration and its gradient d a / d r [1/s^2] (symmetric, trace 0 outside the body).
@@ -66,6 +76,23 @@ class ShGravity {
   //! V_nm, W_nm for n <= nMax. Returns the status of the point.
   [[nodiscard]] Status harmonics(const Vec3& r, int nMax, Table& v, Table& w) const noexcept;
 
+  // Acceleration kernel: the coefficient of V_kj and W_kj (row k = n + 1 of the harmonics) in
+  // each acceleration component, combined at configure() from the three terms of Montenbruck &
+  // Gill (2000) Eq. 3.33 that use that harmonic; rows padded to kLanes with zeros.
+  static constexpr int kLanes = 4;
+  using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
+  template <int K>
+  [[gnu::always_inline]] static inline void fixedRow(const ShGravity& g, const double* v1, const double* w1,
+                                                      const double* v2, const double* w2, double* vk, double* wk,
+                                                      double x0, double y0, double z0, double rho2, Lanes& sx,
+                                                      Lanes& sy, Lanes& sz) noexcept;
+  static constexpr int kRowStride = ((N + 2 + kLanes - 1) / kLanes) * kLanes;  // j = 0..N+1, padded
+  using RowTable = std::array<double, static_cast<std::size_t>((N + 2) * kRowStride)>;
+  [[nodiscard]] static constexpr std::size_t ridx(int k, int j) noexcept { return static_cast<std::size_t>(k * kRowStride + j); }
+  alignas(32) RowTable xv_{}, xw_{}, yv_{}, yw_{}, zv_{}, zw_{};
+  RowTable recA_{};  //!< (2k - 1)/(k - j) (recursion along k for j <= k - 2)
+  RowTable recB_{};  //!< (k + j - 1)/(k - j)
+
   Table c_{};        //!< unnormalized C_nm
   Table s_{};        //!< unnormalized S_nm
   Table zonalA_{};   //!< (2n - 1)/(n - m)
@@ -77,7 +104,11 @@ class ShGravity {
   double mu_ = 0.0;
   double radius_ = 0.0;
   int degree_ = -1;
+  bool useAvx2_ = false;  //!< runtime dispatch (N = kMaxGravityDegree only)
 };
+
+//! ShGravity<kMaxGravityDegree>::kernel compiled for AVX2 + FMA (src/gravity/sh_gravity_avx2.cpp).
+[[nodiscard]] Status shAccelerationAvx2(const ShGravity<kMaxGravityDegree>& g, const Vec3& r, Vec3& a) noexcept;
 
 // ---------------------------------------------------------------------------------------------
 
@@ -118,9 +149,58 @@ ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
       sZonal_[idx(n, m)] = (n - m + 1.0) * s_[idx(n, m)];
     }
   }
+  // Combined kernel coefficients: harmonic (k, j) enters degree n = k - 1 through the orders
+  // m = j - 1 (the d/dx + i d/dy ladder), m = j + 1 (the d/dx - i d/dy ladder, factor
+  // L = (n - m + 2)(n - m + 1)) and m = j (d/dz, factor n - m + 1).
+  xv_.fill(0.0);
+  xw_.fill(0.0);
+  yv_.fill(0.0);
+  yw_.fill(0.0);
+  zv_.fill(0.0);
+  zw_.fill(0.0);
+  recA_.fill(0.0);
+  recB_.fill(0.0);
+  for (int kk = 1; kk <= k.degree + 1; ++kk) {
+    const int n = kk - 1;
+    for (int j = 0; j <= kk; ++j) {
+      const std::size_t e = ridx(kk, j);
+      if (j - 1 == 0) {  // m = 0: -C V_{n+1,1} in x, -C W_{n+1,1} in y
+        xv_[e] -= c_[idx(n, 0)];
+        yw_[e] -= c_[idx(n, 0)];
+      } else if (j - 1 >= 1 && j - 1 <= n) {
+        const int m = j - 1;
+        xv_[e] -= 0.5 * c_[idx(n, m)];
+        xw_[e] -= 0.5 * s_[idx(n, m)];
+        yv_[e] += 0.5 * s_[idx(n, m)];
+        yw_[e] -= 0.5 * c_[idx(n, m)];
+      }
+      if (j + 1 >= 1 && j + 1 <= n) {
+        const int m = j + 1;
+        const double ladder = (n - m + 2.0) * (n - m + 1.0);
+        xv_[e] += 0.5 * ladder * c_[idx(n, m)];
+        xw_[e] += 0.5 * ladder * s_[idx(n, m)];
+        yv_[e] += 0.5 * ladder * s_[idx(n, m)];
+        yw_[e] -= 0.5 * ladder * c_[idx(n, m)];
+      }
+      if (j <= n) {
+        zv_[e] -= (n - j + 1.0) * c_[idx(n, j)];
+        zw_[e] -= (n - j + 1.0) * s_[idx(n, j)];
+      }
+    }
+  }
+  for (int kk = 2; kk <= N + 1; ++kk) {
+    for (int j = 0; j <= kk - 2; ++j) {
+      recA_[ridx(kk, j)] = (2.0 * kk - 1.0) / (kk - j);
+      recB_[ridx(kk, j)] = (kk + j - 1.0) / (kk - j);
+    }
+  }
   mu_ = k.mu;
   radius_ = k.radius;
   degree_ = k.degree;
+  if constexpr (N == kMaxGravityDegree) {
+    __builtin_cpu_init();
+    useAvx2_ = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  }
   return {};
 }
 
@@ -164,6 +244,151 @@ Status ShGravity<N>::harmonics(const Vec3& r, int nMax, Table& v, Table& w) cons
 
 template <int N>
 Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
+  if constexpr (N == kMaxGravityDegree) {
+    if (useAvx2_) return shAccelerationAvx2(*this, r, a);
+  }
+  return degree_ == N ? kernelFull(*this, r, a) : kernel(*this, r, a);
+}
+
+template <int N>
+Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept {
+  // Rows k = 1..degree + 1 of the harmonics (V + i W, Cunningham's recursion as buildRow) are
+  // built in three rotating buffers, and each is consumed right away by six dot products with
+  // the combined coefficient rows: no table of harmonics, no per-order partial sums in memory.
+  // The dot products run on kLanes-wide vectors (GCC vector extensions: two SSE2 halves in the
+  // portable build, one AVX2 register in shAccelerationAvx2); the rows are zero-padded.
+  // Loads through memcpy (no aliasing question, and no vector return value across an ABI).
+  const auto load = [](Lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); };
+  a.setZero();
+  if (g.degree_ < 0) return Status::kNotConfigured;
+  const double r2 = r.squaredNorm();
+  if (!std::isfinite(r2) || !(r2 > 0.0)) return Status::kNonFinite;
+  const double radius = g.radius_;
+  const double rho = radius / r2;
+  const double x0 = r.x() * rho, y0 = r.y() * rho, z0 = r.z() * rho;
+  const double rho2 = radius * rho;
+  alignas(32) double bufV[3][kRowStride] = {}, bufW[3][kRowStride] = {};
+  double* v2 = bufV[0];  // row k - 2
+  double* w2 = bufW[0];
+  double* v1 = bufV[1];  // row k - 1
+  double* w1 = bufW[1];
+  double* vk = bufV[2];  // row k
+  double* wk = bufW[2];
+  v1[0] = radius / std::sqrt(r2);  // row 0
+  Lanes sx = {}, sy = {}, sz = {};
+  for (int k = 1; k <= g.degree_ + 1; ++k) {
+    const double f = 2.0 * k - 1.0;
+    const double* __restrict ra = &g.recA_[ridx(k, 0)];
+    const double* __restrict rb = &g.recB_[ridx(k, 0)];
+    for (int j = 0; j <= k - 2; ++j) {
+      const double fa = ra[j] * z0, fb = rb[j] * rho2;
+      vk[j] = fa * v1[j] - fb * v2[j];
+      wk[j] = fa * w1[j] - fb * w2[j];
+    }
+    vk[k - 1] = f * z0 * v1[k - 1];
+    wk[k - 1] = f * z0 * w1[k - 1];
+    vk[k] = f * (x0 * v1[k - 1] - y0 * w1[k - 1]);
+    wk[k] = f * (x0 * w1[k - 1] + y0 * v1[k - 1]);
+    const int end = ((k + kLanes) / kLanes) * kLanes;  // j = 0..k rounded up to whole lanes
+    for (int j = k + 1; j < end; ++j) vk[j] = wk[j] = 0.0;  // padding (the buffers are reused)
+    const std::size_t base = ridx(k, 0);
+    for (int j0 = 0; j0 < end; j0 += kLanes) {
+      const std::size_t e = base + static_cast<std::size_t>(j0);
+      Lanes V, W, cxv, cxw, cyv, cyw, czv, czw;
+      load(V, vk + j0);
+      load(W, wk + j0);
+      load(cxv, &g.xv_[e]);
+      load(cxw, &g.xw_[e]);
+      load(cyv, &g.yv_[e]);
+      load(cyw, &g.yw_[e]);
+      load(czv, &g.zv_[e]);
+      load(czw, &g.zw_[e]);
+      sx += cxv * V + cxw * W;
+      sy += cyv * V + cyw * W;
+      sz += czv * V + czw * W;
+    }
+    double* tv = v2;  // rotate: k - 2 <- k - 1 <- k <- (old k - 2)
+    double* tw = w2;
+    v2 = v1;
+    w2 = w1;
+    v1 = vk;
+    w1 = wk;
+    vk = tv;
+    wk = tw;
+  }
+  const double scale = g.mu_ / (radius * radius);
+  a = Vec3(scale * ((sx[0] + sx[1]) + (sx[2] + sx[3])), scale * ((sy[0] + sy[1]) + (sy[2] + sy[3])),
+           scale * ((sz[0] + sz[1]) + (sz[2] + sz[3])));
+  return r2 < radius * radius ? Status::kInsideReferenceSphere : Status::kOk;
+}
+
+template <int N>
+template <int K>
+[[gnu::always_inline]] inline void ShGravity<N>::fixedRow(const ShGravity& g, const double* __restrict v1,
+                                                          const double* __restrict w1, const double* __restrict v2,
+                                                          const double* __restrict w2, double* __restrict vk,
+                                                          double* __restrict wk, double x0, double y0, double z0,
+                                                          double rho2, Lanes& sx, Lanes& sy, Lanes& sz) noexcept {
+  // Row K with compile-time trip counts: the loops unroll and vectorise.
+  constexpr double f = 2.0 * K - 1.0;
+  const double* __restrict ra = &g.recA_[ridx(K, 0)];
+  const double* __restrict rb = &g.recB_[ridx(K, 0)];
+  for (int j = 0; j <= K - 2; ++j) {
+    const double fa = ra[j] * z0, fb = rb[j] * rho2;
+    vk[j] = fa * v1[j] - fb * v2[j];
+    wk[j] = fa * w1[j] - fb * w2[j];
+  }
+  vk[K - 1] = f * z0 * v1[K - 1];
+  wk[K - 1] = f * z0 * w1[K - 1];
+  vk[K] = f * (x0 * v1[K - 1] - y0 * w1[K - 1]);
+  wk[K] = f * (x0 * w1[K - 1] + y0 * v1[K - 1]);
+  constexpr int end = ((K + kLanes) / kLanes) * kLanes;
+  for (int j = K + 1; j < end; ++j) vk[j] = wk[j] = 0.0;
+  const auto load = [](Lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); };
+  for (int j0 = 0; j0 < end; j0 += kLanes) {
+    const std::size_t e = ridx(K, j0);
+    Lanes V, W, cxv, cxw, cyv, cyw, czv, czw;
+    load(V, vk + j0);
+    load(W, wk + j0);
+    load(cxv, &g.xv_[e]);
+    load(cxw, &g.xw_[e]);
+    load(cyv, &g.yv_[e]);
+    load(cyw, &g.yw_[e]);
+    load(czv, &g.zv_[e]);
+    load(czw, &g.zw_[e]);
+    sx += cxv * V + cxw * W;
+    sy += cyv * V + cyw * W;
+    sz += czv * V + czw * W;
+  }
+}
+
+template <int N>
+Status ShGravity<N>::kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noexcept {
+  a.setZero();
+  if (g.degree_ < 0) return Status::kNotConfigured;
+  const double r2 = r.squaredNorm();
+  if (!std::isfinite(r2) || !(r2 > 0.0)) return Status::kNonFinite;
+  const double radius = g.radius_;
+  const double rho = radius / r2;
+  const double x0 = r.x() * rho, y0 = r.y() * rho, z0 = r.z() * rho;
+  const double rho2 = radius * rho;
+  // Rows 0..N + 1 at index k + 1 (index 0 is never read); not zero-filled: each row writes all
+  // it is read at, its padding included.
+  alignas(32) double V[N + 3][kRowStride], W[N + 3][kRowStride];
+  V[1][0] = radius / std::sqrt(r2);  // row 0
+  W[1][0] = 0.0;
+  Lanes sx = {}, sy = {}, sz = {};
+  [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
+    (fixedRow<Ks + 1>(g, V[Ks + 1], W[Ks + 1], V[Ks], W[Ks], V[Ks + 2], W[Ks + 2], x0, y0, z0, rho2, sx, sy, sz), ...);
+  }(std::make_integer_sequence<int, N + 1>{});
+  const double scale = g.mu_ / (radius * radius);
+  a = Vec3(scale * ((sx[0] + sx[1]) + (sx[2] + sx[3])), scale * ((sy[0] + sy[1]) + (sy[2] + sy[3])),
+           scale * ((sz[0] + sz[1]) + (sz[2] + sz[3])));
+  return r2 < radius * radius ? Status::kInsideReferenceSphere : Status::kOk;
+}
+
+template <int N>
+Status ShGravity<N>::accelerationReference(const Vec3& r, Vec3& a) const noexcept {
   // One pass over the degrees: row n + 1 of the harmonics is built (buildRow, as harmonics()
   // does) and degree n is accumulated right away, so the serial recursion and the
   // accumulation overlap. Montenbruck & Gill (2000) Eq. 3.33, with the ladder factors folded

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 #include <random>
 
 #include "srpgnc/gravity/point_mass.hpp"
@@ -172,4 +173,40 @@ TEST(ShGravity, StatusesAndBadConfiguration) {
   c = randomField(3, 8);
   c.c(0, 0) = 0.9;
   EXPECT_STREQ(g.configure(c).field, "C00");
+}
+
+TEST(ShGravity, FastKernelsMatchThePreviousKernel) {
+  // Oracle: the previous evaluator (per-order partial sums, accelerationReference), an
+  // independent arrangement of Eq. 3.33. Every path of the new kernel against it: the
+  // run-time-degree loop, the compile-time full-degree loop, and the AVX2 build where the CPU has
+  // it, over random points from 1 R to 20 R, the poles included, and several degrees.
+  std::mt19937 rng(test::testSeed());
+  double worst = 0.0;
+  for (int degree : {0, 1, 2, 5, 15, 16}) {
+    ShGravity<16> g;
+    ASSERT_TRUE(g.configure(randomField(7u + static_cast<std::uint32_t>(degree), degree)).ok());
+    std::vector<Vec3> points = {Vec3(0.0, 0.0, 600.0), Vec3(0.0, 0.0, -4000.0), Vec3(1e-9, 0.0, 900.0)};
+    for (int k = 0; k < 300; ++k) points.push_back(randomPoint(rng, 290.0, 5800.0));
+    for (const Vec3& r : points) {
+      Vec3 ref, a;
+      ASSERT_EQ(g.accelerationReference(r, ref), Status::kOk);
+      const auto check = [&](Status st, const Vec3& value, const char* path) {
+        ASSERT_EQ(st, Status::kOk) << path;
+        const double rel = (value - ref).norm() / ref.norm();
+        worst = std::max(worst, rel);
+        EXPECT_LT(rel, 1e-14) << path << " degree " << degree << " r " << r.transpose();
+      };
+      check(g.acceleration(r, a), a, "dispatch");
+      check(ShGravity<16>::kernel(g, r, a), a, "run-time degree");
+      if (degree == 16) check(ShGravity<16>::kernelFull(g, r, a), a, "compile-time degree");
+      __builtin_cpu_init();
+      if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) check(shAccelerationAvx2(g, r, a), a, "avx2");
+    }
+  }
+  std::printf("worst relative difference to the previous kernel: %.2e\n", worst);
+  // Unconfigured: a status and zeros, never a number with kOk.
+  const ShGravity<16> none;
+  Vec3 a = Vec3::Constant(1.0);
+  EXPECT_EQ(none.acceleration(Vec3(1000.0, 0.0, 0.0), a), Status::kNotConfigured);
+  EXPECT_EQ(a, Vec3::Zero());
 }

@@ -1,0 +1,13 @@
+// The degree-16 spherical-harmonic kernel compiled for AVX2 + FMA, chosen at run time by
+// ShGravity::configure() when the CPU has them (the portable build stays x86-64 baseline).
+#include "srpgnc/gravity/sh_gravity.hpp"
+
+namespace srpgnc::gravity {
+
+__attribute__((target("avx2,fma"))) Status shAccelerationAvx2(const ShGravity<kMaxGravityDegree>& g, const Vec3& r,
+                                                               Vec3& a) noexcept {
+  return g.degree() == kMaxGravityDegree ? ShGravity<kMaxGravityDegree>::kernelFull(g, r, a)
+                                         : ShGravity<kMaxGravityDegree>::kernel(g, r, a);
+}
+
+}  // namespace srpgnc::gravity
