@@ -2,31 +2,75 @@
 
 #include <cmath>
 #include <cstdio>
-#include <regex>
 
 #include "srpgnc/io/input_error.hpp"
 
 namespace srpgnc::io {
 
+namespace {
+
+//! [-] longest epoch string accepted: "-YYYY-MM-DDTHH:MM:SS." + 20 fraction digits + " TDB" and
+//! some blanks; anything longer is not an epoch (and is not echoed whole in the message).
+constexpr std::size_t kMaxEpochLength = 64;
+
+bool isSpace(char c) { return c == ' ' || c == '\t'; }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+//! A fixed number of digits at text[pos], advancing pos; false when they are not all digits.
+bool digits(const std::string& text, std::size_t& pos, int count, int& out) {
+  out = 0;
+  for (int k = 0; k < count; ++k, ++pos) {
+    if (pos >= text.size() || !isDigit(text[pos])) return false;
+    out = out * 10 + (text[pos] - '0');
+  }
+  return true;
+}
+bool literal(const std::string& text, std::size_t& pos, char c) {
+  if (pos >= text.size() || text[pos] != c) return false;
+  ++pos;
+  return true;
+}
+
+}  // namespace
+
 time::Epoch parseEpoch(const std::string& text, const std::string& context) {
-  static const std::regex kPattern(R"(^\s*(-?\d{4})-(\d{2})-(\d{2})T(\d{2}):(\d{2}):(\d{2}(?:\.\d+)?)\s+(\S+)\s*$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, kPattern)) {
-    throw InputError(context + ": value '" + text + "' is not an epoch of the form YYYY-MM-DDTHH:MM:SS TDB");
+  // A hand-written scanner for "[-]YYYY-MM-DDTHH:MM:SS[.fff] SCALE" (no std::regex: it recursed
+  // on long inputs and cost ~30 M instructions at start-up).
+  const std::string shown = text.size() > kMaxEpochLength ? text.substr(0, kMaxEpochLength) + "..." : text;
+  const auto fail = [&]() -> time::Epoch {
+    throw InputError(context + ": value '" + shown + "' is not an epoch of the form YYYY-MM-DDTHH:MM:SS TDB");
+  };
+  if (text.size() > kMaxEpochLength) return fail();
+  std::size_t pos = 0;
+  while (pos < text.size() && isSpace(text[pos])) ++pos;
+  const bool negative = literal(text, pos, '-');
+  int year = 0, month = 0, day = 0, hour = 0, minute = 0, whole = 0;
+  if (!digits(text, pos, 4, year) || !literal(text, pos, '-') || !digits(text, pos, 2, month) || !literal(text, pos, '-') ||
+      !digits(text, pos, 2, day) || !literal(text, pos, 'T') || !digits(text, pos, 2, hour) || !literal(text, pos, ':') ||
+      !digits(text, pos, 2, minute) || !literal(text, pos, ':') || !digits(text, pos, 2, whole)) {
+    return fail();
   }
-  if (m[7] != "TDB") {
-    throw InputError(context + ": value '" + text + "': time scale '" + m[7].str() +
-                     "' is not supported; srpgnc uses TDB only");
+  double second = whole;
+  if (literal(text, pos, '.')) {
+    double scale = 0.1;
+    const std::size_t first = pos;
+    for (; pos < text.size() && isDigit(text[pos]); ++pos, scale *= 0.1) second += (text[pos] - '0') * scale;
+    if (pos == first) return fail();
   }
-  const int year = std::stoi(m[1]);
-  const int month = std::stoi(m[2]);
-  const int day = std::stoi(m[3]);
-  const int hour = std::stoi(m[4]);
-  const int minute = std::stoi(m[5]);
-  const double second = std::stod(m[6]);
+  if (pos >= text.size() || !isSpace(text[pos])) return fail();
+  while (pos < text.size() && isSpace(text[pos])) ++pos;
+  const std::size_t scaleStart = pos;
+  while (pos < text.size() && !isSpace(text[pos])) ++pos;
+  const std::string scale = text.substr(scaleStart, pos - scaleStart);
+  while (pos < text.size() && isSpace(text[pos])) ++pos;
+  if (scale.empty() || pos != text.size()) return fail();
+  if (scale != "TDB") {
+    throw InputError(context + ": value '" + shown + "': time scale '" + scale + "' is not supported; srpgnc uses TDB only");
+  }
+  if (negative) year = -year;
   if (month < 1 || month > 12 || day < 1 || day > time::daysInMonth(year, month) || hour > 23 || minute > 59 ||
       second >= 60.0) {
-    throw InputError(context + ": value '" + text + "' is not a valid calendar date and time");
+    throw InputError(context + ": value '" + shown + "' is not a valid calendar date and time");
   }
   return time::epochFromCalendar(year, month, day, hour, minute, second);
 }

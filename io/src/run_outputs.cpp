@@ -78,9 +78,10 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   char buf[64];
   line_.clear();
   for (const double v : trajectoryRow(s)) {
-    // std::to_chars: 13 significant digits, ~10x faster than printf. Values are finite: the
-    // loop stops with a non_finite_state event before such a sample.
-    const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific, 12);
+    // std::to_chars, shortest form that reads back to the same double (Ryu: ~5x faster than a
+    // fixed precision, and exact). Values are finite: the loop stops with a non_finite_state
+    // event before such a sample.
+    const auto res = std::to_chars(buf, buf + sizeof buf, v);
     line_.append(buf, res.ptr);
     line_.push_back(',');
   }

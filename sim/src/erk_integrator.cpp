@@ -88,12 +88,11 @@ void ErkIntegrator::reset(double t0, const State6& y0) {
     m.configure();
     return;
   }
-  // ERKStepReInit zeroes the counters and the step size: keep the counts, and start from the
-  // step the controller would have tried next (a one-step method needs no start-up ramp).
-  m.total += currentStats();
+  // ERKStepReset keeps the counters and the method; start from the step the controller would
+  // have tried next (a one-step method needs no start-up ramp).
   realtype hNext = 0.0;
   check(ERKStepGetCurrentStep(m.mem, &hNext), "ERKStepGetCurrentStep");
-  check(ERKStepReInit(m.mem, &detail::Problem::rhsCallback, t0, m.v.y), "ERKStepReInit");
+  check(ERKStepReset(m.mem, t0, m.v.y), "ERKStepReset");
   if (!(m.options.fixedStep > 0.0) && hNext > 0.0) {
     check(ERKStepSetInitStep(m.mem, hNext), "ERKStepSetInitStep");
   }

@@ -74,6 +74,9 @@ struct Vectors {
   Vectors(const IntegratorOptions& options, char* (*flagName)(long int)) {
     check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create", flagName);
     y = checkPtr(N_VNew_Serial(6, ctx), "N_VNew_Serial");
+    // Fused vector operations (one pass for a linear combination of stage vectors instead of
+    // a chain of pairwise sums): the solvers' vectors are cloned from y and inherit them.
+    check(N_VEnableFusedOps_Serial(y, SUNTRUE), "N_VEnableFusedOps_Serial", flagName);
     atol = checkPtr(N_VNew_Serial(6, ctx), "N_VNew_Serial");
     realtype* a = N_VGetArrayPointer(atol);
     for (int k = 0; k < 3; ++k) {

@@ -24,7 +24,8 @@ TEST(EpochParse, FormatRoundTrips) {
 
 TEST(EpochParse, RejectsBadEpochs) {
   for (const char* s : {"2025-01-01 00:00:00 TDB", "2025-01-01T00:00:00", "2025-13-01T00:00:00 TDB",
-                        "2025-02-29T00:00:00 TDB", "2025-01-01T24:00:00 TDB", "yesterday"}) {
+                        "2025-02-29T00:00:00 TDB", "2025-01-01T24:00:00 TDB", "yesterday", "2025-01-01T00:00:00. TDB",
+                        "2025-1-01T00:00:00 TDB", "2025-01-01T00:00:00 TDB extra", "", " TDB"}) {
     EXPECT_THROW((void)parseEpoch(s, "scenario.yaml: key 'epoch'"), InputError) << s;
   }
   try {
@@ -34,4 +35,17 @@ TEST(EpochParse, RejectsBadEpochs) {
     EXPECT_NE(std::string(ex.what()).find("time scale 'UTC' is not supported"), std::string::npos);
     EXPECT_NE(std::string(ex.what()).find("s.yaml: key 'epoch'"), std::string::npos);
   }
+}
+
+TEST(EpochParse, VeryLongStringsAreRejectedQuicklyAndShownShort) {
+  // Before: std::regex recursed on tens of thousands of characters and overflowed the stack.
+  const std::string huge = "2025-01-01T00:00:00." + std::string(50000, '0') + " TDB";
+  try {
+    (void)parseEpoch(huge, "s.yaml: key 'epoch'");
+    FAIL();
+  } catch (const InputError& ex) {
+    EXPECT_LT(std::string(ex.what()).size(), 200u);
+  }
+  // Fractions and signs still parse: the J2000 epoch and a fraction of a second after it.
+  EXPECT_NEAR(parseEpoch("2000-01-01T12:00:00.25 TDB", "x").tdbSecondsJ2000, 0.25, 1e-9);
 }
