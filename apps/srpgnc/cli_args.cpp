@@ -46,8 +46,21 @@ double CliArgs::number(const std::string& name, double fallback) const {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != v->size() || !std::isfinite(x)) throw InputError("option " + name + ": value '" + *v + "' is not a number");
+  if (v->empty() || used != v->size() || !std::isfinite(x)) {
+    throw InputError("option " + name + ": value '" + *v + "' is not a number");
+  }
   return x;
+}
+
+int CliArgs::integer(const std::string& name, int lo, int hi) const {
+  const double x = number(name, NAN);
+  if (std::isnan(x)) throw InputError("missing required option " + name);
+  // Range before the cast: 1e10 is not an int.
+  if (x != std::floor(x) || x < lo || x > hi) {
+    throw InputError("option " + name + ": value '" + *value(name) + "' must be an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+  }
+  return static_cast<int>(x);
 }
 
 bool CliArgs::flag(const std::string& name) const {

@@ -22,6 +22,8 @@ class CliArgs {
   [[nodiscard]] std::string require(const std::string& name) const;
   [[nodiscard]] double number(const std::string& name, double fallback) const;
   [[nodiscard]] bool flag(const std::string& name) const;
+  //! A required integer option within [lo, hi].
+  [[nodiscard]] int integer(const std::string& name, int lo, int hi) const;
   [[nodiscard]] const std::vector<std::string>& positional() const { return positional_; }
 
  private:

@@ -18,6 +18,7 @@ namespace srpgnc::app {
 
 int commandVersion(const std::vector<std::string>& args) {
   const CliArgs cli(args, {}, {});
+  if (!cli.positional().empty()) throw InputError("usage: srpgnc version (no arguments; got '" + cli.positional()[0] + "')");
   std::printf("srpgnc %s\n", kVersionString);
   std::printf("Eigen %d.%d.%d\n", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
   return 0;
@@ -25,6 +26,10 @@ int commandVersion(const std::vector<std::string>& args) {
 
 int commandEphemeris(const std::vector<std::string>& args) {
   const CliArgs cli(args, {"--body", "--epoch", "--sigma-m2-per-kg"}, {});
+  if (!cli.positional().empty()) {
+    throw InputError("usage: srpgnc ephemeris --body FILE --epoch EPOCH [--sigma-m2-per-kg S] (unexpected '" +
+                     cli.positional()[0] + "')");
+  }
   const BodyDescription body = loadBodyFile(cli.require("--body"));
   const time::Epoch epoch = parseEpoch(cli.require("--epoch"), "option --epoch");
   const double sigma = cli.number("--sigma-m2-per-kg", 1.0 / 74.0);

@@ -1,6 +1,7 @@
 //! `srpgnc gravity-from-shape SHAPE --degree N --mu MU --ref-radius-m R|auto --out FILE`
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli_args.hpp"
 #include "commands.hpp"
@@ -14,18 +15,21 @@ int commandGravityFromShape(const std::vector<std::string>& args) {
   if (cli.positional().size() != 1) {
     throw InputError("usage: srpgnc gravity-from-shape SHAPE --degree N --mu MU_M3_PER_S2 --ref-radius-m R|auto --out FILE");
   }
-  const double degreeValue = cli.number("--degree", NAN);
-  if (!std::isfinite(degreeValue) || degreeValue != std::floor(degreeValue)) {
-    throw InputError("missing or non-integer option --degree");
-  }
+  const int degree = cli.integer("--degree", 0, kMaxGravityDegree);
   const double mu = cli.number("--mu", NAN);
   if (!std::isfinite(mu)) throw InputError("missing option --mu (m^3/s^2)");
   const std::string radiusText = cli.require("--ref-radius-m");
   const double radius = radiusText == "auto" ? 0.0 : cli.number("--ref-radius-m", NAN);
   if (radiusText != "auto" && !(radius > 0.0)) throw InputError("option --ref-radius-m: value '" + radiusText + "' must be > 0 or 'auto'");
   const std::string outFile = cli.require("--out");
+  {
+    std::error_code ec;
+    if (std::filesystem::weakly_canonical(outFile, ec) == std::filesystem::weakly_canonical(cli.positional()[0], ec)) {
+      throw InputError("option --out: '" + outFile + "' is the input shape file: it would be overwritten");
+    }
+  }
 
-  const ShapeField field = computeShapeField(cli.positional()[0], static_cast<int>(degreeValue), mu, radius);
+  const ShapeField field = computeShapeField(cli.positional()[0], degree, mu, radius);
   writeShFile(outFile, field.coefficients, field.header);
 
   const auto& c = field.coefficients;

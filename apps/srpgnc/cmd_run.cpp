@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -15,6 +16,11 @@ namespace srpgnc::app {
 
 namespace {
 #include "embedded_default_scenario.inc"  // kDefaultScenarioText, kDefaultScenarioDir
+
+//! The signal that asked the run to stop (SIGINT, SIGTERM), 0 when none: checked after each
+//! control tick, so the run ends at the next tick with what it has.
+volatile std::sig_atomic_t gStopSignal = 0;
+extern "C" void onStopSignal(int signal) { gStopSignal = signal; }
 
 //! The CSV writer plus a progress bar on a TTY.
 class RunObserver final : public sim::SimObserver {
@@ -32,6 +38,7 @@ class RunObserver final : public sim::SimObserver {
     std::fprintf(stderr, "\r[%-30.*s] %6.2f/%.2f d  elapsed %5.1f s  %6.1f d/s", filled,
                  "##############################", days, total, elapsed, days / std::max(elapsed, 1e-9));
   }
+  bool stopRequested() override { return gStopSignal != 0; }
   void close() { csv_.close(); }
 
  private:
@@ -52,7 +59,21 @@ int commandRun(const std::vector<std::string>& args) {
                         : io::loadScenario(cli.positional()[0]);
   sc.config.keepSamples = false;  // streamed to trajectory.csv
   const std::string outDir = cli.value("--out").value_or("runs/" + sc.name);
-  std::filesystem::create_directories(outDir);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec || !fs::is_directory(outDir)) {
+    throw OutputError(outDir + ": cannot create the output folder" + (ec ? " (" + ec.message() + ")" : " (not a folder)"));
+  }
+  // An older run's files must never pass for this run's: remove them first (each is written
+  // under a temporary name and renamed when complete).
+  for (const char* stale : {"trajectory.csv", "summary.json"}) {
+    fs::remove(fs::path(outDir) / stale, ec);
+    if (ec) throw OutputError((fs::path(outDir) / stale).string() + ": cannot remove the previous run's file (" + ec.message() + ")");
+  }
+  gStopSignal = 0;
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
 
   const bool bar = !quiet && isatty(STDERR_FILENO) != 0;
   if (!quiet) std::printf("srpgnc run: %s (%s)\n", sc.name.c_str(), sc.file.c_str());
@@ -81,6 +102,11 @@ int commandRun(const std::vector<std::string>& args) {
   if (result.failed()) {
     std::fprintf(stderr, "srpgnc: %s\n", result.failureMessage().c_str());
     return 3;
+  }
+  if (!result.complete) {
+    std::fprintf(stderr, "srpgnc: interrupted by signal %d at %.3f d; wrote the run so far (\"complete\": false)\n",
+                 static_cast<int>(gStopSignal), secondsToDays(result.tEnd));
+    return 128 + static_cast<int>(gStopSignal);  // the shell convention: 130 for SIGINT, 143 for SIGTERM
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,12 @@ int main(int argc, char** argv) {
   } catch (const srpgnc::io::InputError& ex) {
     std::fprintf(stderr, "srpgnc: error: %s\n", ex.what());
     return 2;
+  } catch (const srpgnc::io::OutputError& ex) {
+    std::fprintf(stderr, "srpgnc: output error: %s\n", ex.what());
+    return 5;
+  } catch (const std::filesystem::filesystem_error& ex) {
+    std::fprintf(stderr, "srpgnc: output error: %s\n", ex.what());
+    return 5;
   } catch (const srpgnc::sim::ConfigError& ex) {
     std::fprintf(stderr, "srpgnc: error: %s\n", ex.what());
     return 2;

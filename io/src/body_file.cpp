@@ -13,19 +13,19 @@ BodyDescription loadBodyFile(const std::string& file) {
   BodyDescription body;
   body.file = file;
   body.name = root.requireString("name");
-  body.mu = root.requireDouble("mu_m3_per_s2", Range::positive());
-  body.radiusMean = root.requireDouble("radius_mean_m", Range::positive());
-  body.radiusCircumscribing = root.requireDouble("radius_circumscribing_m", Range::positive());
+  body.mu = root.requireDouble("mu_m3_per_s2", Range::closed(1e-9, 1e13));
+  body.radiusMean = root.requireDouble("radius_mean_m", Range::closed(0.1, 1e7));
+  body.radiusCircumscribing = root.requireDouble("radius_circumscribing_m", Range::closed(0.1, 1e7));
   if (body.radiusCircumscribing < body.radiusMean) {
     root.fail("radius_circumscribing_m", "must be >= radius_mean_m");
   }
-  body.rotationPeriod = hoursToSeconds(root.requireDouble("rotation_period_h", Range::positive()));
+  body.rotationPeriod = hoursToSeconds(root.requireDouble("rotation_period_h", Range::closed(1e-3, 1e5)));
 
   YamlMap orbit = root.requireMap("heliocentric_orbit");
   ephemeris::HeliocentricElements& el = body.orbit;
   el.epoch = parseEpoch(orbit.requireString("epoch"), orbit.where("epoch"));
-  el.a = auToMetres(orbit.requireDouble("a_au", Range::positive()));
-  el.e = orbit.requireDouble("e", Range{0.0, 1.0, false, true});
+  el.a = auToMetres(orbit.requireDouble("a_au", Range::closed(0.05, 1e3)));
+  el.e = orbit.requireDouble("e", Range{0.0, 0.99, false, false});
   el.i = degToRad(orbit.requireDouble("i_deg", Range::closed(0.0, 180.0)));
   el.raan = degToRad(orbit.requireDouble("raan_deg", Range::closed(-360.0, 360.0)));
   el.omega = degToRad(orbit.requireDouble("omega_deg", Range::closed(-360.0, 360.0)));

@@ -20,9 +20,11 @@ struct RawFace {
 };
 
 [[nodiscard]] std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
+  // Every character std::isspace accepts, so that a line of only \v or \f is empty too.
+  constexpr const char* kBlanks = " \t\r\n\v\f";
+  const auto b = s.find_first_not_of(kBlanks);
   if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
+  const auto e = s.find_last_not_of(kBlanks);
   return s.substr(b, e - b + 1);
 }
 
@@ -43,7 +45,7 @@ struct RawFace {
   std::size_t used = 0;
   long v = 0;
   try {
-    v = std::stol(first, &used);
+    v = std::stol(first, &used);  // out of long's range: std::out_of_range, reported below
   } catch (const std::exception&) {
     used = 0;
   }
@@ -79,9 +81,14 @@ Mesh loadMesh(const std::string& file, double unitMetres) {
       } else if (tok.size() == 2 && tok[0].find_first_not_of("0123456789") == std::string::npos &&
                  tok[1].find_first_not_of("0123456789") == std::string::npos) {
         mesh.format = "counts";
-        countVertices = static_cast<long>(parseNumber(tok[0], where));
-        countFaces = static_cast<long>(parseNumber(tok[1], where));
-        if (countVertices < 4 || countFaces < 4) throw InputError(where + ": bad vertex/face counts '" + t + "'");
+        const double nvCount = parseNumber(tok[0], where), nfCount = parseNumber(tok[1], where);
+        // Range before the cast (a 20-digit count is not a long).
+        if (!(nvCount >= 4.0 && nvCount <= kMaxMeshElements && nfCount >= 4.0 && nfCount <= kMaxMeshElements)) {
+          throw InputError(where + ": bad vertex/face counts '" + t + "' (each in [4, " +
+                           std::to_string(static_cast<long>(kMaxMeshElements)) + "])");
+        }
+        countVertices = static_cast<long>(nvCount);
+        countFaces = static_cast<long>(nfCount);
         continue;
       } else {
         throw InputError(file + ": unknown mesh format (expected OBJ/PDS 'v'/'f' lines or an 'NV NF' count header) at line " +
@@ -97,6 +104,10 @@ Mesh loadMesh(const std::string& file, double unitMetres) {
         rawFaces.push_back({{parseIndex(tok[0], where), parseIndex(tok[1], where), parseIndex(tok[2], where)}, lineNo});
       }
       continue;
+    }
+    if (rawVertices.size() >= static_cast<std::size_t>(kMaxMeshElements) ||
+        rawFaces.size() >= static_cast<std::size_t>(kMaxMeshElements)) {
+      throw InputError(where + ": more than " + std::to_string(static_cast<long>(kMaxMeshElements)) + " vertices or faces");
     }
     if (tok[0] == "v") {
       if (tok.size() < 4) throw InputError(where + ": vertex needs 3 coordinates: '" + t + "'");
@@ -133,7 +144,7 @@ Mesh loadMesh(const std::string& file, double unitMetres) {
   if (lo == 0 && hi <= nv - 1) base = 0;
   for (const RawFace& f : rawFaces) {
     for (long k : f.idx) {
-      if (k - base < 0 || k - base >= nv) {
+      if (k < base || k >= nv + base) {  // compared, not subtracted: k may be LONG_MIN
         throw InputError(file + ":" + std::to_string(f.line) + ": vertex index " + std::to_string(k) +
                          " out of range (" + std::to_string(nv) + " vertices, " + (base == 0 ? "0" : "1") + "-based)");
       }

@@ -1,6 +1,8 @@
 #include "srpgnc/io/run_outputs.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -67,8 +69,9 @@ std::vector<double> trajectoryRow(const sim::Sample& s) {
           s.vDotControl, ref.a,         ref.e,          ref.i,          ref.omega,             ref.raan};
 }
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path) : path_(path), out_(path) {
-  if (!out_) throw InputError(path + ": cannot write file");
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path)
+    : path_(path), partial_(path + ".partial"), out_(partial_, std::ios::binary | std::ios::trunc) {
+  if (!out_) throw OutputError(partial_ + ": cannot write file (" + std::strerror(errno) + ")");
   const auto& cols = trajectoryColumns();
   for (std::size_t k = 0; k < cols.size(); ++k) out_ << (k ? "," : "") << cols[k];
   out_ << "\n";
@@ -92,8 +95,34 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
 
 void TrajectoryCsvWriter::close() {
   out_.flush();
+  const bool flushed = static_cast<bool>(out_);
   out_.close();
-  if (!out_) throw InputError(path_ + ": write failed");
+  if (!flushed || !out_) {
+    std::remove(partial_.c_str());
+    throw OutputError(path_ + ": write failed (disk full or file too large?)");
+  }
+  if (std::rename(partial_.c_str(), path_.c_str()) != 0) {
+    throw OutputError(path_ + ": cannot rename " + partial_ + " (" + std::strerror(errno) + ")");
+  }
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    if (!out) throw OutputError(partial + ": cannot write file (" + std::strerror(errno) + ")");
+    out << text;
+    out.flush();
+    const bool ok = static_cast<bool>(out);
+    out.close();
+    if (!ok || !out) {
+      std::remove(partial.c_str());
+      throw OutputError(path + ": write failed (disk full or file too large?)");
+    }
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    throw OutputError(path + ": cannot rename " + partial + " (" + std::strerror(errno) + ")");
+  }
 }
 
 namespace {
@@ -187,11 +216,7 @@ void writeSummaryJson(const std::string& path, const Scenario& sc, const sim::Si
   j << "  \"numerical_error\": " << (r.failed() ? quoted(r.failureMessage()) : "null") << ",\n";
   j << "  \"wall_s\": " << num(r.wallSeconds) << "\n";
   j << "}\n";
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write file");
-  out << j.str();
-  out.close();
-  if (!out) throw InputError(path + ": write failed");
+  writeFileAtomically(path, j.str());
 }
 
 }  // namespace srpgnc::io

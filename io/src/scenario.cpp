@@ -32,11 +32,31 @@ std::string requireExistingFile(YamlMap& map, const std::string& key, const std:
 
 Range angleRange() { return Range::closed(-360.0, 360.0); }
 
+//! Physical bounds of the scenario keys (scenarios/README.md lists them): values outside are
+//! not small-body orbit control and would only reach the models as overflow or underflow.
+namespace bounds {
+const Range kOrbitA_km = Range::closed(1e-3, 1e5);           // 1 m .. 100,000 km
+const Range kDuration_day = Range{0.0, 3650.0, true, false};  // up to 10 years
+const Range kSigma_m2PerKg = Range::closed(1e-6, 1e2);        // a dense probe .. a solar sail
+const Range kArea_m2 = Range::closed(1e-6, 1e6);
+const Range kMass_kg = Range::closed(1e-3, 1e7);
+const Range kAlphaMax_deg = Range{0.01, 90.0, false, false};
+const Range kGain = Range::closed(0.0, 1e12);
+const Range kShape = Range{0.0, 1e3, true, false};
+const Range kShape0 = Range::closed(0.0, 1e3);
+const Range kBlend = Range::closed(0.0, 1e3);
+const Range kAtol = Range::closed(1e-15, 1e3);
+const Range kEscape_km = Range{0.0, 1e6, true, false};
+const Range kPosition_m = Range::closed(-1e9, 1e9);
+const Range kVelocity_mps = Range::closed(-1e4, 1e4);
+constexpr double kMaxSamples = 1e7;  // trajectory.csv rows (~3 GB)
+}  // namespace bounds
+
 OrbitSpec readOrbit(YamlMap& m) {
   OrbitSpec o;
   const std::string type = m.requireChoice("type", {"frozen_terminator", "elements"});
   o.frozen = type == "frozen_terminator";
-  o.a = kmToM(m.requireDouble("a_km", Range::positive()));
+  o.a = kmToM(m.requireDouble("a_km", bounds::kOrbitA_km));
   if (o.frozen) {
     if (m.has("e")) o.eccentricity = m.requireDouble("e", Range{0.0, 1.0, true, true});
     o.form = m.optionalEnum("eq21_form", control::FrozenEccentricityForm::kPaperMatching, control::kFrozenEccentricityFormNames);
@@ -48,14 +68,14 @@ OrbitSpec readOrbit(YamlMap& m) {
     o.elements.raan = degToRad(m.requireDouble("raan_deg", angleRange()));
     o.elements.f = degToRad(m.optionalDouble("f_deg", 0.0, angleRange()));
     o.elements.p = orbit::semiLatusRectum(o.elements.a, o.elements.e);
-    o.xOffset = m.optionalDouble("x_offset_m", 0.0, Range::any());
+    o.xOffset = m.optionalDouble("x_offset_m", 0.0, bounds::kPosition_m);
   }
   m.finish();
   return o;
 }
 
-Vec3 vector3(YamlMap& m, const std::string& key) {
-  const std::vector<double> v = m.requireVector(key, 3, Range::any());
+Vec3 vector3(YamlMap& m, const std::string& key, const Range& range) {
+  const std::vector<double> v = m.requireVector(key, 3, range);
   return Vec3(v[0], v[1], v[2]);
 }
 
@@ -98,11 +118,16 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
   Scenario sc;
   sc.file = name;
   sc.name = root.requireString("name");
+  // The name becomes a folder (runs/<name>): a plain file name, never a path.
+  if (sc.name.empty() || sc.name.size() > 100 || sc.name[0] == '.' || sc.name[0] == '-' ||
+      sc.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos) {
+    root.fail("name", "must be 1-100 characters of A-Z a-z 0-9 . _ - not starting with . or - (it names the output folder)");
+  }
   sc.description = root.optionalString("description", "");
   sc.body = loadBodyFile(requireExistingFile(root, "body", baseDir));
   sim::SimConfig& cfg = sc.config;
   cfg.epoch = parseEpoch(root.requireString("epoch"), root.where("epoch"));
-  cfg.duration = daysToSeconds(root.requireDouble("duration_day", Range::positive()));
+  cfg.duration = daysToSeconds(root.requireDouble("duration_day", bounds::kDuration_day));
   cfg.body.mu = sc.body.mu;
   cfg.body.orbit = sc.body.orbit;
   cfg.body.rotation = sc.body.rotation;
@@ -111,13 +136,13 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
   {
     YamlMap m = root.requireMap("spacecraft");
     if (m.has("sigma_m2_per_kg")) {
-      cfg.truth.srpParams.sigma = m.requireDouble("sigma_m2_per_kg", Range::positive());
+      cfg.truth.srpParams.sigma = m.requireDouble("sigma_m2_per_kg", bounds::kSigma_m2PerKg);
       if (m.has("area_m2") || m.has("mass_kg")) m.fail("sigma_m2_per_kg", "conflicts with area_m2/mass_kg: give one or the other");
     } else {
       if (!m.has("area_m2") && !m.has("mass_kg")) {
         throw InputError(m.where("sigma_m2_per_kg") + ": give sigma_m2_per_kg, or area_m2 and mass_kg");
       }
-      cfg.truth.srpParams.sigma = m.requireDouble("area_m2", Range::positive()) / m.requireDouble("mass_kg", Range::positive());
+      cfg.truth.srpParams.sigma = m.requireDouble("area_m2", bounds::kArea_m2) / m.requireDouble("mass_kg", bounds::kMass_kg);
     }
     cfg.truth.srpParams.rho = m.requireDouble("rho", Range::closed(0.0, 1.0));
     cfg.truth.srpParams.s = m.requireDouble("s", Range::closed(0.0, 1.0));
@@ -125,7 +150,7 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     cfg.truth.srpParams.epsBack = m.requireDouble("eps_back", Range::closed(0.0, 1.0));
     if (cfg.truth.srpParams.epsFront + cfg.truth.srpParams.epsBack <= 0.0) m.fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
     cfg.truth.srpParams.lambertian = m.optionalDouble("lambertian", kLambertianCoefficient, Range::closed(0.0, 1.0));
-    cfg.controller.alphaMax = degToRad(m.requireDouble("alpha_max_deg", Range{0.0, 90.0, true, false}));
+    cfg.controller.alphaMax = degToRad(m.requireDouble("alpha_max_deg", bounds::kAlphaMax_deg));
     m.finish();
   }
 
@@ -180,8 +205,8 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     YamlMap m = root.requireMap("initial_state");
     const std::string type = m.requireChoice("type", {"frozen_periapsis_plus_dv", "elements", "cartesian"});
     if (type == "cartesian") {
-      cfg.r0_ACH = vector3(m, "r_ach_m");
-      cfg.v0_ACH = vector3(m, "v_ach_mps");
+      cfg.r0_ACH = vector3(m, "r_ach_m", bounds::kPosition_m);
+      cfg.v0_ACH = vector3(m, "v_ach_mps", bounds::kVelocity_mps);
     } else {
       const bool periapsis = type == "frozen_periapsis_plus_dv";
       OrbitSpec initial;
@@ -204,7 +229,7 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
       }
       cfg.r0_ACH += Vec3(init.xOffset, 0.0, 0.0);
     }
-    if (m.has("dv_ach_mps")) cfg.v0_ACH += vector3(m, "dv_ach_mps");
+    if (m.has("dv_ach_mps")) cfg.v0_ACH += vector3(m, "dv_ach_mps", bounds::kVelocity_mps);
     m.finish();
   }
 
@@ -222,24 +247,24 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     p.qlaw.angleDerivative = kDefaultAngleDerivative;
     if (sc.controller == ControllerKind::kConstant) {
       if (m.has("k")) {
-        const std::vector<double> k = m.requireVector("k", 5, Range::nonNegative());
+        const std::vector<double> k = m.requireVector("k", 5, bounds::kGain);
         for (std::size_t j = 0; j < 5; ++j) p.constantGain.k[j] = k[j];
       }
       p.constantGain.aUnit = m.optionalChoice("a_unit", "km", {"km", "m"}) == "km" ? kmToM(1.0) : 1.0;
     } else {
       control::QlawParams& q = p.qlaw;
-      q.wp = m.optionalDouble("wp", q.wp, Range::nonNegative());
+      q.wp = m.optionalDouble("wp", q.wp, bounds::kGain);
       if (m.has("w")) {
-        const std::vector<double> w = m.requireVector("w", 5, Range::nonNegative());
+        const std::vector<double> w = m.requireVector("w", 5, bounds::kGain);
         for (std::size_t j = 0; j < 5; ++j) q.w[j] = w[j];
       }
-      q.m = m.optionalDouble("m", q.m, Range::positive());
-      q.n = m.optionalDouble("n", q.n, Range::positive());
+      q.m = m.optionalDouble("m", q.m, bounds::kShape);
+      q.n = m.optionalDouble("n", q.n, bounds::kShape);
       if (std::fmod(q.n, 2.0) != 0.0) m.fail("n", "must be an even number");
-      q.r = m.optionalDouble("r", q.r, Range::positive());
-      q.b = m.optionalDouble("b", q.b, Range::nonNegative());
-      q.rpMin = kmToM(m.optionalDouble("rp_min_km", mToKm(q.rpMin), Range::positive()));
-      q.k = m.optionalDouble("penalty_k", q.k, Range::nonNegative());
+      q.r = m.optionalDouble("r", q.r, bounds::kShape);
+      q.b = m.optionalDouble("b", q.b, bounds::kBlend);
+      q.rpMin = kmToM(m.optionalDouble("rp_min_km", mToKm(q.rpMin), bounds::kOrbitA_km));
+      q.k = m.optionalDouble("penalty_k", q.k, bounds::kShape0);
       q.angleDerivative = m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
     }
     m.finish();
@@ -250,8 +275,8 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     sim::IntegratorOptions& o = cfg.integrator;
     o.method = m->optionalEnum("method", o.method, sim::kIntegratorMethodNames);
     o.rtol = m->optionalDouble("rtol", o.rtol, Range{1e-14, 1e-3, false, false});
-    o.atolPosition = m->optionalDouble("atol_position_m", o.atolPosition, Range::positive());
-    o.atolVelocity = m->optionalDouble("atol_velocity_mps", o.atolVelocity, Range::positive());
+    o.atolPosition = m->optionalDouble("atol_position_m", o.atolPosition, bounds::kAtol);
+    o.atolVelocity = m->optionalDouble("atol_velocity_mps", o.atolVelocity, bounds::kAtol);
     if (m->has("fixed_step_s") || o.method == sim::IntegratorOptions::Method::kRk4) {
       o.fixedStep = m->requireDouble("fixed_step_s", Range{1e-3, 86400.0, true, true});
       if (o.method == sim::IntegratorOptions::Method::kCvodeAdams || o.method == sim::IntegratorOptions::Method::kCvodeBdf) {
@@ -266,7 +291,7 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     m->finish();
   }
   if (auto m = root.optionalMap("events")) {
-    cfg.events.escapeRadius = kmToM(m->optionalDouble("escape_radius_km", mToKm(cfg.events.escapeRadius), Range::positive()));
+    cfg.events.escapeRadius = kmToM(m->optionalDouble("escape_radius_km", mToKm(cfg.events.escapeRadius), bounds::kEscape_km));
     cfg.events.escapeOnPositiveEnergy = m->optionalBool("escape_on_positive_energy", true);
     sc.impactRadius = m->optionalEnum("impact_radius", ImpactRadius::kCircumscribing, kImpactRadiusNames);
     m->finish();
@@ -274,6 +299,11 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
   cfg.events.impactRadius = sc.impactRadius == ImpactRadius::kMean ? sc.body.radiusMean : sc.body.radiusCircumscribing;
   root.finish();
   if (cfg.controlPeriod > cfg.duration) root.fail("control_period_s", "is longer than the run (duration_day)");
+  if (cfg.duration / cfg.outputCadence > bounds::kMaxSamples) {
+    throw InputError(sc.file + ": output.cadence_s: " + std::to_string(cfg.outputCadence) + " s over " +
+                     std::to_string(secondsToDays(cfg.duration)) + " d gives more than " +
+                     std::to_string(static_cast<long>(bounds::kMaxSamples)) + " samples");
+  }
   // What the simulation layer checks, blamed on the keys that set it.
   try {
     sim::checkConfig(cfg);

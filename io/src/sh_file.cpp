@@ -104,7 +104,14 @@ ShFile readShFile(const std::string& path, int degree) {
   if (f.header["normalization"] != kNormalization) {
     throw InputError(path + ": header 'normalization': value '" + f.header["normalization"] + "' is not " + kNormalization);
   }
-  f.fileDegree = static_cast<int>(headerNumber(f, "degree", path));
+  // The header's degree sizes a table below: an integer within the largest degree a file of
+  // this format may hold, checked before anything is allocated.
+  const double degreeValue = headerNumber(f, "degree", path);
+  if (degreeValue != std::floor(degreeValue) || degreeValue < 0.0 || degreeValue > kMaxFileDegree) {
+    throw InputError(path + ": header 'degree': value '" + f.header["degree"] + "' must be an integer in [0, " +
+                     std::to_string(kMaxFileDegree) + "]");
+  }
+  f.fileDegree = static_cast<int>(degreeValue);
   const int want = degree < 0 ? f.fileDegree : degree;
   if (want > kMaxGravityDegree) {
     throw InputError(path + ": degree " + std::to_string(want) + " exceeds the capacity " + std::to_string(kMaxGravityDegree));
@@ -117,14 +124,21 @@ ShFile readShFile(const std::string& path, int degree) {
   c.radius = headerNumber(f, "reference_radius_m", path);
   c.degree = want;
   if (!(c.mu > 0.0)) throw InputError(path + ": header 'mu_m3_per_s2' must be > 0");
-  if (!(c.radius > 0.0)) throw InputError(path + ": header 'reference_radius_m' must be > 0");
+  if (!(c.radius >= kMinReferenceRadius && c.radius <= kMaxReferenceRadius)) {
+    throw InputError(path + ": header 'reference_radius_m': value '" + f.header["reference_radius_m"] + "' must be in [" +
+                     std::to_string(kMinReferenceRadius) + ", " + std::to_string(kMaxReferenceRadius) + "] m");
+  }
   std::vector<int> count(static_cast<std::size_t>((f.fileDegree + 1) * (f.fileDegree + 1)), 0);
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    const int n = static_cast<int>(rows[r][0]), m = static_cast<int>(rows[r][1]);
-    if (n != rows[r][0] || m != rows[r][1] || n < 0 || m < 0 || m > n || n > f.fileDegree) {
-      throw InputError(path + ":" + std::to_string(rowLines[r]) + ": bad degree/order (" + std::to_string(n) + ", " +
-                       std::to_string(m) + ") for a degree-" + std::to_string(f.fileDegree) + " file");
+    // Range first: a double outside int's range must not reach the cast.
+    const double nv = rows[r][0], mv = rows[r][1];
+    if (!(nv >= 0.0 && nv <= f.fileDegree && mv >= 0.0 && mv <= nv) || nv != std::floor(nv) || mv != std::floor(mv)) {
+      char text[96];
+      std::snprintf(text, sizeof text, "(%.17g, %.17g)", nv, mv);
+      throw InputError(path + ":" + std::to_string(rowLines[r]) + ": bad degree/order " + text + " for a degree-" +
+                       std::to_string(f.fileDegree) + " file");
     }
+    const int n = static_cast<int>(nv), m = static_cast<int>(mv);
     if (++count[static_cast<std::size_t>(n * (f.fileDegree + 1) + m)] > 1) {
       throw InputError(path + ":" + std::to_string(rowLines[r]) + ": duplicate row for (" + std::to_string(n) + ", " +
                        std::to_string(m) + ")");

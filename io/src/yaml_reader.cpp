@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
 #include <sstream>
 
 #include "srpgnc/io/input_error.hpp"
@@ -61,28 +64,151 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
+namespace {
+
+//! Line:column of byte `pos` in `text` (1-based).
+std::string positionOf(const std::string& text, std::size_t pos) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t k = 0; k < pos && k < text.size(); ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(column) + ":";
+}
+
+//! The first byte that is not part of well-formed UTF-8 (overlong forms, surrogates and code
+//! points above U+10FFFF included), or npos.
+std::size_t firstInvalidUtf8(const std::string& text) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  for (std::size_t k = 0; k < text.size();) {
+    const unsigned char c = byte(k);
+    std::size_t n = 0;
+    unsigned long cp = 0;
+    if (c < 0x80) {
+      ++k;
+      continue;
+    }
+    if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+      cp = c & 0x1Fu;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      cp = c & 0x0Fu;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      cp = c & 0x07u;
+    } else {
+      return k;
+    }
+    if (k + n >= text.size()) return k;  // truncated sequence
+    for (std::size_t j = 1; j <= n; ++j) {
+      if ((byte(k + j) & 0xC0u) != 0x80u) return k;
+      cp = (cp << 6) | (byte(k + j) & 0x3Fu);
+    }
+    const unsigned long minimum = n == 1 ? 0x80 : n == 2 ? 0x800 : 0x10000;
+    if (cp < minimum || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return k;
+    k += n + 1;
+  }
+  return std::string::npos;
+}
+
+//! Deepest nesting of flow collections ([ and {) outside quotes: yaml-cpp recurses once per
+//! level, so a bound keeps a hostile file from exhausting the stack.
+std::size_t flowDepth(const std::string& text, std::size_t& at) {
+  std::size_t depth = 0, worst = 0;
+  char quote = 0;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      while (k < text.size() && text[k] != '\n') ++k;
+    } else if (c == '[' || c == '{') {
+      if (++depth > worst) {
+        worst = depth;
+        at = k;
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return worst;
+}
+
+//! Duplicate keys (yaml-cpp keeps both and answers with the first) and non-scalar keys, anywhere.
+void checkKeys(const YAML::Node& node, const std::string& name, int depth) {
+  if (depth > kMaxYamlDepth) throw InputError(name + ":" + markText(node.Mark()) + " nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) {
+        throw InputError(name + ":" + markText(entry.first.Mark()) + " a key must be a plain name, not a list or a map");
+      }
+      const std::string key = entry.first.Scalar();
+      if (!seen.insert(key).second) {
+        throw InputError(name + ":" + markText(entry.first.Mark()) + " duplicate key '" + key + "' (each key may appear once)");
+      }
+      checkKeys(entry.second, name, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) checkKeys(item, name, depth + 1);
+  }
+}
+
+}  // namespace
+
 YamlMap YamlMap::loadString(const std::string& text, const std::string& name) {
-  YAML::Node root;
+  if (text.size() > kMaxYamlBytes) {
+    throw InputError(name + ": " + std::to_string(text.size()) + " bytes, more than a scenario file may hold (" +
+                     std::to_string(kMaxYamlBytes) + ")");
+  }
+  if (const std::size_t bad = firstInvalidUtf8(text); bad != std::string::npos) {
+    throw InputError(name + ":" + positionOf(text, bad) + " invalid UTF-8 (byte 0x" +
+                     [&] {
+                       char hex[3];
+                       std::snprintf(hex, sizeof hex, "%02X", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+                       return std::string(hex);
+                     }() +
+                     ")");
+  }
+  std::size_t deepAt = 0;
+  if (flowDepth(text, deepAt) > static_cast<std::size_t>(kMaxYamlDepth)) {
+    throw InputError(name + ":" + positionOf(text, deepAt) + " lists or maps nested deeper than " +
+                     std::to_string(kMaxYamlDepth) + " levels");
+  }
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& ex) {
     throw InputError(name + ":" + markText(ex.mark) + " YAML syntax error: " + ex.msg);
   }
-  if (!root.IsMap()) throw InputError(name + ": the document must be a YAML map of keys");
-  return YamlMap(root, name, "");
+  if (documents.size() > 1) {
+    throw InputError(name + ":" + markText(documents[1].Mark()) + " a second YAML document ('---'): one document per file");
+  }
+  if (documents.empty() || !documents[0].IsMap()) throw InputError(name + ": the document must be a YAML map of keys");
+  checkKeys(documents[0], name, 0);
+  return YamlMap(documents[0], name, "");
 }
 
 YamlMap YamlMap::loadFile(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file + ": cannot open file");
-  } catch (const YAML::Exception& ex) {
-    throw InputError(file + ":" + markText(ex.mark) + " YAML syntax error: " + ex.msg);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file + ": cannot open file");
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxYamlBytes) break;  // loadString names the size
   }
-  if (!root.IsMap()) throw InputError(file + ": the document must be a YAML map of keys");
-  return YamlMap(root, file, "");
+  if (in.bad()) throw InputError(file + ": read error");
+  return loadString(text, file);
 }
 
 std::string YamlMap::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }

@@ -55,16 +55,30 @@ MeshCheck PolyhedronModel::check(std::span<const Vec3> vertices, std::span<const
       return {Status::kNonFinite, "non-finite vertex", -1};
     }
   }
-  double extent = 0.0;
-  for (const Vec3& p : vertices) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+  // The geometric tests run on the mesh moved to its vertex mean and scaled to unit size, so
+  // that they do not depend on where the mesh is or on its unit (a valid mesh 1e7 km away or
+  // scaled by 1e150 passes, as it should).
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : vertices) mean += p / static_cast<double>(vertices.size());
+  double size = 0.0;
+  for (const Vec3& p : vertices) size = std::max(size, (p - mean).cwiseAbs().maxCoeff());
+  if (!(size > 0.0) || !std::isfinite(size)) return {Status::kInvalidParameter, "all vertices coincide", -1};
+  std::vector<Vec3> unit(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) unit[i] = (vertices[i] - mean) / size;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     for (std::int32_t idx : faces[f]) {
       if (idx < 0 || static_cast<std::size_t>(idx) >= vertices.size()) {
         return {Status::kInvalidParameter, "vertex index out of range", static_cast<std::int64_t>(f)};
       }
     }
+    // Degenerate: a repeated vertex, or an area below 1e-12 of the square of its longest edge
+    // (a sliver whose normal is noise).
+    const Vec3& a = unit[static_cast<std::size_t>(faces[f][0])];
+    const Vec3& b = unit[static_cast<std::size_t>(faces[f][1])];
+    const Vec3& c = unit[static_cast<std::size_t>(faces[f][2])];
+    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     if (faces[f][0] == faces[f][1] || faces[f][1] == faces[f][2] || faces[f][0] == faces[f][2] ||
-        faceNormalArea(vertices, faces[f]).norm() <= 1e-14 * extent * extent) {
+        !(faceNormalArea(unit, faces[f]).norm() > 1e-12 * longest)) {
       return {Status::kInvalidParameter, "degenerate face (zero area)", static_cast<std::int64_t>(f)};
     }
   }
@@ -92,9 +106,8 @@ MeshCheck PolyhedronModel::check(std::span<const Vec3> vertices, std::span<const
   }
   double signedVolume = 0.0;
   for (const Face& f : faces) {
-    signedVolume += gravity::signedTetrahedronVolume(vertices[static_cast<std::size_t>(f[0])],
-                                                     vertices[static_cast<std::size_t>(f[1])],
-                                                     vertices[static_cast<std::size_t>(f[2])]);
+    signedVolume += gravity::signedTetrahedronVolume(unit[static_cast<std::size_t>(f[0])], unit[static_cast<std::size_t>(f[1])],
+                                                     unit[static_cast<std::size_t>(f[2])]);
   }
   if (!(signedVolume > 0.0)) return {Status::kInvalidParameter, "faces point inward (negative volume)", 0};
   return {};

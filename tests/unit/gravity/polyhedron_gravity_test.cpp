@@ -142,3 +142,19 @@ TEST(PolyhedronGravity, UnconfiguredOrBadInputReturnsAStatusNeverANumber) {
   const PolyhedronTables bad{{}, {}, {}, 1.0};
   EXPECT_FALSE(g.configure(bad).ok());
 }
+
+TEST(PolyhedronGravity, MeshChecksDoNotDependOnPositionOrScale) {
+  // Before: a valid mesh 1e7 km from the origin was called degenerate, one scaled by 1e150
+  // inward. Oracle: the same mesh at the origin passes; the checks are translation and scale
+  // invariant, and a truly inward mesh is still caught after both.
+  test::TestMesh m = test::cube(100.0);
+  ASSERT_EQ(ground::PolyhedronModel::check(m.vertices, m.faces).status, Status::kOk);
+  test::TestMesh far = m, huge = m, inward = m;
+  for (Vec3& v : far.vertices) v += Vec3(1e10, -3e9, 2e9);
+  for (Vec3& v : huge.vertices) v *= 1e150;
+  for (Face& f : inward.faces) std::swap(f[1], f[2]);
+  for (Vec3& v : inward.vertices) v = 1e150 * v + Vec3(1e160, 0.0, 0.0);
+  EXPECT_EQ(ground::PolyhedronModel::check(far.vertices, far.faces).status, Status::kOk);
+  EXPECT_EQ(ground::PolyhedronModel::check(huge.vertices, huge.faces).status, Status::kOk);
+  EXPECT_STREQ(ground::PolyhedronModel::check(inward.vertices, inward.faces).problem, "faces point inward (negative volume)");
+}

@@ -67,7 +67,7 @@ TEST(BodyFile, MissingKey) {
 
 TEST(BodyFile, NegativeValue) {
   const std::string msg = errorForEdit("radius_mean_m: 246.0", "radius_mean_m: -246.0");
-  EXPECT_NE(msg.find("key 'radius_mean_m': value '-246.0' must be > 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("key 'radius_mean_m': value '-246.0' must be in [0.1, 10000000]"), std::string::npos) << msg;
 }
 
 TEST(BodyFile, UnknownKeyWithSuggestion) {
@@ -86,7 +86,7 @@ TEST(BodyFile, MisspelledRequiredKeyIsNamed) {
 
 TEST(BodyFile, EccentricityOutOfRange) {
   const std::string msg = errorForEdit("  e: 0.2037450762416414", "  e: 1.2");
-  EXPECT_NE(msg.find("'heliocentric_orbit.e': value '1.2' must be in [0, 1)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'heliocentric_orbit.e': value '1.2' must be in [0, 0.99]"), std::string::npos) << msg;
 }
 
 TEST(BodyFile, BadEpochAndBadChoice) {

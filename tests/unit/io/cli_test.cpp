@@ -50,8 +50,10 @@ TEST(Cli, BadInputExitsWithCode2) {
   EXPECT_NE(r.output.find("srpgnc 0.1.0"), std::string::npos);
 }
 
-TEST(Cli, NonFiniteRunExitsWithCode3AndWritesOnlyFiniteNumbers) {
-  // Before: sigma 1e-308 finished with exit 0 and every controller update written as zeros.
+TEST(Cli, DegenerateInputIsRejectedUpFrontNamingItsKey) {
+  // Before: sigma 1e-308 finished with exit 0 and every controller update written as zeros. Now
+  // the reader's physical bound names the key (exit 2); a non-finite state that still arises in
+  // a run is a non_finite_state event (Simulate.NonFiniteControllerSignalIsAnEventNotAZero).
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_nonfinite";
   fs::create_directories(dir);
@@ -66,20 +68,78 @@ TEST(Cli, NonFiniteRunExitsWithCode3AndWritesOnlyFiniteNumbers) {
   }
   std::ofstream(dir / "s2.yaml") << s;
   const Result r = run("run " + (dir / "s2.yaml").string() + " --out " + (dir / "out").string() + " --quiet");
-  EXPECT_EQ(r.code, 3) << r.output;
-  EXPECT_NE(r.output.find("non_finite_state"), std::string::npos) << r.output;
-  std::ifstream csv(dir / "out/trajectory.csv");
-  std::string line;
-  std::getline(csv, line);  // header
-  int rows = 0;
-  while (std::getline(csv, line)) {
-    ++rows;
-    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
-    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
-  }
-  std::ifstream summary(dir / "out/summary.json");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("s2.yaml:16:20: key 'spacecraft.sigma_m2_per_kg': value '1e-308' must be in"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out/summary.json"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, OutputFailuresHaveTheirOwnExitCodeAndLeaveNoFinishedLookingFiles) {
+  // Before: --out /dev/full and a full disk reported success (0-byte files, exit 0).
+  namespace fs = std::filesystem;
+  const std::string s2 = (srpgnc::test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string();
+  Result r = run("run " + s2 + " --out /dev/full --quiet");
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("/dev/full: cannot create the output folder"), std::string::npos) << r.output;
+  // A file-size limit stands in for a full disk: the write fails, exit 5, nothing named
+  // trajectory.csv or summary.json is left behind, and an older run's files are gone too.
+  const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_full";
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{\"old\": true}\n";
+  r = run("run " + s2 + " --out " + dir.string() + " --quiet");  // baseline without a limit works
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string limited = "bash -c 'ulimit -f 64; trap \"\" XFSZ; exec " + std::string(SRPGNC_CLI) + " run " + s2 +
+                              " --out " + dir.string() + " --quiet' 2>&1";
+  FILE* pipe = popen(limited.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 5) << out;
+  EXPECT_NE(out.find("trajectory.csv: write failed"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, InterruptedRunStopsAtTheNextTickAndSaysSo) {
+  namespace fs = std::filesystem;
+  const std::string s2 = (srpgnc::test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string();
+  const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_sigint";
+  const std::string cmd = std::string(SRPGNC_CLI) + " run " + s2 + " --out " + dir.string() + " --quiet & pid=$!; sleep 0.02; kill -INT $pid; wait $pid; echo exit=$?";
+  FILE* pipe = popen(("bash -c '" + cmd + "' 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  pclose(pipe);
+  if (out.find("exit=0") != std::string::npos) GTEST_SKIP() << "the run finished before the signal: " << out;
+  EXPECT_NE(out.find("exit=130"), std::string::npos) << out;
+  EXPECT_NE(out.find("interrupted by signal 2"), std::string::npos) << out;
+  std::ifstream summary(dir / "summary.json");
   std::stringstream js;
   js << summary.rdbuf();
-  EXPECT_NE(js.str().find("\"non_finite_state\""), std::string::npos);
+  EXPECT_NE(js.str().find("\"complete\": false"), std::string::npos) << js.str();
+  EXPECT_NE(js.str().find("\"stopped\""), std::string::npos) << js.str();
   fs::remove_all(dir);
+}
+
+TEST(Cli, NumericOptionsAreRangeCheckedAndStrayArgumentsRejected) {
+  // Before: --degree 1e10 was an undefined cast and --degree "" parsed as 0.
+  const std::string shape = "/nonexistent.obj";
+  for (const std::string v : {"1e10", "''", "16.5", "-1", "17"}) {
+    const Result r = run("gravity-from-shape " + shape + " --degree " + v + " --mu 4 --ref-radius-m auto --out /tmp/x.csv");
+    EXPECT_EQ(r.code, 2) << v << ": " << r.output;
+    EXPECT_NE(r.output.find("option --degree"), std::string::npos) << v << ": " << r.output;
+  }
+  Result r = run("version extra");
+  EXPECT_EQ(r.code, 2) << r.output;
+  r = run("ephemeris stray --body x --epoch y");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("unexpected 'stray'"), std::string::npos) << r.output;
+  const std::string obj = (std::filesystem::temp_directory_path() / "srpgnc_same.obj").string();
+  std::ofstream(obj) << "v 1 0 0\n";
+  r = run("gravity-from-shape " + obj + " --degree 2 --mu 4 --ref-radius-m auto --out " + obj);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("is the input shape file"), std::string::npos) << r.output;
 }

@@ -93,3 +93,16 @@ TEST(Sha256, KnownVectors) {
   EXPECT_EQ(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
             "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
 }
+
+TEST(MeshFile, HostileLinesAndIndicesAreErrorsNotCrashes) {
+  // Before: a line of only \v or \f dereferenced an empty token list; an index of -2^63
+  // overflowed; a count of 1e20 was an undefined cast.
+  const Mesh vt = loadMesh(writeTemp("vt.obj", std::string(kOctVertices) + "\v\n\f\n \v \f \n" + kOctFaces));
+  EXPECT_EQ(vt.faces.size(), 8u);
+  std::string msg = errorOf(writeTemp("min.obj", std::string(kOctVertices) + "f -9223372036854775808 1 2\n" + kOctFaces));
+  EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;
+  msg = errorOf(writeTemp("big.obj", std::string(kOctVertices) + "f 99999999999999999999 1 2\n" + kOctFaces));
+  EXPECT_NE(msg.find("is not a vertex index"), std::string::npos) << msg;
+  msg = errorOf(writeTemp("counts.txt", "100000000000000000000 8\n"));
+  EXPECT_NE(msg.find("bad vertex/face counts"), std::string::npos) << msg;
+}

@@ -91,9 +91,9 @@ TEST(Scenario, WrongType) {
 
 TEST(Scenario, ValueOutOfRange) {
   std::string msg = errorOf(edited("sigma_m2_per_kg: 0.013513513513513514", "sigma_m2_per_kg: -0.01"));
-  EXPECT_NE(msg.find("'spacecraft.sigma_m2_per_kg': value '-0.01' must be > 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'spacecraft.sigma_m2_per_kg': value '-0.01' must be in [1e-06, 100]"), std::string::npos) << msg;
   msg = errorOf(edited("  alpha_max_deg: 15", "  alpha_max_deg: 120"));
-  EXPECT_NE(msg.find("'spacecraft.alpha_max_deg': value '120' must be in (0, 90]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'spacecraft.alpha_max_deg': value '120' must be in [0.01, 90]"), std::string::npos) << msg;
   msg = errorOf(edited("  degree: 16", "  degree: 20"));
   EXPECT_NE(msg.find("'gravity.degree': value '20' must be an integer in [0, 16]"), std::string::npos) << msg;
   msg = errorOf(edited("  e: 0.0707", "  e: 1.3"));
@@ -151,4 +151,25 @@ TEST(Scenario, ControllerVariantDefaultsAreTheDocumentedOnes) {
   const Scenario sc = parseScenario(t, "s2.yaml", paperDir());
   EXPECT_EQ(sc.config.controller.origin, kDefaultElementOrigin);
   EXPECT_EQ(sc.config.controller.qlaw.angleDerivative, kDefaultAngleDerivative);
+}
+
+TEST(Scenario, ValuesOutsideTheirPhysicalBoundsNameTheirOwnKey) {
+  // Before: sigma 1e308 blamed controller/reference, a_km 1e308 the frozen-orbit design, alpha_max
+  // 5e-324 passed the reader and failed later, duration_day 1e308 never ended.
+  const struct {
+    const char* from;
+    const char* to;
+    const char* key;
+  } cases[] = {
+      {"sigma_m2_per_kg: 0.013513513513513514", "sigma_m2_per_kg: 1e308", "'spacecraft.sigma_m2_per_kg': value '1e308'"},
+      {"sigma_m2_per_kg: 0.013513513513513514", "sigma_m2_per_kg: 1e-308", "'spacecraft.sigma_m2_per_kg': value '1e-308'"},
+      {"  alpha_max_deg: 15", "  alpha_max_deg: 5e-324", "'spacecraft.alpha_max_deg': value '5e-324'"},
+      {"  a_km: 2.0", "  a_km: 1e308", "'reference.a_km': value '1e308'"},
+      {"duration_day: 35", "duration_day: 1e308", "'duration_day': value '1e308'"},
+      {"name: s2_stationkeeping_qlaw", "name: \"../../../x\"", "'name': value '../../../x'"},
+  };
+  for (const auto& c : cases) {
+    const std::string msg = errorOf(edited(c.from, c.to));
+    EXPECT_NE(msg.find(c.key), std::string::npos) << c.to << " -> " << msg;
+  }
 }

@@ -83,3 +83,26 @@ TEST(ShFile, MalformedFiles) {
   t.replace(t.find("\n4,4,"), 5, "\n4,5,");
   EXPECT_NE(errorOf(t).find("bad degree/order (4, 5)"), std::string::npos) << errorOf(t);
 }
+
+TEST(ShFile, HeaderValuesAreBoundedBeforeAnythingIsSized) {
+  // Before: '# degree = 2147483647' overflowed the table size and wrote out of bounds, 100000
+  // took 15 s and 5.5 GB, 16.5 was truncated; huge radii were used silently.
+  const std::string ok = validText();
+  const auto withHeader = [&](const std::string& key, const std::string& value) {
+    std::string t = ok;
+    const std::size_t at = t.find("# " + key + " = ");
+    t.replace(at, t.find('\n', at) - at, "# " + key + " = " + value);
+    return t;
+  };
+  for (const std::string v : {"2147483647", "100000", "16.5", "-1", "1e300"}) {
+    const std::string msg = errorOf(withHeader("degree", v));
+    EXPECT_NE(msg.find("header 'degree': value '" + v + "' must be an integer in [0, 1000]"), std::string::npos) << msg;
+  }
+  for (const std::string v : {"1e308", "1e-300", "0"}) {
+    const std::string msg = errorOf(withHeader("reference_radius_m", v));
+    EXPECT_NE(msg.find("header 'reference_radius_m': value '" + v + "' must be in"), std::string::npos) << msg;
+  }
+  std::string t = ok;
+  t += "1e300,0,0,0\n";  // an index no int can hold
+  EXPECT_NE(errorOf(t).find("bad degree/order"), std::string::npos) << errorOf(t);
+}

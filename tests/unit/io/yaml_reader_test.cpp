@@ -80,3 +80,23 @@ TEST(YamlReader, DocumentMustBeAMap) {
   EXPECT_NE(errorOf([] { (void)YamlMap::loadFile("/nonexistent/x.yaml"); }).find("cannot open file"),
             std::string::npos);
 }
+
+TEST(YamlReader, DuplicateKeysSecondDocumentsAndBadBytesAreErrors) {
+  // Before: the first of two equal keys won silently, a second document was ignored, and
+  // invalid UTF-8 went through to summary.json (invalid JSON).
+  std::string msg = errorOf([] { (void)YamlMap::loadString("a: 1\nb:\n  c: 2\n  c: 3\n", "dup.yaml"); });
+  EXPECT_NE(msg.find("dup.yaml:4:3: duplicate key 'c'"), std::string::npos) << msg;
+  msg = errorOf([] { (void)YamlMap::loadString("a: 1\n---\nb: 2\n", "two.yaml"); });
+  EXPECT_NE(msg.find("two.yaml:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("a second YAML document"), std::string::npos) << msg;
+  msg = errorOf([] { (void)YamlMap::loadString("name: \"x\xff\"\n", "utf.yaml"); });
+  EXPECT_NE(msg.find("utf.yaml:1:9: invalid UTF-8 (byte 0xFF)"), std::string::npos) << msg;
+  msg = errorOf([] { (void)YamlMap::loadString("name: \"\xc0\xaf\"\n", "overlong.yaml"); });  // overlong '/'
+  EXPECT_NE(msg.find("invalid UTF-8"), std::string::npos) << msg;
+  msg = errorOf([] { (void)YamlMap::loadString("a: " + std::string(5000, '[') + std::string(5000, ']') + "\n", "deep.yaml"); });
+  EXPECT_NE(msg.find("nested deeper than 32 levels"), std::string::npos) << msg;
+  msg = errorOf([] { (void)YamlMap::loadString("? [1, 2]\n: 3\n", "key.yaml"); });
+  EXPECT_NE(msg.find("a key must be a plain name"), std::string::npos) << msg;
+  // Valid UTF-8 passes.
+  EXPECT_NO_THROW((void)YamlMap::loadString("name: \"Bénnu – 101955\"\n", "ok.yaml"));
+}

@@ -10,6 +10,9 @@
 
 namespace srpgnc::io {
 
+//! Most vertices or faces a mesh file may hold (the largest shape models have a few million faces).
+inline constexpr double kMaxMeshElements = 2.0e7;
+
 struct Mesh {
   std::vector<Vec3> vertices;          //!< [m]
   std::vector<gravity::Face> faces;    //!< 0-based

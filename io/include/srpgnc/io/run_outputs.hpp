@@ -19,20 +19,27 @@ namespace srpgnc::io {
 
 //! Streams samples to trajectory.csv; only finite numbers ever reach it (the loop stops at a
 //! non-finite sample with an event).
+//! The file is written under PATH.partial and renamed to PATH by close(), so that a PATH
+//! present is always a complete file.
 class TrajectoryCsvWriter final : public sim::SimObserver {
  public:
-  //! Opens the file and writes the header; InputError when it cannot be written.
+  //! Opens PATH.partial and writes the header; OutputError when it cannot be written.
   explicit TrajectoryCsvWriter(const std::string& path);
   void onSample(const sim::Sample& sample) override;
-  //! Flush and close; InputError when any write failed.
+  //! Flush, close and rename; OutputError when any write failed (the partial file is removed).
   void close();
 
  private:
   std::string path_;
+  std::string partial_;
   std::ofstream out_;
   std::string line_;
 };
 
+//! summary.json, written to a temporary name and renamed; OutputError on any write failure.
 void writeSummaryJson(const std::string& path, const Scenario& scenario, const sim::SimResult& result);
+
+//! Write `text` to `path` through PATH.partial and a rename; OutputError naming the path.
+void writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace srpgnc::io

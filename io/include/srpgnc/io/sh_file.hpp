@@ -11,6 +11,14 @@ namespace srpgnc::io {
 
 using ShCoefficients16 = gravity::ShCoefficients<kMaxGravityDegree>;
 
+//! Largest '# degree' a coefficient file may declare (the file may hold more than the library's
+//! capacity; a degree above it is refused before any table is sized).
+inline constexpr int kMaxFileDegree = 1000;
+//! [m] bounds of '# reference_radius_m': from a boulder to a large asteroid (Ceres is 470 km);
+//! outside them the file is not a small-body field (1e-300 or 1e308 are not radii).
+inline constexpr double kMinReferenceRadius = 1.0;
+inline constexpr double kMaxReferenceRadius = 1.0e6;
+
 struct ShFile {
   ShCoefficients16 coefficients;             //!< truncated to the requested degree
   int fileDegree = 0;                        //!< degree stored in the file

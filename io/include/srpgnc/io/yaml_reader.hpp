@@ -27,6 +27,11 @@ template <class E, std::size_t N>
   return value;
 }
 
+//! Largest scenario, body or campaign file accepted [bytes] (the shipped ones are ~3 KB).
+inline constexpr std::size_t kMaxYamlBytes = 1u << 20;
+//! Deepest nesting of lists and maps accepted (the shipped files nest 3 levels).
+inline constexpr int kMaxYamlDepth = 32;
+
 //! Admissible interval of a number read from YAML.
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();
