@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -15,7 +16,8 @@ endfunction()
 
 srpgnc_add_test_exe(test_core LABEL unit SOURCES
     unit/core/epoch_test.cpp
-    unit/core/math_test.cpp)
+    unit/core/math_test.cpp
+    unit/core/assert_test.cpp)
 srpgnc_add_test_exe(test_ephemeris LABEL unit SOURCES
     unit/ephemeris/kepler_test.cpp
     unit/ephemeris/heliocentric_orbit_test.cpp)
@@ -65,3 +67,14 @@ srpgnc_add_test_exe(test_gravity_regression LABEL regression LIBS srpgnc::io SOU
 srpgnc_add_test_exe(test_paper_scenarios LABEL regression LIBS srpgnc::io SOURCES
     regression/paper_scenarios_test.cpp
     regression/golden_test.cpp)
+
+# Mutation fuzzing of the inputs through the real executable (tests/fuzz/mutate_inputs.cpp):
+# a few hundred mutants here; `build/bin/srpgnc_fuzz_inputs --mutants 10000` for a long run.
+add_executable(srpgnc_fuzz_inputs fuzz/mutate_inputs.cpp)
+target_link_libraries(srpgnc_fuzz_inputs PRIVATE srpgnc_warnings Threads::Threads)
+# GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
+target_compile_options(srpgnc_fuzz_inputs PRIVATE -Wno-restrict)
+add_dependencies(srpgnc_fuzz_inputs srpgnc_cli)
+add_test(NAME fuzz.inputs COMMAND srpgnc_fuzz_inputs --cli $<TARGET_FILE:srpgnc_cli> --source ${PROJECT_SOURCE_DIR}
+         --mutants 400 --jobs 2 --keep ${PROJECT_BINARY_DIR}/fuzz_failures)
+set_tests_properties(fuzz.inputs PROPERTIES LABELS fuzz TIMEOUT 600)

@@ -12,6 +12,22 @@
 
 namespace {
 
+//! An error message on one line whatever it quotes: control characters are shown escaped.
+std::string oneLine(const char* message) {
+  std::string out;
+  for (const char* p = message; *p != '\0'; ++p) {
+    const unsigned char c = static_cast<unsigned char>(*p);
+    if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 void printUsage() {
   std::fprintf(stderr,
                "usage: srpgnc <command> [options]\n"
@@ -43,26 +59,26 @@ int main(int argc, char** argv) {
       printUsage();
       return 0;
     }
-    std::fprintf(stderr, "srpgnc: unknown command '%s'\n", command.c_str());
+    std::fprintf(stderr, "srpgnc: unknown command '%s'\n", oneLine(command.c_str()).c_str());
     printUsage();
     return 2;
   } catch (const srpgnc::io::InputError& ex) {
-    std::fprintf(stderr, "srpgnc: error: %s\n", ex.what());
+    std::fprintf(stderr, "srpgnc: %s: %s\n", "error", oneLine(ex.what()).c_str());
     return 2;
   } catch (const srpgnc::io::OutputError& ex) {
-    std::fprintf(stderr, "srpgnc: output error: %s\n", ex.what());
+    std::fprintf(stderr, "srpgnc: %s: %s\n", "output error", oneLine(ex.what()).c_str());
     return 5;
   } catch (const std::filesystem::filesystem_error& ex) {
-    std::fprintf(stderr, "srpgnc: output error: %s\n", ex.what());
+    std::fprintf(stderr, "srpgnc: %s: %s\n", "output error", oneLine(ex.what()).c_str());
     return 5;
   } catch (const srpgnc::sim::ConfigError& ex) {
-    std::fprintf(stderr, "srpgnc: error: %s\n", ex.what());
+    std::fprintf(stderr, "srpgnc: %s: %s\n", "error", oneLine(ex.what()).c_str());
     return 2;
   } catch (const srpgnc::sim::NumericalError& ex) {
-    std::fprintf(stderr, "srpgnc: numerical failure: %s\n", ex.what());
+    std::fprintf(stderr, "srpgnc: %s: %s\n", "numerical failure", oneLine(ex.what()).c_str());
     return 3;
   } catch (const std::exception& ex) {
-    std::fprintf(stderr, "srpgnc: internal error: %s\n", ex.what());
+    std::fprintf(stderr, "srpgnc: %s: %s\n", "internal error", oneLine(ex.what()).c_str());
     return 4;
   }
 }

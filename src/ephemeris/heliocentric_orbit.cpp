@@ -1,6 +1,6 @@
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 
-#include <cassert>
+#include "srpgnc/core/assert.hpp"
 #include <cmath>
 
 #include "srpgnc/ephemeris/kepler.hpp"
@@ -28,7 +28,11 @@ ParamStatus HeliocentricOrbit::configure(const HeliocentricElements& el) noexcep
 }
 
 void HeliocentricOrbit::evaluate(time::Epoch t, HeliocentricState& out) const noexcept {
-  assert(configured_ && "HeliocentricOrbit::evaluate before configure");
+  SRPGNC_ASSERT(configured_, configured_);
+  if (!configured_) {  // Release: a state of zeros (d = 0), which every consumer rejects as non-finite input
+    out = HeliocentricState{};
+    return;
+  }
   const double e = elements_.e;
   const double dt = time::secondsBetween(elements_.epoch, t);
   const double meanAnomaly = elements_.meanAnomaly + meanMotion_ * dt;

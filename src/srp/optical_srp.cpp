@@ -1,6 +1,7 @@
 #include "srpgnc/srp/optical_srp.hpp"
 
-#include <cassert>
+#include "srpgnc/core/assert.hpp"
+
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -45,7 +46,7 @@ ParamStatus OpticalSrp::configure(const OpticalSrpParams& p) noexcept {
 }
 
 Vec3 OpticalSrp::unitAccelerationACH(double alpha, double beta) const noexcept {
-  assert(alpha >= 0.0 && alpha <= 0.5 * kPi + 1e-12);
+  SRPGNC_ASSERT(alpha >= 0.0 && alpha <= 0.5 * kPi + 1e-12, alpha);
   const SrpForceParts f = srpForceParts(coeff_, std::cos(alpha), std::sin(alpha));  // Eq. 3
   return {f.axial, -f.lateral * std::sin(beta), -f.lateral * std::cos(beta)};
 }

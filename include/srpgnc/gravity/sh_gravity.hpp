@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <utility>
-#include <cassert>
 #include <cmath>
 #include <complex>
 
@@ -232,7 +231,7 @@ void ShGravity<N>::buildRow(int n, double x0, double y0, double z0, double rho2,
 
 template <int N>
 Status ShGravity<N>::harmonics(const Vec3& r, int nMax, Table& v, Table& w) const noexcept {
-  assert(degree_ >= 0 && "ShGravity used before configure");
+  if (degree_ < 0) return Status::kNotConfigured;
   const double r2 = r.squaredNorm();
   if (!std::isfinite(r2) || !(r2 > 0.0)) return Status::kNonFinite;
   const double rho = radius_ / r2;
@@ -393,8 +392,8 @@ Status ShGravity<N>::accelerationReference(const Vec3& r, Vec3& a) const noexcep
   // does) and degree n is accumulated right away, so the serial recursion and the
   // accumulation overlap. Montenbruck & Gill (2000) Eq. 3.33, with the ladder factors folded
   // into the coefficient tables at configure(); the sums are kept per order m.
-  assert(degree_ >= 0 && "ShGravity used before configure");
   a.setZero();
+  if (degree_ < 0) return Status::kNotConfigured;
   const double r2 = r.squaredNorm();
   if (!std::isfinite(r2) || !(r2 > 0.0)) return Status::kNonFinite;
   const double rho = radius_ / r2;
@@ -445,7 +444,7 @@ Status ShGravity<N>::potential(const Vec3& r, double& u) const noexcept {
   u = 0.0;
   Table v, w;
   const Status status = harmonics(r, degree_, v, w);
-  if (status == Status::kNonFinite) return status;
+  if (status == Status::kNonFinite || status == Status::kNotConfigured) return status;
   double sum = 0.0;
   for (int n = 0; n <= degree_; ++n) {
     for (int m = 0; m <= n; ++m) sum += c_[idx(n, m)] * v[idx(n, m)] + s_[idx(n, m)] * w[idx(n, m)];
@@ -461,7 +460,7 @@ Status ShGravity<N>::accelerationAndGradient(const Vec3& r, Vec3& a, Mat3& gradi
   gradient.setZero();
   Table v, w;
   const Status status = harmonics(r, degree_ + 2, v, w);
-  if (status == Status::kNonFinite) return status;
+  if (status == Status::kNonFinite || status == Status::kNotConfigured) return status;
   // F_{n,m} = V + i W, extended to negative orders by F_{n,-k} = (-1)^k (n-k)!/(n+k)! conj(F_{n,k}).
   const auto F = [&](int n, int m) -> Cx {
     if (m >= 0) return {v[idx(n, m)], w[idx(n, m)]};

@@ -1,8 +1,15 @@
-// Oracle: a counting global operator new. The counter is first shown to catch a deliberate
-// allocation; then configure() followed by many step() calls must allocate nothing.
+// Oracle: counting allocators. Every C++ allocation (global operator new) and, outside the
+// sanitizer builds, every C allocation (malloc, calloc, realloc, posix_memalign, aligned_alloc,
+// memalign: Eigen's dynamic matrices go through std::malloc) is counted. The counters are first
+// shown to catch deliberate allocations (a std::vector, an Eigen::MatrixXd); then configure()
+// and many step() calls over every path of step() must allocate nothing: both element origins,
+// both angle derivatives, the constant gain, the penalty (W_p > 0), control disabled, no control
+// authority, singular elements, non-finite input and an unconfigured controller.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <vector>
@@ -10,17 +17,18 @@
 #include "controller_fixture.hpp"
 
 namespace {
-std::atomic<long> gAllocations{0};
-}
+std::atomic<long> gNew{0};
+std::atomic<long> gMalloc{0};
+}  // namespace
 
 void* operator new(std::size_t size) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  gNew.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t size) { return operator new(size); }
 void* operator new(std::size_t size, std::align_val_t align) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  gNew.fetch_add(1, std::memory_order_relaxed);
   const std::size_t a = static_cast<std::size_t>(align);
   if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
   throw std::bad_alloc();
@@ -32,36 +40,136 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCountsMalloc = false;  // AddressSanitizer owns malloc
+#else
+constexpr bool kCountsMalloc = true;
+// glibc's own entry points, to which the counting versions forward.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void* malloc(std::size_t n) {
+  gMalloc.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  gMalloc.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) {
+  gMalloc.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t align, std::size_t n) {
+  gMalloc.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(align, n);
+}
+void* aligned_alloc(std::size_t align, std::size_t n) {
+  gMalloc.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(align, n);
+}
+int posix_memalign(void** out, std::size_t align, std::size_t n) {
+  gMalloc.fetch_add(1, std::memory_order_relaxed);
+  *out = __libc_memalign(align, n);
+  return *out != nullptr ? 0 : 12;  // ENOMEM
+}
+}
+#endif
+
 using namespace srpgnc;
 
-TEST(NoAllocation, CounterCatchesADeliberateAllocation) {
-  const long before = gAllocations.load();
+namespace {
+long allocations() { return gNew.load() + gMalloc.load(); }
+}  // namespace
+
+TEST(NoAllocation, CountersCatchDeliberateAllocations) {
+  long before = gNew.load();
   std::vector<double>* v = new std::vector<double>(16, 1.0);
-  const long after = gAllocations.load();
+  EXPECT_GE(gNew.load() - before, 2);  // the vector object and its buffer
   delete v;
-  EXPECT_GE(after - before, 2);  // the vector object and its buffer
+  if (!kCountsMalloc) GTEST_SKIP() << "malloc is not counted under AddressSanitizer";
+  before = gMalloc.load();
+  {
+    Eigen::MatrixXd m = Eigen::MatrixXd::Random(12, 12);  // Eigen's heap goes through std::malloc
+    EXPECT_GT(m.norm(), 0.0);
+  }
+  EXPECT_GE(gMalloc.load() - before, 1);
+  before = gMalloc.load();
+  void* p = std::malloc(64);
+  std::free(p);
+  EXPECT_EQ(gMalloc.load() - before, 1);
 }
 
-TEST(NoAllocation, ConfigureThenManyStepsAllocateNothing) {
-  const control::ControllerParams params = test::stationkeepingParams();
-  const control::ControllerInput base = test::stationkeepingInput();
-  control::ControllerParams constantParams = params;
-  constantParams.gain = control::GainKind::kConstant;
-  const long before = gAllocations.load();
-  control::OrbitController ctrl, ctrlConstant;
-  ASSERT_TRUE(ctrl.configure(params).ok());
-  ASSERT_TRUE(ctrlConstant.configure(constantParams).ok());
-  control::ControllerOutput out;
-  double sum = 0.0;
-  for (int k = 0; k < 10000; ++k) {
-    control::ControllerInput in = base;
-    in.v_SA_N *= 1.0 + 1e-5 * k;
-    (void)ctrl.step(in, out);
-    sum += out.alpha;
-    (void)ctrlConstant.step(in, out);
-    sum += out.alpha;
+TEST(NoAllocation, EveryPathOfStepAllocatesNothing) {
+  using namespace control;
+  const ControllerParams base = test::stationkeepingParams();
+  std::vector<ControllerParams> variants;
+  for (const ElementOrigin origin : {ElementOrigin::kCentre, ElementOrigin::kShifted}) {
+    for (const AngleDistanceDerivative d : {AngleDistanceDerivative::kPaper, AngleDistanceDerivative::kExact}) {
+      ControllerParams p = base;
+      p.origin = origin;
+      p.qlaw.angleDerivative = d;
+      variants.push_back(p);
+    }
   }
-  const long after = gAllocations.load();
+  ControllerParams constant = base;
+  constant.gain = GainKind::kConstant;
+  variants.push_back(constant);
+  ControllerParams penalty = base;
+  penalty.qlaw.wp = 1.0;
+  penalty.qlaw.rpMin = 1500.0;
+  variants.push_back(penalty);
+  ControllerParams disabled = base;
+  disabled.controlEnabled = false;
+  variants.push_back(disabled);
+  // Inputs along the orbit (ok and no-authority states), a circular equatorial state
+  // (singular), a NaN state (non-finite).
+  const ControllerInput nominal = test::stationkeepingInput();
+  std::vector<ControllerInput> inputs;
+  for (int k = 0; k < 400; ++k) {
+    ControllerInput in = nominal;
+    const double angle = 0.0157 * k;  // rotate the state about the orbit normal (x_ACH-ish)
+    const Eigen::AngleAxisd turn(angle, Vec3(in.r_SA_N.cross(in.v_SA_N)).normalized());
+    in.r_SA_N = turn * in.r_SA_N;
+    in.v_SA_N = turn * in.v_SA_N * (1.0 + 2e-4 * (k % 7));
+    inputs.push_back(in);
+  }
+  ControllerInput circular = nominal;
+  circular.r_SA_N = Vec3(2000.0, 0.0, 0.0);
+  circular.v_SA_N = Vec3(0.0, std::sqrt(4.0 / 2000.0), 0.0);
+  inputs.push_back(circular);
+  ControllerInput bad = nominal;
+  bad.r_SA_N.x() = NAN;
+  inputs.push_back(bad);
+
+  std::array<long, 16> seen{};
+  const long before = allocations();
+  OrbitController unconfigured;
+  ControllerOutput out;
+  double sum = 0.0;
+  for (const ControllerParams& p : variants) {
+    OrbitController ctrl;
+    if (!ctrl.configure(p).ok()) {
+      ADD_FAILURE() << "configure failed";
+      continue;
+    }
+    for (int rep = 0; rep < 5; ++rep) {
+      for (const ControllerInput& in : inputs) {
+        const Status st = ctrl.step(in, out);
+        ++seen[static_cast<std::size_t>(st)];
+        sum += std::isfinite(out.alpha) ? out.alpha : 1.0;
+      }
+    }
+  }
+  ++seen[static_cast<std::size_t>(unconfigured.step(nominal, out))];
+  const long after = allocations();
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
+  // Every status path was taken.
+  for (const Status st : {Status::kOk, Status::kNoControlAuthority, Status::kSingularElements, Status::kNonFinite,
+                          Status::kNotConfigured}) {
+    EXPECT_GT(seen[static_cast<std::size_t>(st)], 0) << toString(st);
+  }
 }
