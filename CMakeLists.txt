@@ -25,6 +25,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+# libFuzzer builds (clang): every target instrumented for coverage and the sanitizers; the
+# entry points are in tests/fuzz (docs/reliability.md).
+option(SRPGNC_FUZZERS "Build the libFuzzer entry points (needs clang)" OFF)
+if(SRPGNC_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings for every target of this project (STYLE.md).
 add_library(srpgnc_warnings INTERFACE)
 target_compile_options(srpgnc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow

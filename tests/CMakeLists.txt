@@ -78,3 +78,14 @@ add_dependencies(srpgnc_fuzz_inputs srpgnc_cli)
 add_test(NAME fuzz.inputs COMMAND srpgnc_fuzz_inputs --cli $<TARGET_FILE:srpgnc_cli> --source ${PROJECT_SOURCE_DIR}
          --mutants 400 --jobs 2 --keep ${PROJECT_BINARY_DIR}/fuzz_failures)
 set_tests_properties(fuzz.inputs PROPERTIES LABELS fuzz TIMEOUT 600)
+
+# libFuzzer entry points (clang only): configure with CXX=clang++ -DSRPGNC_FUZZERS=ON.
+if(SRPGNC_FUZZERS)
+  foreach(target fuzz_scenario fuzz_mesh)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE srpgnc::io)
+    target_compile_definitions(${target} PRIVATE SRPGNC_PAPER_DIR="${PROJECT_SOURCE_DIR}/scenarios/paper")
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()

@@ -58,6 +58,10 @@ struct RawFace {
 Mesh loadMesh(const std::string& file, double unitMetres) {
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open file");
+  return parseMesh(in, file, unitMetres);
+}
+
+Mesh parseMesh(std::istream& in, const std::string& file, double unitMetres) {
   Mesh mesh;
   mesh.file = file;
   std::vector<Vec3> rawVertices;

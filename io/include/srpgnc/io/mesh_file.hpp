@@ -3,6 +3,7 @@
 //! the Nolan et al. 2013 radar model ("v x y z" / "f i j k"), and the count-header form of the
 //! Basilisk Eros file ("NV NF", then NV vertex rows and NF face rows). Units of the file are
 //! km unless told otherwise. Duplicated seam vertices are merged; faces are checked.
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,7 @@ struct Mesh {
 //! outward, no degenerate face, finite). Any defect is an InputError naming the file and the
 //! first bad line or face. `unitMetres` converts file units to metres (1000 for km).
 [[nodiscard]] Mesh loadMesh(const std::string& file, double unitMetres = 1000.0);
+//! The same from a stream; `file` names it in messages (and its ending tells the .tab form).
+[[nodiscard]] Mesh parseMesh(std::istream& in, const std::string& file, double unitMetres = 1000.0);
 
 }  // namespace srpgnc::io
