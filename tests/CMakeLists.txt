@@ -51,7 +51,8 @@ add_dependencies(test_sim srpgnc_cli)
 
 # Packaging: install, then find_package(srpgnc) from a separate project.
 add_test(NAME packaging.find_package
-         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "closed loop: ok.*consumer: .* ok")
 
 srpgnc_add_test_exe(test_control LABEL unit SOURCES

@@ -3,10 +3,12 @@
 # downstream project that uses find_package(srpgnc).
 set -euo pipefail
 build_dir="$1"; source_dir="$2"
+cxx_flags="${3:-}"; link_flags="${4:-}"  # the build's own (the sanitizer leg links sanitized libraries)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" > /dev/null
-cmake -S "$source_dir/tests/packaging/consumer" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
+cmake -S "$source_dir/tests/packaging/consumer" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+      -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_EXE_LINKER_FLAGS="$link_flags" > /dev/null
 cmake --build "$work/build" > /dev/null
 "$work/build/consumer_closed_loop"
 "$work/build/consumer"
