@@ -36,7 +36,9 @@ endif()
 # Warnings for every target of this project (STYLE.md).
 add_library(srpgnc_warnings INTERFACE)
 target_compile_options(srpgnc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow
-                       $<$<BOOL:${SRPGNC_WERROR}>:-Werror>)
+                       $<$<BOOL:${SRPGNC_WERROR}>:-Werror>
+                       # GCC 12 reports false -Wrestrict inside std::string concatenation (GCC bug 105651).
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/include/srpgnc/version.hpp @ONLY)
 

@@ -8,10 +8,10 @@ add_custom_command(OUTPUT ${SRPGNC_EMBED}
             -DDIR=${PROJECT_SOURCE_DIR}/scenarios/paper -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake
     DEPENDS ${SRPGNC_DEFAULT_SCENARIO} ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake)
 
-add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.cpp srpgnc/cmd_gravity.cpp srpgnc/cmd_run.cpp ${SRPGNC_EMBED})
+add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.cpp srpgnc/cmd_gravity.cpp srpgnc/cmd_run.cpp srpgnc/cmd_campaign.cpp ${SRPGNC_EMBED})
 target_include_directories(srpgnc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(srpgnc_cli PROPERTIES OUTPUT_NAME srpgnc)
-target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings)
+target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
 
 # Studies behind the numbers in docs/ (run by hand; not part of ctest).
 add_executable(capture_study studies/capture_study.cpp)

@@ -10,5 +10,6 @@ srpgnc_add_layer(io SOURCES
     src/sh_file.cpp
     src/shape_field.cpp
     src/scenario.cpp
-    src/run_outputs.cpp)
+    src/run_outputs.cpp
+    src/campaign.cpp)
 target_link_libraries(srpgnc_io PUBLIC srpgnc::sim yaml-cpp)

@@ -73,8 +73,6 @@ srpgnc_add_test_exe(test_paper_scenarios LABEL regression LIBS srpgnc::io SOURCE
 # a few hundred mutants here; `build/bin/srpgnc_fuzz_inputs --mutants 10000` for a long run.
 add_executable(srpgnc_fuzz_inputs fuzz/mutate_inputs.cpp)
 target_link_libraries(srpgnc_fuzz_inputs PRIVATE srpgnc_warnings Threads::Threads)
-# GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
-target_compile_options(srpgnc_fuzz_inputs PRIVATE -Wno-restrict)
 add_dependencies(srpgnc_fuzz_inputs srpgnc_cli)
 add_test(NAME fuzz.inputs COMMAND srpgnc_fuzz_inputs --cli $<TARGET_FILE:srpgnc_cli> --source ${PROJECT_SOURCE_DIR}
          --mutants 400 --jobs 2 --keep ${PROJECT_BINARY_DIR}/fuzz_failures)

@@ -14,5 +14,6 @@ int commandVersion(const std::vector<std::string>& args);
 int commandEphemeris(const std::vector<std::string>& args);
 int commandGravityFromShape(const std::vector<std::string>& args);
 int commandRun(const std::vector<std::string>& args);
+int commandCampaign(const std::vector<std::string>& args);
 
 }  // namespace srpgnc::app

@@ -37,6 +37,8 @@ void printUsage() {
                "                               Sun distance, g0 and ACH axes of a body at an epoch\n"
                "  run [SCENARIO.yaml] [--out DIR] [--quiet]\n"
                "                               run a scenario (default: the paper's Q-law stationkeeping, S2)\n"
+               "  campaign CAMPAIGN.yaml [--out DIR] [--jobs N] [--resume] [--quiet] [--export-case K]\n"
+               "                               a Monte Carlo campaign of a scenario (docs/campaigns.md)\n"
                "  gravity-from-shape SHAPE --degree N --mu MU --ref-radius-m R|auto --out FILE\n"
                "                               constant-density spherical harmonics of a shape model\n");
 }
@@ -54,6 +56,7 @@ int main(int argc, char** argv) {
     if (command == "version") return srpgnc::app::commandVersion(args);
     if (command == "ephemeris") return srpgnc::app::commandEphemeris(args);
     if (command == "run") return srpgnc::app::commandRun(args);
+    if (command == "campaign") return srpgnc::app::commandCampaign(args);
     if (command == "gravity-from-shape") return srpgnc::app::commandGravityFromShape(args);
     if (command == "--help" || command == "-h" || command == "help") {
       printUsage();

@@ -111,10 +111,65 @@ ResolvedOrbit resolveOrbit(const OrbitSpec& spec, const Scenario& sc, YamlMap& m
   return out;
 }
 
+//! A gravity block (model and file) into `truth`, with the files read through `files`.
+void readGravity(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioFiles& files, double mu, sim::TruthModel& truth) {
+  truth.gravity = m.requireEnum("model", sim::kGravityModelNames);
+  if (truth.gravity == sim::GravityModel::kSphericalHarmonics) {
+    sc.gravityFile = requireExistingFile(m, "file", baseDir);
+    sc.gravityDegree = m.requireInt("degree", 0, kMaxGravityDegree);
+    truth.field = files.field(sc.gravityFile, sc.gravityDegree);
+    const double muFile = truth.field.mu;
+    if (std::abs(muFile - mu) > 1e-12 * mu) {
+      m.fail("file", "has mu = " + std::to_string(muFile) + " m^3/s^2 but the body file has " + std::to_string(mu) + " (" +
+                         sc.body.file + ")");
+    }
+  } else if (truth.gravity == sim::GravityModel::kPolyhedron) {
+    sc.gravityFile = requireExistingFile(m, "shape_file", baseDir);
+    truth.polyhedron = files.polyhedron(sc.gravityFile, mu, m.where("shape_file"));
+  }
+}
+
 }  // namespace
 
+BodyDescription ScenarioFiles::body(const std::string& path) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto it = bodies_.find(path);
+  if (it == bodies_.end()) it = bodies_.emplace(path, loadBodyFile(path)).first;
+  return it->second;
+}
+
+gravity::ShCoefficients<kMaxGravityDegree> ScenarioFiles::field(const std::string& path, int degree) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto key = std::make_pair(path, degree);
+  auto it = fields_.find(key);
+  if (it == fields_.end()) it = fields_.emplace(key, readShFile(path, degree).coefficients).first;
+  return it->second;
+}
+
+std::shared_ptr<const ground::PolyhedronModel> ScenarioFiles::polyhedron(const std::string& path, double mu, const std::string& where) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto key = std::make_pair(path, mu);
+  if (auto it = polyhedra_.find(key); it != polyhedra_.end()) return it->second;
+  Mesh mesh = loadMesh(path);
+  // The dynamics are centred on the centre of mass (as the coefficient files are).
+  const Vec3 centroid = ground::massProperties(mesh.vertices, mesh.faces).centroid;
+  for (Vec3& v : mesh.vertices) v -= centroid;
+  auto model = std::make_shared<ground::PolyhedronModel>();
+  if (const ground::MeshCheck check = model->build(mesh.vertices, mesh.faces, mu); check.status != Status::kOk) {
+    throw InputError(where + ": mesh " + check.problem);
+  }
+  polyhedra_.emplace(key, model);
+  return model;
+}
+
 Scenario parseScenario(const std::string& text, const std::string& name, const std::string& baseDir) {
-  YamlMap root = YamlMap::loadString(text, name);
+  return buildScenario(YamlMap::loadString(text, name), baseDir);
+}
+
+Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* filesIn) {
+  ScenarioFiles ownFiles;
+  ScenarioFiles& files = filesIn != nullptr ? *filesIn : ownFiles;
+  const std::string name = root.file();
   Scenario sc;
   sc.file = name;
   sc.name = root.requireString("name");
@@ -124,7 +179,7 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     root.fail("name", "must be 1-100 characters of A-Z a-z 0-9 . _ - not starting with . or - (it names the output folder)");
   }
   sc.description = root.optionalString("description", "");
-  sc.body = loadBodyFile(requireExistingFile(root, "body", baseDir));
+  sc.body = files.body(requireExistingFile(root, "body", baseDir));
   sim::SimConfig& cfg = sc.config;
   cfg.epoch = parseEpoch(root.requireString("epoch"), root.where("epoch"));
   cfg.duration = daysToSeconds(root.requireDouble("duration_day", bounds::kDuration_day));
@@ -157,28 +212,7 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
   // Gravity.
   {
     YamlMap m = root.requireMap("gravity");
-    cfg.truth.gravity = m.requireEnum("model", sim::kGravityModelNames);
-    if (cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics) {
-      sc.gravityFile = requireExistingFile(m, "file", baseDir);
-      sc.gravityDegree = m.requireInt("degree", 0, kMaxGravityDegree);
-      cfg.truth.field = readShFile(sc.gravityFile, sc.gravityDegree).coefficients;
-      const double muFile = cfg.truth.field.mu;
-      if (std::abs(muFile - sc.body.mu) > 1e-12 * sc.body.mu) {
-        m.fail("file", "has mu = " + std::to_string(muFile) + " m^3/s^2 but the body file has " +
-                           std::to_string(sc.body.mu) + " (" + sc.body.file + ")");
-      }
-    } else if (cfg.truth.gravity == sim::GravityModel::kPolyhedron) {
-      sc.gravityFile = requireExistingFile(m, "shape_file", baseDir);
-      Mesh mesh = loadMesh(sc.gravityFile);
-      // The dynamics are centred on the centre of mass (as the coefficient files are).
-      const Vec3 centroid = ground::massProperties(mesh.vertices, mesh.faces).centroid;
-      for (Vec3& v : mesh.vertices) v -= centroid;
-      auto model = std::make_shared<ground::PolyhedronModel>();
-      if (const ground::MeshCheck check = model->build(mesh.vertices, mesh.faces, sc.body.mu); check.status != Status::kOk) {
-        m.fail("shape_file", std::string("mesh ") + check.problem);
-      }
-      cfg.truth.polyhedron = std::move(model);
-    }
+    readGravity(m, sc, baseDir, files, sc.body.mu, cfg.truth);
     m.finish();
   }
   {
@@ -230,6 +264,7 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
       cfg.r0_ACH += Vec3(init.xOffset, 0.0, 0.0);
     }
     if (m.has("dv_ach_mps")) cfg.v0_ACH += vector3(m, "dv_ach_mps", bounds::kVelocity_mps);
+    if (m.has("dr_ach_m")) cfg.r0_ACH += vector3(m, "dr_ach_m", bounds::kPosition_m);
     m.finish();
   }
 
@@ -270,6 +305,52 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
     m.finish();
   }
   cfg.controlPeriod = root.requireDouble("control_period_s", Range{1.0, 86400.0, false, false});
+
+  // Truth that differs from what the controller knows (campaigns write these; each key optional).
+  if (auto m = root.optionalMap("truth")) {
+    srp::OpticalSrpParams& t = cfg.truth.srpParams;
+    t.sigma = m->optionalDouble("sigma_m2_per_kg", t.sigma, bounds::kSigma_m2PerKg);
+    t.rho = m->optionalDouble("rho", t.rho, Range::closed(0.0, 1.0));
+    t.s = m->optionalDouble("s", t.s, Range::closed(0.0, 1.0));
+    t.epsFront = m->optionalDouble("eps_front", t.epsFront, Range::closed(0.0, 1.0));
+    t.epsBack = m->optionalDouble("eps_back", t.epsBack, Range::closed(0.0, 1.0));
+    if (t.epsFront + t.epsBack <= 0.0) m->fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
+    if (auto g = m->optionalMap("gravity")) {
+      readGravity(*g, sc, baseDir, files, sc.body.mu, cfg.truth);
+      g->finish();
+    }
+    const double mu = m->optionalDouble("mu_m3_per_s2", cfg.body.mu, Range::closed(1e-9, 1e13));
+    if (mu != cfg.body.mu) {
+      // The truth body is heavier or lighter: the field keeps its normalized coefficients.
+      if (cfg.truth.gravity == sim::GravityModel::kPolyhedron) {
+        cfg.truth.polyhedron = files.polyhedron(sc.gravityFile, mu, m->where("mu_m3_per_s2"));
+      }
+      cfg.truth.field.mu = mu;
+      cfg.body.mu = mu;
+    }
+    const double c20 = m->optionalDouble("c20_scale", 1.0, Range::closed(0.0, 10.0));
+    const double c22 = m->optionalDouble("c22_scale", 1.0, Range::closed(0.0, 10.0));
+    if ((c20 != 1.0 || c22 != 1.0) && cfg.truth.gravity != sim::GravityModel::kSphericalHarmonics) {
+      m->fail(c20 != 1.0 ? "c20_scale" : "c22_scale", "applies to a spherical-harmonic truth field only");
+    }
+    if (cfg.truth.field.degree >= 2) {
+      cfg.truth.field.c(2, 0) *= c20;
+      cfg.truth.field.c(2, 2) *= c22;
+      cfg.truth.field.s(2, 2) *= c22;
+    }
+    m->finish();
+  }
+  if (auto m = root.optionalMap("errors")) {
+    sim::ErrorModel& e = cfg.errors;
+    e.seed = static_cast<std::uint64_t>(m->optionalDouble("seed", 0.0, Range::closed(0.0, 9007199254740992.0)));
+    e.navPositionSigma = m->optionalDouble("navigation_position_sigma_m", 0.0, Range::closed(0.0, 1e4));
+    e.navVelocitySigma = m->optionalDouble("navigation_velocity_sigma_mps", 0.0, Range::closed(0.0, 10.0));
+    if (m->has("navigation_position_bias_m")) e.navPositionBias_ACH = vector3(*m, "navigation_position_bias_m", Range::closed(-1e4, 1e4));
+    if (m->has("navigation_velocity_bias_mps")) e.navVelocityBias_ACH = vector3(*m, "navigation_velocity_bias_mps", Range::closed(-10.0, 10.0));
+    e.pointingSigma = degToRad(m->optionalDouble("pointing_sigma_deg", 0.0, Range::closed(0.0, 90.0)));
+    if (m->has("pointing_bias_deg")) e.pointingBias_ACH = degToRad(1.0) * vector3(*m, "pointing_bias_deg", Range::closed(-90.0, 90.0));
+    m->finish();
+  }
 
   if (auto m = root.optionalMap("integrator")) {
     sim::IntegratorOptions& o = cfg.integrator;

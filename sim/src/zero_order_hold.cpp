@@ -1,8 +1,13 @@
 #include "srpgnc/sim/zero_order_hold.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
 namespace srpgnc::sim {
 
-ZeroOrderHold::ZeroOrderHold(const SimConfig& config, TruthDynamics& dynamics) : config_(config), dynamics_(dynamics) {
+ZeroOrderHold::ZeroOrderHold(const SimConfig& config, TruthDynamics& dynamics)
+    : config_(config), dynamics_(dynamics), rng_(config.errors.seed) {
   if (const ParamStatus st = controller_.configure(config.controller); !st.ok()) {
     throw ConfigError(std::string("controller.") + st.field + " " + st.rule);
   }
@@ -27,9 +32,29 @@ const control::ControllerOutput& ZeroOrderHold::evaluate(double t, const State6&
   return cachedOut_;
 }
 
+double ZeroOrderHold::gauss(double sigma) noexcept {
+  if (!(sigma > 0.0)) return 0.0;
+  // Box-Muller from two 53-bit uniforms: the same numbers on every platform (std::normal_distribution
+  // is implementation-defined).
+  const double u1 = (static_cast<double>(rng_() >> 11) + 1.0) * 0x1.0p-53;
+  const double u2 = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
+  return sigma * std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
 Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   Status st = Status::kOk;
-  held_ = evaluate(t, y, st);
+  const ErrorModel& err = config_.errors;
+  if (err.navPositionSigma > 0.0 || err.navVelocitySigma > 0.0 || !err.navPositionBias_ACH.isZero() ||
+      !err.navVelocityBias_ACH.isZero()) {
+    // The controller sees the state with the navigation error (in ACH, rotated to N).
+    const Mat3 dcm_N_ACH = dynamics_.at(t).dcm_ACH_N.transpose();
+    const Vec3 dr = err.navPositionBias_ACH + Vec3(gauss(err.navPositionSigma), gauss(err.navPositionSigma), gauss(err.navPositionSigma));
+    const Vec3 dv = err.navVelocityBias_ACH + Vec3(gauss(err.navVelocitySigma), gauss(err.navVelocitySigma), gauss(err.navVelocitySigma));
+    const Vec3 r = Vec3(y[0], y[1], y[2]) + dcm_N_ACH * dr, v = Vec3(y[3], y[4], y[5]) + dcm_N_ACH * dv;
+    held_ = evaluate(t, State6{r.x(), r.y(), r.z(), v.x(), v.y(), v.z()}, st);
+  } else {
+    held_ = evaluate(t, y, st);
+  }
   if (config_.commandSchedule != nullptr && !config_.commandSchedule->empty()) {
     // Open-loop replay: the k-th scheduled command (the last one beyond the schedule's end).
     const std::size_t k = std::min(static_cast<std::size_t>(stats_.updates), config_.commandSchedule->size() - 1);
@@ -44,7 +69,22 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   // [-] alpha within this fraction of alpha_max counts as at the limit (the law returns it exactly).
   constexpr double kAtLimitFraction = 1.0 - 1e-12;
   if (p.controlEnabled && held_.alpha >= p.alphaMax * kAtLimitFraction) ++stats_.alphaAtLimit;
-  dynamics_.hold(held_.alpha, held_.beta);
+  executedAlpha_ = held_.alpha;
+  executedBeta_ = held_.beta;
+  if (err.pointingSigma > 0.0 || !err.pointingBias_ACH.isZero()) {
+    // The executed normal: the commanded one turned by a small rotation (bias + noise), the part
+    // of the rotation along the normal having no effect on it.
+    const Vec3 n = held_.n_ACH;
+    const Vec3 rot = err.pointingBias_ACH + Vec3(gauss(err.pointingSigma), gauss(err.pointingSigma), gauss(err.pointingSigma));
+    const double angle = rot.norm();
+    Vec3 m = n;
+    if (angle > 0.0) m = Eigen::AngleAxisd(angle, rot / angle) * n;
+    // Back to (alpha, beta) of Eq. 3: alpha = angle from -x_ACH, clamped edge-on (the model has no back-side force).
+    executedAlpha_ = std::acos(std::clamp(-m.x(), -1.0, 1.0));
+    if (executedAlpha_ > 0.5 * kPi) executedAlpha_ = 0.5 * kPi;
+    executedBeta_ = std::atan2(m.y(), m.z());
+  }
+  dynamics_.hold(executedAlpha_, executedBeta_);
   return st;
 }
 

@@ -2,12 +2,16 @@
 //! Scenario files (scenarios/README.md documents every key): what to simulate, read and checked
 //! in full before anything runs, then turned into a fully loaded `sim::SimConfig` (fields and
 //! meshes in memory, frozen orbits designed, units converted here, once).
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
 #include "srpgnc/control/frozen_terminator_orbit.hpp"
 #include "srpgnc/control/orbit_controller.hpp"
 #include "srpgnc/io/body_file.hpp"
+#include "srpgnc/io/yaml_reader.hpp"
 #include "srpgnc/sim/sim_config.hpp"
 
 namespace srpgnc::io {
@@ -47,6 +51,26 @@ struct Scenario {
   double referenceEq21E = 0.0;              //!< [-] e_r of Eq. 21 (for the record when e is tabulated)
   sim::SimConfig config;                    //!< what simulate() runs
 };
+
+//! Files a scenario refers to, read once and shared by the scenarios built with this cache
+//! (a campaign builds one scenario per case from the same files). Thread-safe.
+class ScenarioFiles {
+ public:
+  [[nodiscard]] BodyDescription body(const std::string& path);
+  [[nodiscard]] gravity::ShCoefficients<kMaxGravityDegree> field(const std::string& path, int degree);
+  //! The polyhedron of a shape file, centred on its centre of mass; throws InputError naming `where`.
+  [[nodiscard]] std::shared_ptr<const ground::PolyhedronModel> polyhedron(const std::string& path, double mu, const std::string& where);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, BodyDescription> bodies_;
+  std::map<std::pair<std::string, int>, gravity::ShCoefficients<kMaxGravityDegree>> fields_;
+  std::map<std::pair<std::string, double>, std::shared_ptr<const ground::PolyhedronModel>> polyhedra_;
+};
+
+//! Build a scenario from a checked YAML document (YamlMap::loadString / fromNode); relative
+//! paths resolve against `baseDir`; `files` caches what it reads (a fresh one when null).
+[[nodiscard]] Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* files = nullptr);
 
 //! Read and validate a scenario file (relative paths resolve against its folder).
 [[nodiscard]] Scenario loadScenario(const std::string& file);

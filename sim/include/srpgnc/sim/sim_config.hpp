@@ -3,6 +3,7 @@
 //! (`srpgnc::io::loadScenario`) fills one from a scenario file; a C++ program can fill one by
 //! hand (examples/closed_loop.cpp). Truth and knowledge are separate: the truth dynamics use
 //! `truth`, the controller its own `controller.srp` and `controller.mu`.
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,23 @@ struct EventConfig {
   bool escapeOnPositiveEnergy = true;         //!< osculating two-body energy > 0 is an escape
 };
 
+//! Errors between the truth and what the controller sees or does (campaigns): Gaussian
+//! navigation errors on the state each update sees, a constant navigation bias, and Gaussian
+//! pointing errors of the executed panel normal with a constant bias. Deterministic in `seed`.
+struct ErrorModel {
+  std::uint64_t seed = 0;
+  double navPositionSigma = 0.0;             //!< [m] per axis, white, each update
+  double navVelocitySigma = 0.0;             //!< [m/s] per axis, white, each update
+  Vec3 navPositionBias_ACH = Vec3::Zero();   //!< [m] constant, ACH axes
+  Vec3 navVelocityBias_ACH = Vec3::Zero();   //!< [m/s] constant, ACH axes
+  double pointingSigma = 0.0;                //!< [rad] per axis perpendicular to the normal, each update
+  Vec3 pointingBias_ACH = Vec3::Zero();      //!< [rad] constant small rotation (its part perpendicular to the normal acts)
+  [[nodiscard]] bool any() const noexcept {
+    return navPositionSigma > 0.0 || navVelocitySigma > 0.0 || pointingSigma > 0.0 || !navPositionBias_ACH.isZero() ||
+           !navVelocityBias_ACH.isZero() || !pointingBias_ACH.isZero();
+  }
+};
+
 struct SimConfig {
   time::Epoch epoch;                          //!< [s TDB] start of the run
   double duration = 0.0;                      //!< [s] > 0
@@ -69,6 +87,7 @@ struct SimConfig {
   double outputCadence = 600.0;               //!< [s] sample spacing
   IntegratorOptions integrator{};
   EventConfig events{};
+  ErrorModel errors{};                        //!< navigation and pointing errors (none by default)
   bool keepSamples = true;                    //!< SimResult::samples holds every sample (off: stream only)
   //! Open-loop replay: when set, update k holds (alpha, beta) = (*commandSchedule)[k] [rad]
   //! instead of the controller's command (the controller still runs for the diagnostics). The

@@ -3,6 +3,7 @@
 //! the Sun state of the epoch), and the command it returns held until the next tick (or, for an
 //! open-loop replay, the scheduled command).
 #include <array>
+#include <random>
 
 #include "srpgnc/control/orbit_controller.hpp"
 #include "srpgnc/sim/truth_dynamics.hpp"
@@ -34,6 +35,9 @@ class ZeroOrderHold {
   [[nodiscard]] control::ControllerInput input(double t, const State6& y) const noexcept;
 
   [[nodiscard]] const control::ControllerOutput& held() const noexcept { return held_; }
+  //! [rad] the attitude executed (the held command with the pointing error), what SRP follows.
+  [[nodiscard]] double executedAlpha() const noexcept { return executedAlpha_; }
+  [[nodiscard]] double executedBeta() const noexcept { return executedBeta_; }
   [[nodiscard]] const control::OrbitController& controller() const noexcept { return controller_; }
   [[nodiscard]] const ControlStats& stats() const noexcept { return stats_; }
 
@@ -43,6 +47,9 @@ class ZeroOrderHold {
   control::OrbitController controller_;
   control::ControllerOutput held_{};
   ControlStats stats_{};
+  std::mt19937_64 rng_;
+  double executedAlpha_ = 0.0, executedBeta_ = 0.0;
+  [[nodiscard]] double gauss(double sigma) noexcept;
   // The last evaluation.
   bool cached_ = false;
   double cachedT_ = 0.0;

@@ -1,0 +1,174 @@
+//! `srpgnc campaign CAMPAIGN.yaml [--out DIR] [--jobs N] [--resume] [--quiet] [--export-case K]`
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "srpgnc/io/campaign.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_outputs.hpp"
+
+namespace srpgnc::app {
+
+namespace {
+
+volatile std::sig_atomic_t gCampaignStop = 0;
+extern "C" void onCampaignSignal(int signal) { gCampaignStop = signal; }
+
+//! The outcome and convergence time of a cases.csv row (for campaign.json after a resume).
+CaseResult resultOfRow(const std::string& line, std::size_t nDraws) {
+  CaseResult r;
+  std::vector<std::string> cells;
+  std::string cell;
+  std::stringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  r.k = std::stol(cells.at(0));
+  (void)valueOf(kCaseOutcomeNames, cells.at(1 + nDraws), r.outcome);
+  const std::string& t = cells.at(2 + nDraws);
+  r.tConverged_day = t.empty() ? -1.0 : std::stod(t);
+  return r;
+}
+
+}  // namespace
+
+int commandCampaign(const std::vector<std::string>& args) {
+  const CliArgs cli(args, {"--out", "--jobs", "--export-case"}, {"--resume", "--quiet"});
+  if (cli.positional().size() != 1) {
+    throw InputError("usage: srpgnc campaign CAMPAIGN.yaml [--out DIR] [--jobs N] [--resume] [--quiet] [--export-case K]");
+  }
+  const CampaignSpec spec = loadCampaign(cli.positional()[0]);
+  namespace fs = std::filesystem;
+  const std::string outDir = cli.value("--out").value_or("runs/" + spec.name);
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec || !fs::is_directory(outDir)) throw OutputError(outDir + ": cannot create the output folder");
+
+  if (cli.value("--export-case")) {
+    const long k = cli.integer("--export-case", 0, static_cast<int>(std::min<long>(spec.cases - 1, 2147483647L)));
+    const std::string path = (fs::path(outDir) / ("case_" + std::to_string(k) + ".yaml")).string();
+    writeFileAtomically(path, caseScenarioText(spec, k));
+    std::printf("wrote %s (srpgnc run %s reproduces case %ld)\n", path.c_str(), path.c_str(), k);
+    return 0;
+  }
+
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = cli.value("--jobs") ? cli.integer("--jobs", 1, 1024) : static_cast<int>(hw);
+  const bool quiet = cli.flag("--quiet");
+  const bool bar = !quiet && isatty(STDERR_FILENO) != 0;
+  const std::size_t nDraws = drawColumns(spec).size();
+  const fs::path journal = fs::path(outDir) / "cases.partial.csv";
+  const fs::path casesCsv = fs::path(outDir) / "cases.csv", summary = fs::path(outDir) / "campaign.json";
+
+  // Resume: the complete rows of the journal are done; anything else starts afresh.
+  std::map<long, std::string> rows;
+  if (cli.flag("--resume")) {
+    for (const fs::path& p : {journal, casesCsv}) {
+      std::ifstream in(p);
+      std::string line;
+      std::getline(in, line);  // header
+      while (std::getline(in, line)) {
+        long k = 0;
+        if (!in.eof() && parseCaseRow(line, nDraws, k) && k >= 0 && k < spec.cases) rows[k] = line;
+        else if (in.eof() && parseCaseRow(line, nDraws, k) && !line.empty() && p == casesCsv) rows[k] = line;
+      }
+    }
+  }
+  for (const fs::path& p : {casesCsv, summary}) fs::remove(p, ec);
+  {
+    std::ofstream out(journal, std::ios::trunc);
+    out << casesHeader(spec);
+    for (const auto& [k, line] : rows) out << line << "\n";
+    if (!out) throw OutputError(journal.string() + ": cannot write file");
+  }
+  std::vector<long> pending;
+  for (long k = 0; k < spec.cases; ++k) {
+    if (rows.count(k) == 0) pending.push_back(k);
+  }
+  const bool keepAll = spec.keep == KeepTrajectories::kAll, keepFailures = spec.keep == KeepTrajectories::kFailures;
+  if (keepAll || keepFailures) fs::create_directories(fs::path(outDir) / "trajectories", ec);
+  if (!quiet) {
+    std::printf("srpgnc campaign: %s (%ld cases, %zu to run, %d workers) -> %s\n", spec.name.c_str(), spec.cases,
+                pending.size(), jobs, outDir.c_str());
+  }
+
+  gCampaignStop = 0;
+  std::signal(SIGINT, onCampaignSignal);
+  std::signal(SIGTERM, onCampaignSignal);
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<std::size_t> next{0};
+  std::mutex lock;
+  std::ofstream out(journal, std::ios::app);
+  std::map<CaseOutcome, long> seen;
+  long done = 0;
+  bool writeFailed = false;
+  ScenarioFiles files;
+  const auto worker = [&] {
+    for (std::size_t i; gCampaignStop == 0 && (i = next++) < pending.size();) {
+      const long k = pending[i];
+      const std::string traj = keepAll || keepFailures
+                                   ? (fs::path(outDir) / "trajectories" / ("case_" + std::to_string(k) + ".csv")).string()
+                                   : std::string();
+      CaseResult r = runCase(spec, k, files, traj);
+      if (keepFailures && r.outcome == CaseOutcome::kConverged) fs::remove(traj);
+      const std::string row = caseRow(r);
+      const std::lock_guard<std::mutex> g(lock);
+      out << row;
+      out.flush();  // a killed campaign loses at most the cases in flight
+      if (!out) writeFailed = true;
+      rows[k] = row.substr(0, row.size() - 1);
+      ++seen[r.outcome];
+      ++done;
+      if (bar) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double eta = elapsed / static_cast<double>(done) * static_cast<double>(pending.size() - static_cast<std::size_t>(done));
+        std::fprintf(stderr, "\r%ld/%zu cases  converged %ld  bound %ld  escape %ld  impact %ld  failed %ld  ETA %.0f s   ", done,
+                     pending.size(), seen[CaseOutcome::kConverged], seen[CaseOutcome::kBoundNotConverged],
+                     seen[CaseOutcome::kEscape], seen[CaseOutcome::kImpact], seen[CaseOutcome::kNumericalFailure], eta);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  out.close();
+  if (bar) std::fprintf(stderr, "\n");
+  if (writeFailed) throw OutputError(journal.string() + ": write failed (disk full?)");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (gCampaignStop != 0) {
+    std::fprintf(stderr, "srpgnc: campaign interrupted by signal %d after %ld of %zu cases; `--resume` finishes it\n",
+                 static_cast<int>(gCampaignStop), done, pending.size());
+    return 128 + static_cast<int>(gCampaignStop);
+  }
+  // Final files: the rows in case order, and the statistics.
+  std::string text = casesHeader(spec);
+  std::vector<CaseResult> results;
+  for (const auto& [k, line] : rows) {
+    text += line + "\n";
+    results.push_back(resultOfRow(line, nDraws));
+  }
+  writeFileAtomically(casesCsv.string(), text);
+  writeFileAtomically(summary.string(), campaignJson(spec, results, wall, jobs));
+  fs::remove(journal, ec);
+  if (!quiet) {
+    std::printf("  %zu cases in %.1f s (%.2f cases/s)", pending.size(), wall, static_cast<double>(pending.size()) / std::max(wall, 1e-9));
+    std::map<CaseOutcome, long> all;
+    for (const CaseResult& r : results) ++all[r.outcome];
+    for (const auto& entry : kCaseOutcomeNames) std::printf(", %s %ld", entry.name, all[entry.value]);
+    std::printf("\n  wrote %s and %s\n", casesCsv.string().c_str(), summary.string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace srpgnc::app

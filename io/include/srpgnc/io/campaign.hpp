@@ -1,0 +1,120 @@
+#pragma once
+//! Monte Carlo campaigns (docs/campaigns.md documents every key): a base scenario, a number of
+//! cases and a seed, and dispersions. Case K is the base scenario's YAML tree with the values
+//! drawn for K written into its keys (insertion error, truth that differs from the controller's
+//! knowledge, navigation and pointing errors, epoch, control period), so that a case exported as
+//! a scenario file reproduces the campaign's result bit for bit. Draws depend only on (seed, K).
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "srpgnc/io/scenario.hpp"
+#include "srpgnc/sim/simulate.hpp"
+
+namespace srpgnc::io {
+
+//! The draws of one case: splitmix64 from (seed, K), uniforms from 53 bits, normals by
+//! Box-Muller, so the numbers are the same on every platform and compiler.
+class CaseRng {
+ public:
+  CaseRng(std::uint64_t seed, long index) noexcept;
+  [[nodiscard]] std::uint64_t next() noexcept;
+  [[nodiscard]] double uniform() noexcept;                 //!< [0, 1)
+  [[nodiscard]] double normal() noexcept;                  //!< N(0, 1)
+  [[nodiscard]] Vec3 isotropic() noexcept;                 //!< unit vector, uniform on the sphere
+
+ private:
+  std::uint64_t state_;
+};
+
+//! A scalar distribution: fixed, normal (mean, sigma) or uniform [lo, hi].
+struct Distribution {
+  enum class Kind { kFixed, kNormal, kUniform } kind = Kind::kFixed;
+  double value = 0.0;  //!< fixed value, or the normal's mean
+  double sigma = 0.0;
+  double lo = 0.0, hi = 0.0;
+  [[nodiscard]] double draw(CaseRng& rng) const noexcept;
+};
+
+enum class KeepTrajectories { kNone, kFailures, kAll };
+inline constexpr std::array<EnumName<KeepTrajectories>, 3> kKeepTrajectoriesNames{{
+    {KeepTrajectories::kNone, "none"}, {KeepTrajectories::kFailures, "failures"}, {KeepTrajectories::kAll, "all"}}};
+
+enum class CaseOutcome { kConverged, kBoundNotConverged, kEscape, kImpact, kNumericalFailure };
+inline constexpr std::array<EnumName<CaseOutcome>, 5> kCaseOutcomeNames{{{CaseOutcome::kConverged, "converged"},
+                                                                        {CaseOutcome::kBoundNotConverged, "bound_not_converged"},
+                                                                        {CaseOutcome::kEscape, "escape"},
+                                                                        {CaseOutcome::kImpact, "impact"},
+                                                                        {CaseOutcome::kNumericalFailure, "numerical_failure"}}};
+
+struct CampaignSpec {
+  std::string name;
+  std::string file;                 //!< the campaign file
+  std::string baseFile;             //!< the base scenario file
+  YAML::Node baseTree;              //!< its document, file paths made absolute
+  Scenario nominal;                 //!< the base scenario as loaded (nominal values)
+  long cases = 0;
+  std::uint64_t seed = 0;
+  KeepTrajectories keep = KeepTrajectories::kNone;
+  // Dispersions (absent: the base scenario's value).
+  std::optional<Distribution> dvMagnitude_mmps;       //!< insertion error magnitude [mm/s]
+  enum class Direction { kIsotropic, kPerAxis } dvDirection = Direction::kIsotropic;
+  Vec3 dvAxisSigma_mmps = Vec3::Zero();               //!< per-axis normal insertion error [mm/s] (kPerAxis)
+  double positionSigma_m = 0.0;                       //!< [m] per-axis normal insertion position error
+  std::optional<Distribution> sigmaScale, rho, s, epsFront, epsBack, muScale, c20Scale, c22Scale;
+  YAML::Node truthGravity;                            //!< a different truth gravity block (or null)
+  double navPositionSigma_m = 0.0, navVelocitySigma_mps = 0.0;
+  double navPositionBiasSigma_m = 0.0, navVelocityBiasSigma_mps = 0.0;
+  double pointingSigma_deg = 0.0, pointingBiasSigma_deg = 0.0;
+  std::optional<Distribution> epochOffset_day;        //!< drawn in whole seconds
+  std::optional<Distribution> controlPeriod_s;
+};
+
+//! Read and validate a campaign file (InputError naming file, key and value).
+[[nodiscard]] CampaignSpec loadCampaign(const std::string& file);
+
+//! The named values drawn for case K (the cases.csv columns between K and the outcome).
+struct CaseDraws {
+  std::vector<std::pair<std::string, double>> values;
+  YAML::Node scenario;  //!< the case as a scenario document
+};
+[[nodiscard]] CaseDraws drawCase(const CampaignSpec& spec, long k);
+
+//! Column names of the drawn values, in order (the same for every case).
+[[nodiscard]] std::vector<std::string> drawColumns(const CampaignSpec& spec);
+
+//! The case as scenario text (what `srpgnc campaign --export-case K` writes).
+[[nodiscard]] std::string caseScenarioText(const CampaignSpec& spec, long k);
+
+struct CaseResult {
+  long k = 0;
+  std::vector<double> draws;
+  CaseOutcome outcome = CaseOutcome::kNumericalFailure;
+  double tConverged_day = -1.0;  //!< < 0: not converged
+  Vec5 finalMeanErrors = Vec5::Constant(std::nan(""));
+  double rMin = 0.0, rMax = 0.0, alphaAtLimit = 0.0, wall = 0.0;
+  std::string message;           //!< the failure, for numerical failures and exceptions
+};
+
+//! Run case K (no file written unless `trajectoryPath` is set: the case's trajectory.csv).
+[[nodiscard]] CaseResult runCase(const CampaignSpec& spec, long k, ScenarioFiles& files, const std::string& trajectoryPath = "");
+
+//! cases.csv: the header, and one row of a result (the row ends with a newline).
+[[nodiscard]] std::string casesHeader(const CampaignSpec& spec);
+[[nodiscard]] std::string caseRow(const CaseResult& r);
+//! Parse a row back (resume): false when the line is not a complete row.
+[[nodiscard]] bool parseCaseRow(const std::string& line, std::size_t draws, long& k);
+
+//! campaign.json from the results (sorted by K), wall time and worker count.
+[[nodiscard]] std::string campaignJson(const CampaignSpec& spec, const std::vector<CaseResult>& results, double wallSeconds,
+                                       int workers);
+
+//! Wilson score interval (95 %) of k successes in n trials.
+void wilsonInterval(long k, long n, double& lo, double& hi) noexcept;
+
+}  // namespace srpgnc::io

@@ -1,0 +1,501 @@
+#include "srpgnc/io/campaign.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+#include "srpgnc/core/units.hpp"
+#include "srpgnc/io/epoch_parse.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/version.hpp"
+
+namespace srpgnc::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+YAML::Node vec(const Vec3& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  for (int k = 0; k < 3; ++k) n.push_back(num(v(k)));
+  return n;
+}
+
+std::string absolute(const std::string& dir, const std::string& path) {
+  const fs::path p(path);
+  return (p.is_absolute() ? p : fs::path(dir) / p).lexically_normal().string();
+}
+
+//! Make the file keys of a scenario-like document absolute (so a case runs from anywhere).
+void absolutePaths(YAML::Node doc, const std::string& dir) {
+  if (doc["body"] && doc["body"].IsScalar()) doc["body"] = absolute(dir, doc["body"].Scalar());
+  for (const char* block : {"gravity"}) {
+    YAML::Node g = doc[block];
+    if (!g || !g.IsMap()) continue;
+    for (const char* key : {"file", "shape_file"}) {
+      if (g[key] && g[key].IsScalar()) g[key] = absolute(dir, g[key].Scalar());
+    }
+  }
+}
+
+std::optional<Distribution> readDistribution(YamlMap& parent, const std::string& key, const Range& range, double defaultMean) {
+  if (!parent.has(key)) return std::nullopt;
+  std::optional<YamlMap> m = parent.optionalMap(key);
+  Distribution d;
+  const std::string kind = m->requireChoice("distribution", {"fixed", "normal", "uniform"});
+  if (kind == "fixed") {
+    d.kind = Distribution::Kind::kFixed;
+    d.value = m->requireDouble("value", range);
+  } else if (kind == "normal") {
+    d.kind = Distribution::Kind::kNormal;
+    d.value = m->optionalDouble("mean", defaultMean, range);
+    d.sigma = m->requireDouble("sigma", Range::closed(0.0, 1e6));
+  } else {
+    d.kind = Distribution::Kind::kUniform;
+    d.lo = m->requireDouble("lo", range);
+    d.hi = m->requireDouble("hi", range);
+    if (!(d.hi >= d.lo)) m->fail("hi", "must be >= lo");
+  }
+  m->finish();
+  return d;
+}
+
+double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
+
+}  // namespace
+
+// --- Draws -----------------------------------------------------------------------------------
+
+CaseRng::CaseRng(std::uint64_t seed, long index) noexcept
+    : state_(seed * 0x9E3779B97F4A7C15ULL ^ (static_cast<std::uint64_t>(index) + 0xD1B54A32D192ED03ULL)) {
+  for (int k = 0; k < 4; ++k) (void)next();
+}
+
+std::uint64_t CaseRng::next() noexcept {  // splitmix64
+  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+double CaseRng::uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+double CaseRng::normal() noexcept {
+  const double u1 = uniform() + 0x1.0p-54;  // in (0, 1): log is finite
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
+Vec3 CaseRng::isotropic() noexcept {
+  const double z = 2.0 * uniform() - 1.0, phi = kTwoPi * uniform();  // Archimedes: z uniform
+  const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+  return {rho * std::cos(phi), rho * std::sin(phi), z};
+}
+
+double Distribution::draw(CaseRng& rng) const noexcept {
+  switch (kind) {
+    case Kind::kFixed: return value;
+    case Kind::kNormal: return value + sigma * rng.normal();
+    case Kind::kUniform: return lo + (hi - lo) * rng.uniform();
+  }
+  return value;
+}
+
+// --- The campaign file ------------------------------------------------------------------------
+
+CampaignSpec loadCampaign(const std::string& file) {
+  YamlMap root = YamlMap::loadFile(file);
+  const std::string dir = fs::path(file).parent_path().string();
+  CampaignSpec c;
+  c.file = file;
+  c.name = root.requireString("name");
+  if (c.name.empty() || c.name.size() > 100 || c.name[0] == '.' || c.name[0] == '-' ||
+      c.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos) {
+    root.fail("name", "must be 1-100 characters of A-Z a-z 0-9 . _ - not starting with . or - (it names the output folder)");
+  }
+  // The base scenario: a file (relative to the campaign file) or an inline map.
+  std::string baseDir = dir;
+  if (root.has("base") && root.node()["base"].IsMap()) {
+    c.baseFile = file + " (base)";
+    c.baseTree = YAML::Clone(root.node()["base"]);
+    (void)root.optionalMap("base");  // known key
+  } else {
+    c.baseFile = absolute(dir, root.requireString("base"));
+    if (!fs::is_regular_file(c.baseFile)) root.fail("base", "names a file that does not exist (" + c.baseFile + ")");
+    c.baseTree = YAML::Clone(YamlMap::loadFile(c.baseFile).node());
+    baseDir = fs::path(c.baseFile).parent_path().string();
+  }
+  absolutePaths(c.baseTree, baseDir);
+  c.nominal = buildScenario(YamlMap::fromNode(YAML::Clone(c.baseTree), c.baseFile), baseDir);
+  c.cases = root.requireInt("cases", 1, 10000000);
+  c.seed = static_cast<std::uint64_t>(root.requireDouble("seed", Range::closed(0.0, 9007199254740992.0)));
+  c.keep = root.optionalEnum("keep_trajectories", KeepTrajectories::kNone, kKeepTrajectoriesNames);
+  const srp::OpticalSrpParams& srpNominal = c.nominal.config.truth.srpParams;
+  if (auto d = root.optionalMap("dispersions")) {
+    if (auto m = d->optionalMap("insertion")) {
+      c.dvMagnitude_mmps = readDistribution(*m, "dv_magnitude_mmps", Range::closed(0.0, 1e4), 0.0);
+      c.dvDirection = m->optionalChoice("direction", "isotropic", {"isotropic", "per_axis"}) == "per_axis"
+                          ? CampaignSpec::Direction::kPerAxis
+                          : CampaignSpec::Direction::kIsotropic;
+      if (c.dvDirection == CampaignSpec::Direction::kPerAxis) {
+        const std::vector<double> s = m->requireVector("dv_sigma_mmps", 3, Range::closed(0.0, 1e4));
+        c.dvAxisSigma_mmps = Vec3(s[0], s[1], s[2]);
+        if (c.dvMagnitude_mmps) m->fail("dv_magnitude_mmps", "does not apply to direction: per_axis (give dv_sigma_mmps)");
+      } else if (!c.dvMagnitude_mmps) {
+        m->fail("direction", "isotropic needs dv_magnitude_mmps");
+      }
+      c.positionSigma_m = m->optionalDouble("position_sigma_m", 0.0, Range::closed(0.0, 1e5));
+      m->finish();
+    }
+    if (auto m = d->optionalMap("truth")) {
+      c.sigmaScale = readDistribution(*m, "sigma_scale", Range::closed(0.0, 100.0), 1.0);
+      c.rho = readDistribution(*m, "rho", Range::closed(0.0, 1.0), srpNominal.rho);
+      c.s = readDistribution(*m, "s", Range::closed(0.0, 1.0), srpNominal.s);
+      c.epsFront = readDistribution(*m, "eps_front", Range::closed(0.0, 1.0), srpNominal.epsFront);
+      c.epsBack = readDistribution(*m, "eps_back", Range::closed(0.0, 1.0), srpNominal.epsBack);
+      c.muScale = readDistribution(*m, "mu_scale", Range::closed(0.01, 100.0), 1.0);
+      c.c20Scale = readDistribution(*m, "c20_scale", Range::closed(0.0, 10.0), 1.0);
+      c.c22Scale = readDistribution(*m, "c22_scale", Range::closed(0.0, 10.0), 1.0);
+      if (m->has("gravity")) {
+        c.truthGravity = YAML::Clone(m->node()["gravity"]);
+        YAML::Node wrapper;
+        wrapper["gravity"] = c.truthGravity;
+        absolutePaths(wrapper, dir);
+        (void)m->optionalMap("gravity");  // checked when each case is built
+      }
+      m->finish();
+    }
+    if (auto m = d->optionalMap("navigation")) {
+      c.navPositionSigma_m = m->optionalDouble("position_sigma_m", 0.0, Range::closed(0.0, 1e4));
+      c.navVelocitySigma_mps = m->optionalDouble("velocity_sigma_mps", 0.0, Range::closed(0.0, 10.0));
+      c.navPositionBiasSigma_m = m->optionalDouble("position_bias_sigma_m", 0.0, Range::closed(0.0, 1e4));
+      c.navVelocityBiasSigma_mps = m->optionalDouble("velocity_bias_sigma_mps", 0.0, Range::closed(0.0, 10.0));
+      m->finish();
+    }
+    if (auto m = d->optionalMap("pointing")) {
+      c.pointingSigma_deg = m->optionalDouble("sigma_deg", 0.0, Range::closed(0.0, 30.0));
+      c.pointingBiasSigma_deg = m->optionalDouble("bias_sigma_deg", 0.0, Range::closed(0.0, 30.0));
+      m->finish();
+    }
+    c.epochOffset_day = readDistribution(*d, "epoch_offset_day", Range::closed(-3650.0, 3650.0), 0.0);
+    c.controlPeriod_s = readDistribution(*d, "control_period_s", Range::closed(1.0, 86400.0), c.nominal.config.controlPeriod);
+    d->finish();
+  }
+  root.finish();
+  // Case 0 must build: the dispersions' keys are checked once, with the file named.
+  try {
+    (void)buildScenario(YamlMap::fromNode(drawCase(c, 0).scenario, file + " (case 0)"), baseDir);
+  } catch (const InputError& ex) {
+    throw InputError(std::string(ex.what()) + " [the dispersions of " + file + " make an invalid scenario]");
+  }
+  return c;
+}
+
+std::vector<std::string> drawColumns(const CampaignSpec& c) {
+  std::vector<std::string> cols;
+  if (c.dvMagnitude_mmps || c.dvDirection == CampaignSpec::Direction::kPerAxis) {
+    for (const char* n : {"dv_x_mmps", "dv_y_mmps", "dv_z_mmps", "dv_mmps", "dv_azimuth_deg", "dv_elevation_deg"}) cols.emplace_back(n);
+  }
+  if (c.positionSigma_m > 0.0) {
+    for (const char* n : {"dr_x_m", "dr_y_m", "dr_z_m"}) cols.emplace_back(n);
+  }
+  if (c.sigmaScale) cols.emplace_back("truth_sigma_m2_per_kg");
+  if (c.rho) cols.emplace_back("truth_rho");
+  if (c.s) cols.emplace_back("truth_s");
+  if (c.epsFront) cols.emplace_back("truth_eps_front");
+  if (c.epsBack) cols.emplace_back("truth_eps_back");
+  if (c.muScale) cols.emplace_back("truth_mu_m3ps2");
+  if (c.c20Scale) cols.emplace_back("truth_c20_scale");
+  if (c.c22Scale) cols.emplace_back("truth_c22_scale");
+  if (c.navPositionBiasSigma_m > 0.0) {
+    for (const char* n : {"nav_bias_x_m", "nav_bias_y_m", "nav_bias_z_m"}) cols.emplace_back(n);
+  }
+  if (c.navVelocityBiasSigma_mps > 0.0) {
+    for (const char* n : {"nav_bias_vx_mps", "nav_bias_vy_mps", "nav_bias_vz_mps"}) cols.emplace_back(n);
+  }
+  if (c.pointingBiasSigma_deg > 0.0) {
+    for (const char* n : {"pointing_bias_x_deg", "pointing_bias_y_deg", "pointing_bias_z_deg"}) cols.emplace_back(n);
+  }
+  if (c.epochOffset_day) cols.emplace_back("epoch_offset_s");
+  if (c.controlPeriod_s) cols.emplace_back("control_period_s");
+  return cols;
+}
+
+CaseDraws drawCase(const CampaignSpec& c, long k) {
+  CaseRng rng(c.seed, k);
+  CaseDraws out;
+  YAML::Node doc;
+  YAML::Node truthGravity;
+  {
+    // yaml-cpp nodes share memory: copy the campaign's trees one thread at a time.
+    static std::mutex cloneLock;
+    const std::lock_guard<std::mutex> guard(cloneLock);
+    doc = YAML::Clone(c.baseTree);
+    if (c.truthGravity) truthGravity = YAML::Clone(c.truthGravity);
+  }
+  doc["name"] = c.name + "_case_" + std::to_string(k);
+  doc["description"] = "case " + std::to_string(k) + " of campaign " + c.name + " (" + c.file + ")";
+  const auto put = [&](const char* name, double v) { out.values.emplace_back(name, v); };
+  const srp::OpticalSrpParams& nominal = c.nominal.config.truth.srpParams;
+  // Always draw in the same order, each dispersion from its own calls, so that adding one
+  // dispersion to a campaign does not change the others' draws (each uses a sub-stream).
+  CaseRng insertion(c.seed ^ 0x1111, k), truth(c.seed ^ 0x2222, k), nav(c.seed ^ 0x3333, k), timing(c.seed ^ 0x4444, k);
+  (void)rng;
+  if (c.dvMagnitude_mmps || c.dvDirection == CampaignSpec::Direction::kPerAxis) {
+    Vec3 dv;
+    if (c.dvDirection == CampaignSpec::Direction::kPerAxis) {
+      dv = Vec3(c.dvAxisSigma_mmps.x() * insertion.normal(), c.dvAxisSigma_mmps.y() * insertion.normal(),
+                c.dvAxisSigma_mmps.z() * insertion.normal());
+    } else {
+      const double magnitude = c.dvMagnitude_mmps->draw(insertion);
+      dv = magnitude * insertion.isotropic();
+    }
+    doc["initial_state"]["dv_ach_mps"] = vec(mmpsToMps(1.0) * dv);
+    put("dv_x_mmps", dv.x());
+    put("dv_y_mmps", dv.y());
+    put("dv_z_mmps", dv.z());
+    put("dv_mmps", dv.norm());
+    put("dv_azimuth_deg", radToDeg(std::atan2(dv.y(), dv.x())));
+    put("dv_elevation_deg", dv.norm() > 0.0 ? radToDeg(std::asin(std::clamp(dv.z() / dv.norm(), -1.0, 1.0))) : 0.0);
+  }
+  if (c.positionSigma_m > 0.0) {
+    const Vec3 dr = c.positionSigma_m * Vec3(insertion.normal(), insertion.normal(), insertion.normal());
+    doc["initial_state"]["dr_ach_m"] = vec(dr);
+    put("dr_x_m", dr.x());
+    put("dr_y_m", dr.y());
+    put("dr_z_m", dr.z());
+  }
+  YAML::Node t = doc["truth"];
+  const auto truthValue = [&](const std::optional<Distribution>& d, const char* key, const char* column, double scale,
+                              bool fraction) {
+    if (!d) return;
+    double v = d->draw(truth) * scale;
+    if (fraction) v = clamp01(v);
+    t[key] = num(v);
+    put(column, v);
+  };
+  truthValue(c.sigmaScale, "sigma_m2_per_kg", "truth_sigma_m2_per_kg", nominal.sigma, false);
+  truthValue(c.rho, "rho", "truth_rho", 1.0, true);
+  truthValue(c.s, "s", "truth_s", 1.0, true);
+  truthValue(c.epsFront, "eps_front", "truth_eps_front", 1.0, true);
+  truthValue(c.epsBack, "eps_back", "truth_eps_back", 1.0, true);
+  truthValue(c.muScale, "mu_m3_per_s2", "truth_mu_m3ps2", c.nominal.body.mu, false);
+  truthValue(c.c20Scale, "c20_scale", "truth_c20_scale", 1.0, false);
+  truthValue(c.c22Scale, "c22_scale", "truth_c22_scale", 1.0, false);
+  if (c.truthGravity) t["gravity"] = truthGravity;
+  if (t.size() == 0) doc.remove("truth");
+  if (c.navPositionSigma_m > 0.0 || c.navVelocitySigma_mps > 0.0 || c.navPositionBiasSigma_m > 0.0 ||
+      c.navVelocityBiasSigma_mps > 0.0 || c.pointingSigma_deg > 0.0 || c.pointingBiasSigma_deg > 0.0) {
+    YAML::Node e = doc["errors"];
+    e["seed"] = std::to_string(nav.next() >> 11);  // < 2^53: exact as a YAML number
+    if (c.navPositionSigma_m > 0.0) e["navigation_position_sigma_m"] = num(c.navPositionSigma_m);
+    if (c.navVelocitySigma_mps > 0.0) e["navigation_velocity_sigma_mps"] = num(c.navVelocitySigma_mps);
+    if (c.navPositionBiasSigma_m > 0.0) {
+      const Vec3 b = c.navPositionBiasSigma_m * Vec3(nav.normal(), nav.normal(), nav.normal());
+      e["navigation_position_bias_m"] = vec(b);
+      put("nav_bias_x_m", b.x());
+      put("nav_bias_y_m", b.y());
+      put("nav_bias_z_m", b.z());
+    }
+    if (c.navVelocityBiasSigma_mps > 0.0) {
+      const Vec3 b = c.navVelocityBiasSigma_mps * Vec3(nav.normal(), nav.normal(), nav.normal());
+      e["navigation_velocity_bias_mps"] = vec(b);
+      put("nav_bias_vx_mps", b.x());
+      put("nav_bias_vy_mps", b.y());
+      put("nav_bias_vz_mps", b.z());
+    }
+    if (c.pointingSigma_deg > 0.0) e["pointing_sigma_deg"] = num(c.pointingSigma_deg);
+    if (c.pointingBiasSigma_deg > 0.0) {
+      const Vec3 b = c.pointingBiasSigma_deg * Vec3(nav.normal(), nav.normal(), nav.normal());
+      e["pointing_bias_deg"] = vec(b);
+      put("pointing_bias_x_deg", b.x());
+      put("pointing_bias_y_deg", b.y());
+      put("pointing_bias_z_deg", b.z());
+    }
+  }
+  if (c.epochOffset_day) {
+    const double offset = std::round(daysToSeconds(c.epochOffset_day->draw(timing)));  // whole seconds: exact in text
+    doc["epoch"] = formatEpoch(c.nominal.config.epoch.plusSeconds(offset));
+    put("epoch_offset_s", offset);
+  }
+  if (c.controlPeriod_s) {
+    const double period = std::clamp(c.controlPeriod_s->draw(timing), 1.0, 86400.0);
+    doc["control_period_s"] = num(period);
+    put("control_period_s", period);
+  }
+  out.scenario = doc;
+  return out;
+}
+
+std::string caseScenarioText(const CampaignSpec& c, long k) {
+  YAML::Emitter emitter;
+  emitter << drawCase(c, k).scenario;
+  return "# Case " + std::to_string(k) + " of campaign '" + c.name + "' (" + c.file + "), written by srpgnc " +
+         kVersionString + ".\n# `srpgnc run` of this file reproduces the case exactly.\n" + emitter.c_str() + "\n";
+}
+
+// --- Running a case ---------------------------------------------------------------------------
+
+CaseResult runCase(const CampaignSpec& c, long k, ScenarioFiles& files, const std::string& trajectoryPath) {
+  const auto start = std::chrono::steady_clock::now();
+  CaseResult r;
+  r.k = k;
+  try {
+    CaseDraws draws = drawCase(c, k);
+    for (const auto& [name, v] : draws.values) r.draws.push_back(v);
+    Scenario sc = buildScenario(YamlMap::fromNode(draws.scenario, c.file + " (case " + std::to_string(k) + ")"),
+                                fs::path(c.file).parent_path().string(), &files);
+    sc.config.keepSamples = false;
+    sim::SimResult res;
+    if (!trajectoryPath.empty()) {
+      TrajectoryCsvWriter writer(trajectoryPath);
+      res = sim::simulate(sc.config, writer);
+      writer.close();
+    } else {
+      res = sim::simulate(sc.config);
+    }
+    const auto has = [&](sim::EventKind kind) {
+      return std::any_of(res.events.begin(), res.events.end(), [kind](const sim::Event& e) { return e.kind == kind; });
+    };
+    if (res.failed()) {
+      r.outcome = CaseOutcome::kNumericalFailure;
+      r.message = res.failureMessage();
+    } else if (has(sim::EventKind::kImpact)) {
+      r.outcome = CaseOutcome::kImpact;
+    } else if (has(sim::EventKind::kEscapeEnergy) || has(sim::EventKind::kEscapeRadius)) {
+      r.outcome = CaseOutcome::kEscape;
+    } else if (res.convergence.converged) {
+      r.outcome = CaseOutcome::kConverged;
+    } else {
+      r.outcome = CaseOutcome::kBoundNotConverged;
+    }
+    if (res.convergence.converged) r.tConverged_day = secondsToDays(res.convergence.tConverged);
+    if (res.convergence.finalMeanAvailable) r.finalMeanErrors = res.convergence.finalMeanErrors;
+    r.rMin = res.rMin;
+    r.rMax = res.rMax;
+    r.alphaAtLimit = res.control.updates > 0 ? static_cast<double>(res.control.alphaAtLimit) / static_cast<double>(res.control.updates) : 0.0;
+  } catch (const std::exception& ex) {  // a case never stops the campaign
+    r.outcome = CaseOutcome::kNumericalFailure;
+    r.message = ex.what();
+    r.draws.resize(drawColumns(c).size(), std::nan(""));
+  }
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+// --- Outputs ----------------------------------------------------------------------------------
+
+std::string casesHeader(const CampaignSpec& c) {
+  std::string h = "case";
+  for (const std::string& col : drawColumns(c)) h += "," + col;
+  h += ",outcome,t_converged_day,final_da_m,final_de,final_di_rad,final_domega_rad,final_draan_rad,r_min_m,r_max_m,"
+       "alpha_at_limit_fraction,wall_s,message\n";
+  return h;
+}
+
+std::string caseRow(const CaseResult& r) {
+  const auto cell = [](double v) { return std::isfinite(v) ? num(v) : std::string(); };
+  std::string row = std::to_string(r.k);
+  for (double v : r.draws) row += "," + cell(v);
+  row += std::string(",") + nameOf(kCaseOutcomeNames, r.outcome);
+  row += "," + (r.tConverged_day >= 0.0 ? num(r.tConverged_day) : std::string());
+  for (int j = 0; j < 5; ++j) row += "," + cell(r.finalMeanErrors(j));
+  row += "," + cell(r.rMin) + "," + cell(r.rMax) + "," + cell(r.alphaAtLimit);
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.4f", r.wall);
+  row += std::string(",") + wall + ",";
+  // The message as one CSV field: quoted, inner quotes doubled, control characters dropped.
+  if (!r.message.empty()) {
+    std::string m = "\"";
+    for (char ch : r.message) {
+      if (ch == '"') m += "\"\"";
+      else if (static_cast<unsigned char>(ch) >= 0x20) m += ch;
+    }
+    row += m + "\"";
+  }
+  return row + "\n";
+}
+
+bool parseCaseRow(const std::string& line, std::size_t draws, long& k) {
+  // A complete row ends with a newline (read by getline) and has at least the fixed columns.
+  const std::size_t commas = static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
+  if (commas < draws + 12) return false;
+  try {
+    std::size_t used = 0;
+    k = std::stol(line, &used);
+    return used > 0 && line[used] == ',';
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+void wilsonInterval(long k, long n, double& lo, double& hi) noexcept {
+  if (n <= 0) {
+    lo = 0.0;
+    hi = 1.0;
+    return;
+  }
+  constexpr double z = 1.959963984540054;  // 97.5 % normal quantile
+  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
+  const double denom = 1.0 + z * z / nn;
+  const double centre = (p + z * z / (2.0 * nn)) / denom;
+  const double half = z / denom * std::sqrt(p * (1.0 - p) / nn + z * z / (4.0 * nn * nn));
+  lo = std::max(0.0, centre - half);
+  hi = std::min(1.0, centre + half);
+}
+
+std::string campaignJson(const CampaignSpec& c, const std::vector<CaseResult>& results, double wallSeconds, int workers) {
+  std::map<CaseOutcome, long> counts;
+  std::vector<double> times;
+  for (const CaseResult& r : results) {
+    ++counts[r.outcome];
+    if (r.tConverged_day >= 0.0) times.push_back(r.tConverged_day);
+  }
+  std::sort(times.begin(), times.end());
+  const long n = static_cast<long>(results.size());
+  std::ostringstream j;
+  j << "{\n  \"campaign\": \"" << c.name << "\",\n  \"campaign_file\": \"" << c.file << "\",\n  \"base\": \"" << c.baseFile
+    << "\",\n  \"srpgnc_version\": \"" << kVersionString << "\",\n  \"cases\": " << n << ",\n  \"seed\": " << c.seed
+    << ",\n  \"outcomes\": {";
+  bool first = true;
+  for (const auto& entry : kCaseOutcomeNames) {
+    const long k = counts.count(entry.value) != 0 ? counts[entry.value] : 0;
+    double lo = 0.0, hi = 0.0;
+    wilsonInterval(k, n, lo, hi);
+    j << (first ? "\n" : ",\n") << "    \"" << entry.name << "\": {\"count\": " << k << ", \"fraction\": "
+      << num(n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0) << ", \"wilson95\": [" << num(lo) << ", " << num(hi)
+      << "]}";
+    first = false;
+  }
+  j << "\n  },\n  \"t_converged_day_quantiles\": ";
+  if (times.empty()) {
+    j << "null";
+  } else {
+    const auto q = [&](double p) {
+      const double x = p * static_cast<double>(times.size() - 1);
+      const std::size_t i = static_cast<std::size_t>(std::floor(x));
+      const double f = x - static_cast<double>(i);
+      return i + 1 < times.size() ? times[i] * (1.0 - f) + times[i + 1] * f : times[i];
+    };
+    j << "{\"p05\": " << num(q(0.05)) << ", \"p25\": " << num(q(0.25)) << ", \"median\": " << num(q(0.5)) << ", \"p75\": "
+      << num(q(0.75)) << ", \"p95\": " << num(q(0.95)) << ", \"max\": " << num(times.back()) << "}";
+  }
+  j << ",\n  \"workers\": " << workers << ",\n  \"wall_s\": " << num(wallSeconds) << ",\n  \"cases_per_s\": "
+    << num(wallSeconds > 0.0 ? static_cast<double>(n) / wallSeconds : 0.0) << "\n}\n";
+  return j.str();
+}
+
+}  // namespace srpgnc::io
