@@ -40,7 +40,8 @@ srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
     unit/io/cli_test.cpp
     unit/io/mesh_file_test.cpp
     unit/io/sh_file_test.cpp
-    unit/io/scenario_test.cpp)
+    unit/io/scenario_test.cpp
+    unit/io/campaign_test.cpp)
 add_dependencies(test_io srpgnc_cli)
 srpgnc_add_test_exe(test_sim LABEL unit LIBS srpgnc::io SOURCES
     unit/sim/integrator_test.cpp

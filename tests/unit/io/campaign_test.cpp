@@ -1,0 +1,212 @@
+// Oracles: the samplers against their distributions (Kolmogorov-Smirnov for isotropic
+// directions: cos(theta) and azimuth uniform; moments of the normal and uniform draws);
+// determinism (a draw depends on (seed, K) only); a case against `srpgnc run` of its exported
+// scenario (bit for bit); the campaign's files for --jobs 1 and 2, and after a kill and
+// --resume, against an uninterrupted run (identical but for the wall-time column); Wilson
+// intervals against their closed form at known points.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "srpgnc/io/campaign.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_outputs.hpp"
+#include "test_support.hpp"
+
+using namespace srpgnc;
+using namespace srpgnc::io;
+namespace fs = std::filesystem;
+
+namespace {
+//! Largest |F_n(x) - F(x)| for samples of a distribution with CDF F.
+template <class Cdf>
+double ksStatistic(std::vector<double> x, Cdf cdf) {
+  std::sort(x.begin(), x.end());
+  double d = 0.0;
+  const double n = static_cast<double>(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double f = cdf(x[i]);
+    d = std::max({d, std::abs(f - static_cast<double>(i) / n), std::abs(static_cast<double>(i + 1) / n - f)});
+  }
+  return d;
+}
+
+//! A 2-day S2 and a campaign over it, in a fresh folder.
+fs::path makeCampaign(const std::string& name, long cases, const std::string& extraDispersions = "") {
+  const fs::path dir = fs::temp_directory_path() / ("srpgnc_campaign_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path paper = test::sourceDir() / "scenarios/paper";
+  std::ifstream in(paper / "s2_stationkeeping_qlaw.yaml");
+  std::string s((std::istreambuf_iterator<char>(in)), {});
+  s.replace(s.find("duration_day: 35"), 16, "duration_day: 2");
+  for (const std::string rel : {"../bodies/bennu.yaml", "../../data/bennu/bennu_radar_16x16.csv"}) {
+    s.replace(s.find(rel), rel.size(), (paper / rel).lexically_normal().string());
+  }
+  std::ofstream(dir / "base.yaml") << s;
+  std::ofstream(dir / "campaign.yaml") << "name: " << name << "\nbase: base.yaml\ncases: " << cases
+                                       << "\nseed: 7\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 4, hi: 12}\n"
+                                          "    direction: isotropic\n    position_sigma_m: 2.0\n"
+                                       << extraDispersions;
+  return dir;
+}
+
+int sh(const std::string& cmd) { return WEXITSTATUS(std::system(cmd.c_str())); }
+
+//! cases.csv without its wall-time column.
+std::vector<std::string> withoutWall(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> out;
+  std::string line;
+  std::size_t wallColumn = 0;
+  bool header = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (header) {
+      wallColumn = static_cast<std::size_t>(std::find(cells.begin(), cells.end(), "wall_s") - cells.begin());
+      header = false;
+    }
+    if (wallColumn < cells.size()) cells.erase(cells.begin() + static_cast<long>(wallColumn));
+    std::string joined;
+    for (const std::string& c : cells) joined += c + ",";
+    out.push_back(joined);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(CampaignSampling, IsotropicDirectionsAreUniformOnTheSphere) {
+  // KS at 1 % for n = 20000: critical value 1.63/sqrt(n) = 0.0115.
+  std::vector<double> cosTheta, azimuth;
+  for (long k = 0; k < 20000; ++k) {
+    CaseRng rng(3, k);
+    const Vec3 d = rng.isotropic();
+    ASSERT_NEAR(d.norm(), 1.0, 1e-15);
+    cosTheta.push_back(d.z());
+    azimuth.push_back(std::atan2(d.y(), d.x()));
+  }
+  EXPECT_LT(ksStatistic(cosTheta, [](double z) { return 0.5 * (z + 1.0); }), 0.0115);
+  EXPECT_LT(ksStatistic(azimuth, [](double a) { return (a + kPi) / kTwoPi; }), 0.0115);
+}
+
+TEST(CampaignSampling, MomentsAndDeterminism) {
+  double sum = 0.0, sum2 = 0.0, usum = 0.0, usum2 = 0.0;
+  const long n = 200000;
+  Distribution normal{Distribution::Kind::kNormal, 2.0, 0.5, 0.0, 0.0};
+  Distribution uniform{Distribution::Kind::kUniform, 0.0, 0.0, 4.0, 12.0};
+  for (long k = 0; k < n; ++k) {
+    CaseRng rng(11, k);
+    const double x = normal.draw(rng), u = uniform.draw(rng);
+    sum += x;
+    sum2 += x * x;
+    usum += u;
+    usum2 += u * u;
+  }
+  const double nn = static_cast<double>(n);
+  // Standard errors: sigma/sqrt(n) = 1.1e-3 for the mean; the bounds are 4 of them.
+  EXPECT_NEAR(sum / nn, 2.0, 4.5e-3);
+  EXPECT_NEAR(sum2 / nn - (sum / nn) * (sum / nn), 0.25, 4.0e-3);
+  EXPECT_NEAR(usum / nn, 8.0, 0.03);
+  EXPECT_NEAR(usum2 / nn - (usum / nn) * (usum / nn), 64.0 / 12.0, 0.06);
+  CaseRng a(5, 42), b(5, 42), c(5, 43);
+  EXPECT_EQ(a.next(), b.next());
+  EXPECT_NE(CaseRng(5, 42).next(), c.next());
+}
+
+TEST(CampaignSampling, WilsonIntervalClosedForm) {
+  double lo = 0.0, hi = 0.0;
+  wilsonInterval(0, 20, lo, hi);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 0.16112515805281938, 1e-15);  // z^2/(n + z^2) for k = 0
+  wilsonInterval(35, 40, lo, hi);  // by hand: centre 0.84215, half-width 0.10326
+  EXPECT_NEAR(lo, 0.73889, 2e-5);
+  EXPECT_NEAR(hi, 0.94541, 2e-5);
+}
+
+TEST(Campaign, ExportedCaseReproducesTheCaseBitForBit) {
+  const fs::path dir = makeCampaign("export", 4, "  navigation: {position_sigma_m: 1.0, velocity_sigma_mps: 1.0e-4}\n"
+                                                 "  pointing: {sigma_deg: 0.5, bias_sigma_deg: 0.1}\n"
+                                                 "  truth: {sigma_scale: {distribution: normal, sigma: 0.02}}\n");
+  const CampaignSpec spec = loadCampaign((dir / "campaign.yaml").string());
+  ScenarioFiles files;
+  const auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  for (long k : {0L, 3L}) {
+    const fs::path fromCampaign = dir / ("campaign_" + std::to_string(k) + ".csv");
+    const CaseResult r = runCase(spec, k, files, fromCampaign.string());
+    const std::string path = (dir / ("case_" + std::to_string(k) + ".yaml")).string();
+    std::ofstream(path) << caseScenarioText(spec, k);
+    const Scenario sc = loadScenario(path);
+    const fs::path fromRun = dir / ("run_" + std::to_string(k) + ".csv");
+    TrajectoryCsvWriter writer(fromRun.string());
+    const sim::SimResult res = sim::simulate(sc.config, writer);
+    writer.close();
+    EXPECT_EQ(res.rMin, r.rMin) << k;
+    EXPECT_EQ(res.rMax, r.rMax) << k;
+    const std::string a = text(fromCampaign), b = text(fromRun);
+    EXPECT_GT(a.size(), 10000u);
+    EXPECT_TRUE(a == b) << "case " << k << ": the trajectories differ";  // every digit of every sample
+  }
+}
+
+TEST(Campaign, JobsAndResumeGiveTheSameFiles) {
+  const fs::path dir = makeCampaign("jobs", 20);
+  const std::string cli = std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet";
+  ASSERT_EQ(sh(cli + " --jobs 1 --out " + (dir / "one").string()), 0);
+  ASSERT_EQ(sh(cli + " --jobs 2 --out " + (dir / "two").string()), 0);
+  const auto one = withoutWall(dir / "one/cases.csv");
+  EXPECT_EQ(one.size(), 21u);
+  EXPECT_EQ(one, withoutWall(dir / "two/cases.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(Campaign, ResumeAfterAKillGivesTheUninterruptedResult) {
+  const fs::path dir = makeCampaign("resume", 400);
+  const std::string cli = std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet --jobs 2";
+  ASSERT_EQ(sh(cli + " --out " + (dir / "whole").string()), 0);
+  const auto whole = withoutWall(dir / "whole/cases.csv");
+  // SIGKILL part-way (no chance to clean up): the journal holds the finished cases.
+  const std::string out = (dir / "killed").string();
+  const std::string journal = (fs::path(out) / "cases.partial.csv").string();
+  sh("bash -c '" + cli + " --out " + out + " & pid=$!; for i in $(seq 1000); do n=$(wc -l < " + journal +
+     " 2>/dev/null || echo 0); [ \"$n\" -ge 11 ] && break; sleep 0.005; done; kill -9 $pid; wait $pid' > /dev/null 2>&1");
+  ASSERT_FALSE(fs::exists(fs::path(out) / "cases.csv")) << "the campaign finished before the kill: lengthen it";
+  ASSERT_TRUE(fs::exists(fs::path(out) / "cases.partial.csv"));
+  const auto partial = withoutWall(fs::path(out) / "cases.partial.csv");
+  EXPECT_LT(partial.size(), whole.size());
+  ASSERT_EQ(sh(cli + " --resume --out " + out), 0);
+  EXPECT_EQ(whole, withoutWall(fs::path(out) / "cases.csv"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "cases.partial.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(Campaign, BadCampaignFilesNameTheKey) {
+  const fs::path dir = makeCampaign("bad", 4);
+  const auto errorOf = [&](const std::string& text) -> std::string {
+    std::ofstream(dir / "c.yaml") << text;
+    try {
+      (void)loadCampaign((dir / "c.yaml").string());
+    } catch (const InputError& ex) {
+      return ex.what();
+    }
+    return "(no error)";
+  };
+  EXPECT_NE(errorOf("name: x\nbase: base.yaml\ncases: 0\nseed: 1\n").find("key 'cases'"), std::string::npos);
+  EXPECT_NE(errorOf("name: x\nbase: nothere.yaml\ncases: 3\nseed: 1\n").find("names a file that does not exist"), std::string::npos);
+  EXPECT_NE(errorOf("name: x\nbase: base.yaml\ncases: 3\nseed: 1\ndispersions:\n  insertion:\n    direction: isotropic\n")
+                .find("isotropic needs dv_magnitude_mmps"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: x\nbase: base.yaml\ncases: 3\nseed: 1\ndispersion: {}\n").find("unknown key 'dispersion'"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
