@@ -12,6 +12,13 @@ add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.c
 target_include_directories(srpgnc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(srpgnc_cli PROPERTIES OUTPUT_NAME srpgnc)
 target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
+# MPI campaigns (docs/campaigns.md): on when OpenMPI is found.
+find_package(MPI COMPONENTS CXX)
+option(SRPGNC_MPI "Run campaigns under mpirun" ${MPI_CXX_FOUND})
+if(SRPGNC_MPI)
+  target_link_libraries(srpgnc_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(srpgnc_cli PRIVATE SRPGNC_HAVE_MPI)
+endif()
 
 # Studies behind the numbers in docs/ (run by hand; not part of ctest).
 add_executable(capture_study studies/capture_study.cpp)

@@ -43,6 +43,12 @@ srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
     unit/io/scenario_test.cpp
     unit/io/campaign_test.cpp)
 add_dependencies(test_io srpgnc_cli)
+if(SRPGNC_MPI)
+  find_program(SRPGNC_MPIRUN mpirun)
+  if(SRPGNC_MPIRUN)
+    target_compile_definitions(test_io PRIVATE SRPGNC_MPIRUN="${SRPGNC_MPIRUN}")
+  endif()
+endif()
 srpgnc_add_test_exe(test_sim LABEL unit LIBS srpgnc::io SOURCES
     unit/sim/integrator_test.cpp
     unit/sim/convergence_test.cpp

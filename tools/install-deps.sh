@@ -3,7 +3,8 @@
 # Idempotent; run as root (or with sudo available). Nothing is downloaded outside apt.
 set -euo pipefail
 packages=(build-essential cmake ninja-build libeigen3-dev libsundials-dev libyaml-cpp-dev
-          libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-numpy)
+          libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-numpy
+          libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -14,6 +14,10 @@
 #include <sstream>
 #include <thread>
 
+#ifdef SRPGNC_HAVE_MPI
+#include <mpi.h>
+#endif
+
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "srpgnc/io/campaign.hpp"
@@ -41,6 +45,38 @@ CaseResult resultOfRow(const std::string& line, std::size_t nDraws) {
   return r;
 }
 
+//! Under mpirun (OpenMPI sets OMPI_COMM_WORLD_SIZE; PMI launchers set PMI_SIZE).
+bool launchedByMpi() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
+         std::getenv("PMIX_RANK") != nullptr;
+}
+
+#ifdef SRPGNC_HAVE_MPI
+constexpr int kTagRequest = 1;  //!< worker -> rank 0: "give me a case" (payload: the last row, or empty)
+constexpr int kTagCase = 2;     //!< rank 0 -> worker: a case index, -1 to stop
+
+//! A worker rank: ask rank 0 for cases until told to stop, sending each finished row back.
+int mpiWorker(const CampaignSpec& spec, const std::string& outDir) {
+  ScenarioFiles files;
+  std::string row;
+  const bool keepAll = spec.keep == KeepTrajectories::kAll, keepFailures = spec.keep == KeepTrajectories::kFailures;
+  for (;;) {
+    MPI_Send(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kTagRequest, MPI_COMM_WORLD);
+    long k = -1;
+    MPI_Recv(&k, 1, MPI_LONG, 0, kTagCase, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (k < 0) break;
+    const std::string traj = keepAll || keepFailures
+                                 ? (std::filesystem::path(outDir) / "trajectories" / ("case_" + std::to_string(k) + ".csv")).string()
+                                 : std::string();
+    const CaseResult r = runCase(spec, k, files, traj);
+    if (keepFailures && r.outcome == CaseOutcome::kConverged) std::filesystem::remove(traj);
+    row = caseRow(r);
+  }
+  MPI_Finalize();
+  return 0;
+}
+#endif
+
 }  // namespace
 
 int commandCampaign(const std::vector<std::string>& args) {
@@ -63,8 +99,26 @@ int commandCampaign(const std::vector<std::string>& args) {
     return 0;
   }
 
+  int ranks = 1;
+#ifdef SRPGNC_HAVE_MPI
+  const bool mpi = launchedByMpi();
+  if (mpi) {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // only the main thread calls MPI
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    if (rank != 0) return mpiWorker(spec, outDir);
+  }
+#else
+  if (launchedByMpi()) {
+    throw InputError("this srpgnc was built without MPI (libopenmpi-dev): run campaigns with --jobs N instead of mpirun");
+  }
+#endif
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = cli.value("--jobs") ? cli.integer("--jobs", 1, 1024) : static_cast<int>(hw);
+  // Under MPI each rank is one process on one core: rank 0 runs one worker thread beside
+  // handing out cases, unless --jobs says otherwise.
+  const int jobs = cli.value("--jobs") ? cli.integer("--jobs", 1, 1024) : (ranks > 1 ? 1 : static_cast<int>(hw));
   const bool quiet = cli.flag("--quiet");
   const bool bar = !quiet && isatty(STDERR_FILENO) != 0;
   const std::size_t nDraws = drawColumns(spec).size();
@@ -139,8 +193,43 @@ int commandCampaign(const std::vector<std::string>& args) {
       }
     }
   };
+  const auto record = [&](const std::string& row) {  // a row from another rank (rank 0's thread only)
+    long k = 0;
+    if (!parseCaseRow(row.substr(0, row.size() - 1), nDraws, k)) return;
+    const std::lock_guard<std::mutex> g(lock);
+    out << row;
+    out.flush();
+    if (!out) writeFailed = true;
+    rows[k] = row.substr(0, row.size() - 1);
+    ++done;
+  };
   std::vector<std::thread> pool;
   for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+#ifdef SRPGNC_HAVE_MPI
+  if (ranks > 1) {
+    // Hand out cases on request (dynamic: cases differ in cost by 10x) from the same queue as the
+    // local threads; poll so that an idle rank 0 does not spin a core in MPI_Recv.
+    int stopped = 0;
+    while (stopped < ranks - 1) {
+      int flag = 0;
+      MPI_Status status;
+      MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &status);
+      if (flag == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        continue;
+      }
+      int size = 0;
+      MPI_Get_count(&status, MPI_CHAR, &size);
+      std::string row(static_cast<std::size_t>(size), '\0');
+      MPI_Recv(row.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (!row.empty()) record(row);
+      const std::size_t i = gCampaignStop == 0 ? next++ : pending.size();
+      long k = i < pending.size() ? pending[i] : -1;
+      MPI_Send(&k, 1, MPI_LONG, status.MPI_SOURCE, kTagCase, MPI_COMM_WORLD);
+      if (k < 0) ++stopped;
+    }
+  }
+#endif
   for (std::thread& t : pool) t.join();
   out.close();
   if (bar) std::fprintf(stderr, "\n");
@@ -159,8 +248,11 @@ int commandCampaign(const std::vector<std::string>& args) {
     results.push_back(resultOfRow(line, nDraws));
   }
   writeFileAtomically(casesCsv.string(), text);
-  writeFileAtomically(summary.string(), campaignJson(spec, results, wall, jobs));
+  writeFileAtomically(summary.string(), campaignJson(spec, results, wall, ranks > 1 ? ranks - 1 + jobs : jobs));
   fs::remove(journal, ec);
+#ifdef SRPGNC_HAVE_MPI
+  if (ranks > 1 || launchedByMpi()) MPI_Finalize();
+#endif
   if (!quiet) {
     std::printf("  %zu cases in %.1f s (%.2f cases/s)", pending.size(), wall, static_cast<double>(pending.size()) / std::max(wall, 1e-9));
     std::map<CaseOutcome, long> all;

@@ -139,6 +139,23 @@ CampaignSpec loadCampaign(const std::string& file) {
     baseDir = fs::path(c.baseFile).parent_path().string();
   }
   absolutePaths(c.baseTree, baseDir);
+  // Overrides: maps merged into the base (e.g. the controller variant), scalars replaced.
+  if (root.has("overrides")) {
+    std::optional<YamlMap> o = root.optionalMap("overrides");
+    std::function<void(YAML::Node, const YAML::Node&)> merge = [&](YAML::Node into, const YAML::Node& from) {
+      for (const auto& entry : from) {
+        const std::string key = entry.first.Scalar();
+        if (entry.second.IsMap() && into[key] && into[key].IsMap()) {
+          merge(into[key], entry.second);
+        } else {
+          into[key] = YAML::Clone(entry.second);
+        }
+      }
+    };
+    YAML::Node overrides = YAML::Clone(o->node());
+    absolutePaths(overrides, dir);
+    merge(c.baseTree, overrides);
+  }
   c.nominal = buildScenario(YamlMap::fromNode(YAML::Clone(c.baseTree), c.baseFile), baseDir);
   c.cases = root.requireInt("cases", 1, 10000000);
   c.seed = static_cast<std::uint64_t>(root.requireDouble("seed", Range::closed(0.0, 9007199254740992.0)));

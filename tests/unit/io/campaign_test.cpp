@@ -170,6 +170,25 @@ TEST(Campaign, JobsAndResumeGiveTheSameFiles) {
   fs::remove_all(dir);
 }
 
+TEST(Campaign, MpiRanksGiveTheSameFilesAsThreads) {
+#ifndef SRPGNC_MPIRUN
+  GTEST_SKIP() << "srpgnc was built without MPI (libopenmpi-dev, openmpi-bin)";
+#else
+  const fs::path dir = makeCampaign("mpi", 20);
+  const std::string args = " campaign " + (dir / "campaign.yaml").string() + " --quiet";
+  ASSERT_EQ(sh(std::string(SRPGNC_CLI) + args + " --jobs 1 --out " + (dir / "threads").string()), 0);
+  const auto reference = withoutWall(dir / "threads/cases.csv");
+  for (const int n : {1, 2}) {
+    const fs::path out = dir / ("ranks" + std::to_string(n));
+    // OpenMPI keeps some memory to the end: no leak report from its ranks in the sanitizer leg.
+    const std::string mpirun = "ASAN_OPTIONS=detect_leaks=0 " + std::string(SRPGNC_MPIRUN) + " --allow-run-as-root --oversubscribe -n " + std::to_string(n) + " ";
+    ASSERT_EQ(sh(mpirun + SRPGNC_CLI + args + " --out " + out.string() + " > /dev/null 2>&1"), 0) << n << " ranks";
+    EXPECT_EQ(reference, withoutWall(out / "cases.csv")) << n << " ranks";
+  }
+  fs::remove_all(dir);
+#endif
+}
+
 TEST(Campaign, ResumeAfterAKillGivesTheUninterruptedResult) {
   const fs::path dir = makeCampaign("resume", 400);
   const std::string cli = std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet --jobs 2";

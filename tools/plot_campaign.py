@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Plots of a campaign folder (srpgnc campaign ... --out DIR): the capture map over the insertion
+direction (azimuth / elevation in ACH, coloured by outcome), the convergence-time histogram and
+CDF, and the outcome against each dispersed parameter. Writes DIR/capture_map.png,
+DIR/convergence_time.png and DIR/outcome_vs_parameters.png.
+
+usage: /usr/bin/python3 tools/plot_campaign.py DIR
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+COLOURS = {"converged": "tab:green", "bound_not_converged": "tab:orange", "escape": "tab:red",
+           "impact": "tab:purple", "numerical_failure": "black"}
+FIXED = {"case", "outcome", "t_converged_day", "final_da_m", "final_de", "final_di_rad", "final_domega_rad",
+         "final_draan_rad", "r_min_m", "r_max_m", "alpha_at_limit_fraction", "wall_s", "message"}
+
+
+def main() -> int:
+    if len(sys.argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    folder = sys.argv[1]
+    rows = list(csv.DictReader(open(os.path.join(folder, "cases.csv"), encoding="utf-8")))
+    if not rows:
+        print("no cases", file=sys.stderr)
+        return 2
+    outcomes = [r["outcome"] for r in rows]
+    # 1. Capture map.
+    if "dv_azimuth_deg" in rows[0]:
+        fig, ax = plt.subplots(figsize=(8, 4.2), constrained_layout=True)
+        for name, colour in COLOURS.items():
+            pts = [r for r in rows if r["outcome"] == name]
+            if pts:
+                ax.scatter([float(r["dv_azimuth_deg"]) for r in pts], [float(r["dv_elevation_deg"]) for r in pts], s=10,
+                           c=colour, label=f"{name} ({len(pts)})")
+        ax.set_xlabel("insertion error azimuth in ACH [deg] (0: +x, anti-Sun)")
+        ax.set_ylabel("elevation [deg]")
+        ax.set_xlim(-180, 180)
+        ax.set_ylim(-90, 90)
+        ax.legend(fontsize=8, loc="lower left")
+        ax.set_title(f"{os.path.basename(os.path.normpath(folder))}: outcome by insertion direction")
+        fig.savefig(os.path.join(folder, "capture_map.png"), dpi=110)
+        plt.close(fig)
+    # 2. Convergence time.
+    times = sorted(float(r["t_converged_day"]) for r in rows if r["t_converged_day"])
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
+    if times:
+        axes[0].hist(times, bins=30, color="tab:green")
+        axes[1].plot(times, [(k + 1) / len(rows) for k in range(len(times))], color="tab:green")
+    axes[0].set_xlabel("convergence time (window start) [d]")
+    axes[0].set_ylabel("cases")
+    axes[1].set_xlabel("convergence time [d]")
+    axes[1].set_ylabel("fraction of all cases converged")
+    axes[1].set_ylim(0, 1)
+    axes[1].grid(alpha=0.3)
+    fig.savefig(os.path.join(folder, "convergence_time.png"), dpi=110)
+    plt.close(fig)
+    # 3. Outcome against each dispersed parameter.
+    params = [k for k in rows[0].keys() if k not in FIXED and not k.startswith("dv_") or k == "dv_mmps"]
+    params = [p for p in params if len({r[p] for r in rows}) > 1]
+    if params:
+        cols = min(3, len(params))
+        nrow = math.ceil(len(params) / cols)
+        fig, axes = plt.subplots(nrow, cols, figsize=(4 * cols, 2.8 * nrow), constrained_layout=True, squeeze=False)
+        for ax, p in zip(axes.flat, params):
+            for name, colour in COLOURS.items():
+                xs = [float(r[p]) for r in rows if r["outcome"] == name and r[p]]
+                if xs:
+                    ax.scatter(xs, [list(COLOURS).index(name)] * len(xs), s=6, c=colour)
+            ax.set_yticks(range(len(COLOURS)))
+            ax.set_yticklabels(list(COLOURS), fontsize=7)
+            ax.set_xlabel(p, fontsize=8)
+        for ax in list(axes.flat)[len(params):]:
+            ax.axis("off")
+        fig.savefig(os.path.join(folder, "outcome_vs_parameters.png"), dpi=110)
+        plt.close(fig)
+    print(f"wrote the plots of {len(rows)} cases ({outcomes.count('converged')} converged) to {folder}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
