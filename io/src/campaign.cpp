@@ -36,7 +36,7 @@ YAML::Node vec(const Vec3& v) {
 
 std::string absolute(const std::string& dir, const std::string& path) {
   const fs::path p(path);
-  return (p.is_absolute() ? p : fs::path(dir) / p).lexically_normal().string();
+  return fs::absolute(p.is_absolute() ? p : fs::path(dir) / p).lexically_normal().string();
 }
 
 //! Make the file keys of a scenario-like document absolute (so a case runs from anywhere).
