@@ -510,6 +510,23 @@ std::string campaignJson(const CampaignSpec& c, const std::vector<CaseResult>& r
     j << "{\"p05\": " << num(q(0.05)) << ", \"p25\": " << num(q(0.25)) << ", \"median\": " << num(q(0.5)) << ", \"p75\": "
       << num(q(0.75)) << ", \"p95\": " << num(q(0.95)) << ", \"max\": " << num(times.back()) << "}";
   }
+  // The configuration echo: the campaign file as it was read (a JSON string).
+  {
+    std::ifstream in(c.file);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::string quoted;
+    for (const char ch : text) {
+      if (ch == '"' || ch == '\\') {
+        quoted += '\\';
+        quoted += ch;
+      } else if (ch == '\n') {
+        quoted += "\\n";
+      } else if (static_cast<unsigned char>(ch) >= 0x20) {
+        quoted += ch;
+      }
+    }
+    j << ",\n  \"campaign_yaml\": \"" << quoted << "\"";
+  }
   j << ",\n  \"workers\": " << workers << ",\n  \"wall_s\": " << num(wallSeconds) << ",\n  \"cases_per_s\": "
     << num(wallSeconds > 0.0 ? static_cast<double>(n) / wallSeconds : 0.0) << "\n}\n";
   return j.str();
