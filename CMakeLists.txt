@@ -117,3 +117,16 @@ configure_package_config_file(cmake/srpgncConfig.cmake.in ${PROJECT_BINARY_DIR}/
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/srpgncConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/srpgncConfig.cmake ${PROJECT_BINARY_DIR}/srpgncConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/srpgnc)
+
+# Debian package: `cpack -G DEB` in the build folder gives srpgnc_<version>_amd64.deb, its
+# dependencies the Debian runtime packages it links (dpkg-shlibdeps).
+set(CPACK_PACKAGE_NAME srpgnc)
+set(CPACK_PACKAGE_VENDOR "srpgnc")
+set(CPACK_PACKAGE_CONTACT "srpgnc developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "SRP-based orbit control GNC library and tools for small bodies")
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)

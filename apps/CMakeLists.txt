@@ -5,10 +5,13 @@ set(SRPGNC_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/scenarios/paper/s2_stationkeep
 set(SRPGNC_EMBED ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_default_scenario.inc)
 add_custom_command(OUTPUT ${SRPGNC_EMBED}
     COMMAND ${CMAKE_COMMAND} -DIN=${SRPGNC_DEFAULT_SCENARIO} -DOUT=${SRPGNC_EMBED}
-            -DDIR=${PROJECT_SOURCE_DIR}/scenarios/paper -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake
     DEPENDS ${SRPGNC_DEFAULT_SCENARIO} ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake)
 
-add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.cpp srpgnc/cmd_gravity.cpp srpgnc/cmd_run.cpp srpgnc/cmd_campaign.cpp ${SRPGNC_EMBED})
+add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.cpp srpgnc/cmd_gravity.cpp srpgnc/cmd_run.cpp srpgnc/cmd_campaign.cpp srpgnc/data_dir.cpp ${SRPGNC_EMBED})
+# The build-tree fallback of data_dir.cpp: the source tree, for this build folder's executable only.
+target_compile_definitions(srpgnc_cli PRIVATE SRPGNC_SOURCE_TREE="${PROJECT_SOURCE_DIR}"
+                           SRPGNC_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 target_include_directories(srpgnc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(srpgnc_cli PROPERTIES OUTPUT_NAME srpgnc)
 target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
@@ -25,3 +28,14 @@ add_executable(capture_study studies/capture_study.cpp)
 target_link_libraries(capture_study PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
 add_executable(work_precision studies/work_precision.cpp)
 target_link_libraries(work_precision PRIVATE srpgnc::io srpgnc_warnings)
+
+# Install: the executable, and under share/srpgnc the shipped scenarios, campaigns, body files,
+# gravity fields and plot tools (found by data_dir.cpp relative to the executable); the docs.
+include(GNUInstallDirs)
+install(TARGETS srpgnc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/data DESTINATION ${CMAKE_INSTALL_DATADIR}/srpgnc)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot_campaign.py
+                 ${PROJECT_SOURCE_DIR}/tools/plot_work_precision.py ${PROJECT_SOURCE_DIR}/tools/capture_sweep.sh
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/srpgnc/tools)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/third_party_notes.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

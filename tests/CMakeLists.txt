@@ -60,7 +60,14 @@ add_dependencies(test_sim srpgnc_cli)
 add_test(NAME packaging.find_package
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
-set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "closed loop: ok.*consumer: .* ok")
+set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "closed loop: ok.*consumer: .* ok.*installed: run, scenario and campaign from .* ok")
+
+find_program(SRPGNC_DPKG_DEB dpkg-deb)
+if(SRPGNC_DPKG_DEB)
+  add_test(NAME packaging.deb COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check_deb.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(packaging.deb PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "deb: S2 from the unpacked package ok"
+                       RUN_SERIAL TRUE)
+endif()
 
 srpgnc_add_test_exe(test_control LABEL unit SOURCES
     unit/control/attitude_law_test.cpp

@@ -80,11 +80,14 @@ int mpiWorker(const CampaignSpec& spec, const std::string& outDir) {
 }  // namespace
 
 int commandCampaign(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {"--out", "--jobs", "--export-case"}, {"--resume", "--quiet"});
+  const CliArgs cli(args, {"--out", "--jobs", "--export-case", "--cases"}, {"--resume", "--quiet"});
   if (cli.positional().size() != 1) {
-    throw InputError("usage: srpgnc campaign CAMPAIGN.yaml [--out DIR] [--jobs N] [--resume] [--quiet] [--export-case K]");
+    throw InputError("usage: srpgnc campaign CAMPAIGN.yaml [--out DIR] [--jobs N] [--cases N] [--resume] [--quiet] [--export-case K]");
   }
-  const CampaignSpec spec = loadCampaign(cli.positional()[0]);
+  CampaignSpec loaded = loadCampaign(cli.positional()[0]);
+  // --cases N: the first N cases only (a quick look at a large campaign; the draws are unchanged).
+  if (cli.value("--cases")) loaded.cases = std::min<long>(loaded.cases, cli.integer("--cases", 1, 10000000));
+  const CampaignSpec& spec = loaded;
   namespace fs = std::filesystem;
   const std::string outDir = cli.value("--out").value_or("runs/" + spec.name);
   std::error_code ec;

@@ -8,6 +8,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "data_dir.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/run_outputs.hpp"
@@ -53,9 +54,10 @@ int commandRun(const std::vector<std::string>& args) {
   const CliArgs cli(args, {"--out"}, {"--quiet"});
   if (cli.positional().size() > 1) throw io::InputError("usage: srpgnc run [SCENARIO.yaml] [--out DIR] [--quiet]");
   const bool quiet = cli.flag("--quiet");
+  // The embedded S2 resolves its files (body, field) in the data folder of this installation.
   io::Scenario sc = cli.positional().empty()
-                        ? io::parseScenario(kDefaultScenarioText,
-                                            "(embedded default: scenarios/paper/s2_stationkeeping_qlaw.yaml)", kDefaultScenarioDir)
+                        ? io::parseScenario(kDefaultScenarioText, "(embedded default: scenarios/paper/s2_stationkeeping_qlaw.yaml)",
+                                            dataDir() + "/scenarios/paper")
                         : io::loadScenario(cli.positional()[0]);
   sc.config.keepSamples = false;  // streamed to trajectory.csv
   const std::string outDir = cli.value("--out").value_or("runs/" + sc.name);

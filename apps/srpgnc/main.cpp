@@ -37,7 +37,7 @@ void printUsage() {
                "                               Sun distance, g0 and ACH axes of a body at an epoch\n"
                "  run [SCENARIO.yaml] [--out DIR] [--quiet]\n"
                "                               run a scenario (default: the paper's Q-law stationkeeping, S2)\n"
-               "  campaign CAMPAIGN.yaml [--out DIR] [--jobs N] [--resume] [--quiet] [--export-case K]\n"
+               "  campaign CAMPAIGN.yaml [--out DIR] [--jobs N] [--cases N] [--resume] [--quiet] [--export-case K]\n"
                "                               a Monte Carlo campaign of a scenario (docs/campaigns.md)\n"
                "  gravity-from-shape SHAPE --degree N --mu MU --ref-radius-m R|auto --out FILE\n"
                "                               constant-density spherical harmonics of a shape model\n");
