@@ -8,7 +8,7 @@ add_custom_command(OUTPUT ${SRPGNC_EMBED}
             -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake
     DEPENDS ${SRPGNC_DEFAULT_SCENARIO} ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake)
 
-add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.cpp srpgnc/cmd_gravity.cpp srpgnc/cmd_run.cpp srpgnc/cmd_campaign.cpp srpgnc/data_dir.cpp ${SRPGNC_EMBED})
+add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.cpp srpgnc/cmd_gravity.cpp srpgnc/cmd_run.cpp srpgnc/cmd_campaign.cpp srpgnc/data_dir.cpp srpgnc/cmd_tools.cpp ${SRPGNC_EMBED})
 # The build-tree fallback of data_dir.cpp: the source tree, for this build folder's executable only.
 target_compile_definitions(srpgnc_cli PRIVATE SRPGNC_SOURCE_TREE="${PROJECT_SOURCE_DIR}"
                            SRPGNC_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

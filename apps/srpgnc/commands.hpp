@@ -15,5 +15,7 @@ int commandEphemeris(const std::vector<std::string>& args);
 int commandGravityFromShape(const std::vector<std::string>& args);
 int commandRun(const std::vector<std::string>& args);
 int commandCampaign(const std::vector<std::string>& args);
+int commandValidate(const std::vector<std::string>& args);
+int commandPlot(const std::vector<std::string>& args);
 
 }  // namespace srpgnc::app

@@ -143,3 +143,36 @@ TEST(Cli, NumericOptionsAreRangeCheckedAndStrayArgumentsRejected) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("is the input shape file"), std::string::npos) << r.output;
 }
+
+TEST(Cli, EverySubcommandAnswersHelpAndValidateChecksWithoutRunning) {
+  for (const std::string command : {"run", "campaign", "validate", "plot", "ephemeris", "gravity-from-shape", "version"}) {
+    const Result r = run(command + " --help");
+    EXPECT_EQ(r.code, 0) << command;
+    EXPECT_EQ(r.output.rfind("usage: srpgnc " + command, 0), 0u) << r.output;
+  }
+  EXPECT_EQ(run("--version").code, 0);
+  const std::string paper = (srpgnc::test::sourceDir() / "scenarios").string();
+  Result r = run("validate " + paper + "/paper/s2_stationkeeping_qlaw.yaml");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("valid scenario 's2_stationkeeping_qlaw'"), std::string::npos) << r.output;
+  r = run("validate " + paper + "/campaigns/capture_8mmps.yaml");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("valid campaign 'capture_8mmps' (1000 cases"), std::string::npos) << r.output;
+  r = run("validate " + paper + "/bodies/bennu.yaml");  // not a scenario: the missing key is named
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("missing required key"), std::string::npos) << r.output;
+  r = run("plot /nonexistent_folder");
+  EXPECT_EQ(r.code, 2) << r.output;
+}
+
+TEST(Cli, DocsMatchTheHelpText) {
+  // docs/cli.md lists each command's synopsis: it must be the one `COMMAND --help` prints.
+  std::ifstream in(srpgnc::test::sourceDir() / "docs/cli.md");
+  std::string doc((std::istreambuf_iterator<char>(in)), {});
+  for (std::size_t at; (at = doc.find("\\|")) != std::string::npos;) doc.replace(at, 2, "|");  // Markdown escapes
+  for (const std::string command : {"run", "campaign", "validate", "plot", "ephemeris", "gravity-from-shape", "version"}) {
+    const Result r = run(command + " --help");
+    const std::string synopsis = r.output.substr(std::string("usage: ").size(), r.output.find('\n') - std::string("usage: ").size());
+    EXPECT_NE(doc.find("`" + synopsis + "`"), std::string::npos) << "docs/cli.md lacks `" << synopsis << "`";
+  }
+}
