@@ -397,6 +397,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
                        "or the circumscribing impact radius");
     }
     if (what.rfind("r0_ACH", 0) == 0) throw InputError(sc.file + ": initial_state: the spacecraft " + what.substr(7));
+    if (what.rfind("truth.polyhedron", 0) == 0) throw InputError(sc.gravityFile + ": the mesh " + what.substr(17));
     if (what.rfind("events.escapeRadius", 0) == 0) throw InputError(sc.file + ": events.escape_radius_km " + what.substr(20));
     throw InputError(sc.file + ": " + what);
   }

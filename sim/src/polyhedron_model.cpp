@@ -118,6 +118,8 @@ MeshCheck PolyhedronModel::build(std::span<const Vec3> vertices, std::span<const
   if (ok.status != Status::kOk) return ok;
   if (!std::isfinite(mu) || !(mu > 0.0)) return {Status::kInvalidParameter, "mu must be > 0", -1};
   vertices_.assign(vertices.begin(), vertices.end());
+  maxVertexRadius_ = 0.0;
+  for (const Vec3& v : vertices_) maxVertexRadius_ = std::max(maxVertexRadius_, v.norm());
   faces_.clear();
   edges_.clear();
   volume_ = 0.0;

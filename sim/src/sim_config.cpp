@@ -49,6 +49,10 @@ void checkConfig(const SimConfig& c) {
     case GravityModel::kPolyhedron:
       require(c.truth.polyhedron != nullptr && c.truth.polyhedron->faceCount() > 0, "truth.polyhedron",
               "must be a built model");
+      // Inside the body the field is that of a solid: the impact event must come first.
+      require(c.truth.polyhedron->maxVertexRadius() <= c.events.impactRadius * (1.0 + 1e-9), "truth.polyhedron",
+              cat("reaches ", str(c.truth.polyhedron->maxVertexRadius()), " m from the centre of mass, beyond the impact radius ",
+                  str(c.events.impactRadius), " m: the spacecraft could fly through the body without an impact event"));
       break;
   }
 }

@@ -5,7 +5,7 @@
 // must end in one of: exit 0 with finite outputs and a complete summary; exit 2 with one line
 // "srpgnc: error: ..." naming one of the case's files; exit 3 with a recorded numerical event.
 // Never a signal, a timeout, an internal error or a sanitizer report.
-// usage: srpgnc_fuzz_inputs --cli PATH --source DIR [--mutants N] [--seed S] [--jobs J] [--keep DIR]
+// usage: srpgnc_fuzz_inputs --cli PATH --source DIR [--mutants N] [--first K] [--seed S] [--jobs J] [--keep DIR]
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -169,7 +169,7 @@ Outcome classify(int status, bool timedOut, const std::string& err, const fs::pa
   return {Outcome::kFailure, "exit " + std::to_string(code) + ": " + err};
 }
 
-//! A small closed mesh (octahedron refined twice, radius 0.3 km) in OBJ form.
+//! A small closed mesh (octahedron refined twice, radius 0.28 km: inside the 290 m impact sphere) in OBJ form.
 std::string sphereObj() {
   std::vector<std::array<double, 3>> v = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   std::vector<std::array<int, 3>> f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
@@ -200,7 +200,7 @@ std::string sphereObj() {
   }
   std::ostringstream out;
   out.precision(12);
-  for (const auto& p : v) out << "v " << 0.3 * p[0] << " " << 0.3 * p[1] << " " << 0.3 * p[2] << "\n";
+  for (const auto& p : v) out << "v " << 0.28 * p[0] << " " << 0.28 * p[1] << " " << 0.28 * p[2] << "\n";
   for (const auto& t : f) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   return out.str();
 }
@@ -209,7 +209,7 @@ std::string sphereObj() {
 
 int main(int argc, char** argv) {
   std::string cli, source, keep;
-  long mutants = 300;
+  long mutants = 300, first = 0;
   unsigned long seed = 20261214;
   unsigned jobs = 2;
   for (int k = 1; k + 1 < argc; k += 2) {
@@ -217,6 +217,7 @@ int main(int argc, char** argv) {
     if (a == "--cli") cli = v;
     else if (a == "--source") source = v;
     else if (a == "--mutants") mutants = std::stol(v);
+    else if (a == "--first") first = std::stol(v);
     else if (a == "--seed") seed = std::stoul(v);
     else if (a == "--jobs") jobs = static_cast<unsigned>(std::stoul(v));
     else if (a == "--keep") keep = v;
@@ -246,7 +247,7 @@ int main(int argc, char** argv) {
   std::map<std::string, long> counts;
   std::vector<std::string> failures;
   const auto worker = [&] {
-    for (long k; (k = next++) < mutants;) {
+    for (long k; (k = first + next++) < first + mutants;) {
       std::mt19937_64 rng(seed * 1000003ULL + static_cast<unsigned long>(k));
       const fs::path dir = root / ("case" + std::to_string(k));
       fs::create_directories(dir);
@@ -292,7 +293,11 @@ int main(int argc, char** argv) {
         ++counts[names[o.kind]];
         if (o.kind == Outcome::kFailure) {
           failures.push_back("mutant " + std::to_string(k) + " (" + std::string(args[1]) + "): " + o.detail);
-          if (!keep.empty()) fs::copy(dir, fs::path(keep) / dir.filename(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+          if (!keep.empty()) {
+            std::error_code ec;
+            fs::create_directories(keep, ec);
+            fs::copy(dir, fs::path(keep) / dir.filename(), fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+          }
         }
       }
       fs::remove_all(dir);
@@ -302,7 +307,7 @@ int main(int argc, char** argv) {
   for (unsigned t = 0; t < jobs; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
   fs::remove_all(root);
-  std::printf("%ld mutants (seed %lu):\n", mutants, seed);
+  std::printf("%ld mutants from %ld (seed %lu):\n", mutants, first, seed);
   for (const auto& [name, n] : counts) std::printf("  %-28s %ld\n", name.c_str(), n);
   for (std::size_t k = 0; k < failures.size() && k < 20; ++k) std::printf("  %s\n", failures[k].c_str());
   const long bad = counts.count("FAILURE") != 0 ? counts["FAILURE"] : 0;

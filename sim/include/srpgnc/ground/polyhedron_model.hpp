@@ -38,6 +38,8 @@ class PolyhedronModel {
   [[nodiscard]] double volume() const noexcept { return volume_; }    //!< [m^3]
   [[nodiscard]] const Vec3& centroid() const noexcept { return centroid_; }  //!< [m] mesh frame
   [[nodiscard]] std::size_t faceCount() const noexcept { return faces_.size(); }
+  //! [m] largest distance of a vertex from the mesh origin (the circumscribing radius).
+  [[nodiscard]] double maxVertexRadius() const noexcept { return maxVertexRadius_; }
 
  private:
   std::vector<Vec3> vertices_;
@@ -46,6 +48,7 @@ class PolyhedronModel {
   gravity::PolyhedronGravity gravity_;
   double volume_ = 0.0;
   Vec3 centroid_ = Vec3::Zero();
+  double maxVertexRadius_ = 0.0;
 };
 
 }  // namespace srpgnc::ground
