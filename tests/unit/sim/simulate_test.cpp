@@ -15,6 +15,7 @@
 #include "srpgnc/sim/truth_dynamics.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "bennu_fixture.hpp"
+#include "test_meshes.hpp"
 
 using namespace srpgnc;
 using namespace srpgnc::sim;
@@ -128,6 +129,15 @@ TEST(Simulate, ConfigurationErrorsNameTheField) {
             }).find("below the field's reference radius"),
             std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.truth.gravity = GravityModel::kPolyhedron; }).find("truth.polyhedron"), std::string::npos);
+  // A body that reaches beyond the impact sphere (found by the fuzzer: a vertex 2e12 m out).
+  EXPECT_NE(message([](SimConfig& c) {
+              const test::TestMesh cube = test::cube(400.0);  // corners 693 m out, impact radius 290 m
+              auto model = std::make_shared<ground::PolyhedronModel>();
+              ASSERT_EQ(model->build(cube.vertices, cube.faces, 4.0).status, Status::kOk);
+              c.truth.gravity = GravityModel::kPolyhedron;
+              c.truth.polyhedron = model;
+            }).find("beyond the impact radius"),
+            std::string::npos);
 }
 
 TEST(TruthDynamics, SegmentInterpolationOfTheSunChangesNothingTheDynamicsSee) {
