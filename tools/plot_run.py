@@ -18,7 +18,8 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 
@@ -54,10 +55,19 @@ def plot_trajectory(data, summary, out):
     ax = fig.add_subplot(2, 2, 4, projection="3d")
     ax.plot(x, y, z, lw=0.6)
     sphere(ax, radius)
-    ax.set_box_aspect((max(np.ptp(x), 2 * radius), max(np.ptp(y), 2 * radius), max(np.ptp(z), 2 * radius)))
-    ax.set_xlabel("x_ACH [km] (anti-Sun)")
-    ax.set_ylabel("y_ACH [km]")
-    ax.set_zlabel("z_ACH [km]")
+    # Equal scales on a cube: the orbit's true shape, and the x axis (often the narrowest extent)
+    # as long as the others, so that its tick labels do not overlap; few ticks per axis.
+    span = max(np.ptp(x), np.ptp(y), np.ptp(z), 2 * radius)
+    for set_lim, v in ((ax.set_xlim, x), (ax.set_ylim, y), (ax.set_zlim, z)):
+        mid = 0.5 * (np.max(v) + np.min(v))
+        set_lim(mid - 0.5 * span, mid + 0.5 * span)
+    ax.set_box_aspect((1, 1, 1))
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
+    ax.tick_params(labelsize=8)
+    ax.set_xlabel("x_ACH [km] (anti-Sun)", labelpad=6)
+    ax.set_ylabel("y_ACH [km]", labelpad=6)
+    ax.set_zlabel("z_ACH [km]", labelpad=6)
     fig.suptitle(f"{summary['scenario']}: trajectory in ACH (Sun along -x), body sphere r = {radius:.3f} km")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
