@@ -80,6 +80,9 @@ class ShGravity {
   // Gill (2000) Eq. 3.33 that use that harmonic; rows padded to kLanes with zeros.
   static constexpr int kLanes = 4;
   using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
+  [[gnu::always_inline]] static inline void row(const ShGravity& g, int k, const double* v1, const double* w1,
+                                                 const double* v2, const double* w2, double* vk, double* wk, double x0,
+                                                 double y0, double z0, double rho2, Lanes& sx, Lanes& sy, Lanes& sz) noexcept;
   template <int K>
   [[gnu::always_inline]] static inline void fixedRow(const ShGravity& g, const double* v1, const double* w1,
                                                       const double* v2, const double* w2, double* vk, double* wk,
@@ -256,8 +259,6 @@ Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept
   // the combined coefficient rows: no table of harmonics, no per-order partial sums in memory.
   // The dot products run on kLanes-wide vectors (GCC vector extensions: two SSE2 halves in the
   // portable build, one AVX2 register in shAccelerationAvx2); the rows are zero-padded.
-  // Loads through memcpy (no aliasing question, and no vector return value across an ABI).
-  const auto load = [](Lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); };
   a.setZero();
   if (g.degree_ < 0) return Status::kNotConfigured;
   const double r2 = r.squaredNorm();
@@ -276,36 +277,7 @@ Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept
   v1[0] = radius / std::sqrt(r2);  // row 0
   Lanes sx = {}, sy = {}, sz = {};
   for (int k = 1; k <= g.degree_ + 1; ++k) {
-    const double f = 2.0 * k - 1.0;
-    const double* __restrict ra = &g.recA_[ridx(k, 0)];
-    const double* __restrict rb = &g.recB_[ridx(k, 0)];
-    for (int j = 0; j <= k - 2; ++j) {
-      const double fa = ra[j] * z0, fb = rb[j] * rho2;
-      vk[j] = fa * v1[j] - fb * v2[j];
-      wk[j] = fa * w1[j] - fb * w2[j];
-    }
-    vk[k - 1] = f * z0 * v1[k - 1];
-    wk[k - 1] = f * z0 * w1[k - 1];
-    vk[k] = f * (x0 * v1[k - 1] - y0 * w1[k - 1]);
-    wk[k] = f * (x0 * w1[k - 1] + y0 * v1[k - 1]);
-    const int end = ((k + kLanes) / kLanes) * kLanes;  // j = 0..k rounded up to whole lanes
-    for (int j = k + 1; j < end; ++j) vk[j] = wk[j] = 0.0;  // padding (the buffers are reused)
-    const std::size_t base = ridx(k, 0);
-    for (int j0 = 0; j0 < end; j0 += kLanes) {
-      const std::size_t e = base + static_cast<std::size_t>(j0);
-      Lanes V, W, cxv, cxw, cyv, cyw, czv, czw;
-      load(V, vk + j0);
-      load(W, wk + j0);
-      load(cxv, &g.xv_[e]);
-      load(cxw, &g.xw_[e]);
-      load(cyv, &g.yv_[e]);
-      load(cyw, &g.yw_[e]);
-      load(czv, &g.zv_[e]);
-      load(czw, &g.zw_[e]);
-      sx += cxv * V + cxw * W;
-      sy += cyv * V + cyw * W;
-      sz += czv * V + czw * W;
-    }
+    row(g, k, v1, w1, v2, w2, vk, wk, x0, y0, z0, rho2, sx, sy, sz);
     double* tv = v2;  // rotate: k - 2 <- k - 1 <- k <- (old k - 2)
     double* tw = w2;
     v2 = v1;
@@ -322,30 +294,31 @@ Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept
 }
 
 template <int N>
-template <int K>
-[[gnu::always_inline]] inline void ShGravity<N>::fixedRow(const ShGravity& g, const double* __restrict v1,
-                                                          const double* __restrict w1, const double* __restrict v2,
-                                                          const double* __restrict w2, double* __restrict vk,
-                                                          double* __restrict wk, double x0, double y0, double z0,
-                                                          double rho2, Lanes& sx, Lanes& sy, Lanes& sz) noexcept {
-  // Row K with compile-time trip counts: the loops unroll and vectorise.
-  constexpr double f = 2.0 * K - 1.0;
-  const double* __restrict ra = &g.recA_[ridx(K, 0)];
-  const double* __restrict rb = &g.recB_[ridx(K, 0)];
-  for (int j = 0; j <= K - 2; ++j) {
+[[gnu::always_inline]] inline void ShGravity<N>::row(const ShGravity& g, int k, const double* __restrict v1,
+                                                     const double* __restrict w1, const double* __restrict v2,
+                                                     const double* __restrict w2, double* __restrict vk,
+                                                     double* __restrict wk, double x0, double y0, double z0, double rho2,
+                                                     Lanes& sx, Lanes& sy, Lanes& sz) noexcept {
+  // Row k of V + i W (Cunningham's recursion, as buildRow), zero-padded to whole lanes, then
+  // its six dot products with the combined coefficient rows.
+  const double f = 2.0 * k - 1.0;
+  const double* __restrict ra = &g.recA_[ridx(k, 0)];
+  const double* __restrict rb = &g.recB_[ridx(k, 0)];
+  for (int j = 0; j <= k - 2; ++j) {
     const double fa = ra[j] * z0, fb = rb[j] * rho2;
     vk[j] = fa * v1[j] - fb * v2[j];
     wk[j] = fa * w1[j] - fb * w2[j];
   }
-  vk[K - 1] = f * z0 * v1[K - 1];
-  wk[K - 1] = f * z0 * w1[K - 1];
-  vk[K] = f * (x0 * v1[K - 1] - y0 * w1[K - 1]);
-  wk[K] = f * (x0 * w1[K - 1] + y0 * v1[K - 1]);
-  constexpr int end = ((K + kLanes) / kLanes) * kLanes;
-  for (int j = K + 1; j < end; ++j) vk[j] = wk[j] = 0.0;
+  vk[k - 1] = f * z0 * v1[k - 1];
+  wk[k - 1] = f * z0 * w1[k - 1];
+  vk[k] = f * (x0 * v1[k - 1] - y0 * w1[k - 1]);
+  wk[k] = f * (x0 * w1[k - 1] + y0 * v1[k - 1]);
+  const int end = ((k + kLanes) / kLanes) * kLanes;  // j = 0..k rounded up to whole lanes
+  for (int j = k + 1; j < end; ++j) vk[j] = wk[j] = 0.0;
+  // Loads through memcpy (no aliasing question, and no vector return value across an ABI).
   const auto load = [](Lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); };
   for (int j0 = 0; j0 < end; j0 += kLanes) {
-    const std::size_t e = ridx(K, j0);
+    const std::size_t e = ridx(k, j0);
     Lanes V, W, cxv, cxw, cyv, cyw, czv, czw;
     load(V, vk + j0);
     load(W, wk + j0);
@@ -359,6 +332,15 @@ template <int K>
     sy += cyv * V + cyw * W;
     sz += czv * V + czw * W;
   }
+}
+
+template <int N>
+template <int K>
+[[gnu::always_inline]] inline void ShGravity<N>::fixedRow(const ShGravity& g, const double* v1, const double* w1,
+                                                          const double* v2, const double* w2, double* vk, double* wk,
+                                                          double x0, double y0, double z0, double rho2, Lanes& sx, Lanes& sy,
+                                                          Lanes& sz) noexcept {
+  row(g, K, v1, w1, v2, w2, vk, wk, x0, y0, z0, rho2, sx, sy, sz);  // K constant: the loops unroll and vectorise
 }
 
 template <int N>
