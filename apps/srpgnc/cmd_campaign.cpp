@@ -45,6 +45,17 @@ CaseResult resultOfRow(const std::string& line, std::size_t nDraws) {
   return r;
 }
 
+//! Run case K, keeping its trajectory as keep_trajectories says (DIR/trajectories/case_K.csv).
+CaseResult runKept(const CampaignSpec& spec, long k, ScenarioFiles& files, const std::string& outDir) {
+  const bool keepAll = spec.keep == KeepTrajectories::kAll, keepFailures = spec.keep == KeepTrajectories::kFailures;
+  const std::string traj = keepAll || keepFailures
+                               ? (std::filesystem::path(outDir) / "trajectories" / ("case_" + std::to_string(k) + ".csv")).string()
+                               : std::string();
+  CaseResult r = runCase(spec, k, files, traj);
+  if (keepFailures && r.outcome == CaseOutcome::kConverged) std::filesystem::remove(traj);
+  return r;
+}
+
 //! Under mpirun (OpenMPI sets OMPI_COMM_WORLD_SIZE; PMI launchers set PMI_SIZE).
 bool launchedByMpi() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
@@ -59,18 +70,12 @@ constexpr int kTagCase = 2;     //!< rank 0 -> worker: a case index, -1 to stop
 int mpiWorker(const CampaignSpec& spec, const std::string& outDir) {
   ScenarioFiles files;
   std::string row;
-  const bool keepAll = spec.keep == KeepTrajectories::kAll, keepFailures = spec.keep == KeepTrajectories::kFailures;
   for (;;) {
     MPI_Send(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kTagRequest, MPI_COMM_WORLD);
     long k = -1;
     MPI_Recv(&k, 1, MPI_LONG, 0, kTagCase, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (k < 0) break;
-    const std::string traj = keepAll || keepFailures
-                                 ? (std::filesystem::path(outDir) / "trajectories" / ("case_" + std::to_string(k) + ".csv")).string()
-                                 : std::string();
-    const CaseResult r = runCase(spec, k, files, traj);
-    if (keepFailures && r.outcome == CaseOutcome::kConverged) std::filesystem::remove(traj);
-    row = caseRow(r);
+    row = caseRow(runKept(spec, k, files, outDir));
   }
   MPI_Finalize();
   return 0;
@@ -137,8 +142,8 @@ int commandCampaign(const std::vector<std::string>& args) {
       std::getline(in, line);  // header
       while (std::getline(in, line)) {
         long k = 0;
+        // A row cut short by a kill has no newline: getline then stops at the end of the file.
         if (!in.eof() && parseCaseRow(line, nDraws, k) && k >= 0 && k < spec.cases) rows[k] = line;
-        else if (in.eof() && parseCaseRow(line, nDraws, k) && !line.empty() && p == casesCsv) rows[k] = line;
       }
     }
   }
@@ -153,8 +158,7 @@ int commandCampaign(const std::vector<std::string>& args) {
   for (long k = 0; k < spec.cases; ++k) {
     if (rows.count(k) == 0) pending.push_back(k);
   }
-  const bool keepAll = spec.keep == KeepTrajectories::kAll, keepFailures = spec.keep == KeepTrajectories::kFailures;
-  if (keepAll || keepFailures) fs::create_directories(fs::path(outDir) / "trajectories", ec);
+  if (spec.keep != KeepTrajectories::kNone) fs::create_directories(fs::path(outDir) / "trajectories", ec);
   if (!quiet) {
     std::printf("srpgnc campaign: %s (%ld cases, %zu to run, %d workers) -> %s\n", spec.name.c_str(), spec.cases,
                 pending.size(), jobs, outDir.c_str());
@@ -171,40 +175,30 @@ int commandCampaign(const std::vector<std::string>& args) {
   long done = 0;
   bool writeFailed = false;
   ScenarioFiles files;
-  const auto worker = [&] {
-    for (std::size_t i; gCampaignStop == 0 && (i = next++) < pending.size();) {
-      const long k = pending[i];
-      const std::string traj = keepAll || keepFailures
-                                   ? (fs::path(outDir) / "trajectories" / ("case_" + std::to_string(k) + ".csv")).string()
-                                   : std::string();
-      CaseResult r = runCase(spec, k, files, traj);
-      if (keepFailures && r.outcome == CaseOutcome::kConverged) fs::remove(traj);
-      const std::string row = caseRow(r);
-      const std::lock_guard<std::mutex> g(lock);
-      out << row;
-      out.flush();  // a killed campaign loses at most the cases in flight
-      if (!out) writeFailed = true;
-      rows[k] = row.substr(0, row.size() - 1);
-      ++seen[r.outcome];
-      ++done;
-      if (bar) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double eta = elapsed / static_cast<double>(done) * static_cast<double>(pending.size() - static_cast<std::size_t>(done));
-        std::fprintf(stderr, "\r%ld/%zu cases  converged %ld  bound %ld  escape %ld  impact %ld  failed %ld  ETA %.0f s   ", done,
-                     pending.size(), seen[CaseOutcome::kConverged], seen[CaseOutcome::kBoundNotConverged],
-                     seen[CaseOutcome::kEscape], seen[CaseOutcome::kImpact], seen[CaseOutcome::kNumericalFailure], eta);
-      }
-    }
-  };
-  const auto record = [&](const std::string& row) {  // a row from another rank (rank 0's thread only)
+  // Every finished case, from a local thread or another rank: appended to the journal and
+  // flushed (a killed campaign loses at most the cases in flight), counted, shown.
+  const auto record = [&](const std::string& row) {
+    const std::string line = row.substr(0, row.size() - 1);
     long k = 0;
-    if (!parseCaseRow(row.substr(0, row.size() - 1), nDraws, k)) return;
+    if (!parseCaseRow(line, nDraws, k)) return;
+    const CaseResult r = resultOfRow(line, nDraws);
     const std::lock_guard<std::mutex> g(lock);
     out << row;
     out.flush();
     if (!out) writeFailed = true;
-    rows[k] = row.substr(0, row.size() - 1);
+    rows[k] = line;
+    ++seen[r.outcome];
     ++done;
+    if (bar) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double eta = elapsed / static_cast<double>(done) * static_cast<double>(pending.size() - static_cast<std::size_t>(done));
+      std::fprintf(stderr, "\r%ld/%zu cases  converged %ld  bound %ld  escape %ld  impact %ld  failed %ld  ETA %.0f s   ", done,
+                   pending.size(), seen[CaseOutcome::kConverged], seen[CaseOutcome::kBoundNotConverged],
+                   seen[CaseOutcome::kEscape], seen[CaseOutcome::kImpact], seen[CaseOutcome::kNumericalFailure], eta);
+    }
+  };
+  const auto worker = [&] {
+    for (std::size_t i; gCampaignStop == 0 && (i = next++) < pending.size();) record(caseRow(runKept(spec, pending[i], files, outDir)));
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);

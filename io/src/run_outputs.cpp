@@ -93,36 +93,31 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   out_ << line_;
 }
 
-void TrajectoryCsvWriter::close() {
-  out_.flush();
-  const bool flushed = static_cast<bool>(out_);
-  out_.close();
-  if (!flushed || !out_) {
-    std::remove(partial_.c_str());
-    throw OutputError(path_ + ": write failed (disk full or file too large?)");
-  }
-  if (std::rename(partial_.c_str(), path_.c_str()) != 0) {
-    throw OutputError(path_ + ": cannot rename " + partial_ + " (" + std::strerror(errno) + ")");
-  }
-}
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) throw OutputError(partial + ": cannot write file (" + std::strerror(errno) + ")");
-    out << text;
-    out.flush();
-    const bool ok = static_cast<bool>(out);
-    out.close();
-    if (!ok || !out) {
-      std::remove(partial.c_str());
-      throw OutputError(path + ": write failed (disk full or file too large?)");
-    }
+namespace {
+//! Flush and close a PATH.partial stream and rename it to PATH; on a failed write the partial
+//! file is removed. The one way an output file becomes visible.
+void closeAndRename(std::ofstream& out, const std::string& partial, const std::string& path) {
+  out.flush();
+  const bool flushed = static_cast<bool>(out);
+  out.close();
+  if (!flushed || !out) {
+    std::remove(partial.c_str());
+    throw OutputError(path + ": write failed (disk full or file too large?)");
   }
   if (std::rename(partial.c_str(), path.c_str()) != 0) {
     throw OutputError(path + ": cannot rename " + partial + " (" + std::strerror(errno) + ")");
   }
+}
+}  // namespace
+
+void TrajectoryCsvWriter::close() { closeAndRename(out_, partial_, path_); }
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string partial = path + ".partial";
+  std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+  if (!out) throw OutputError(partial + ": cannot write file (" + std::strerror(errno) + ")");
+  out << text;
+  closeAndRename(out, partial, path);
 }
 
 namespace {
