@@ -252,7 +252,6 @@ std::vector<std::string> drawColumns(const CampaignSpec& c) {
 }
 
 CaseDraws drawCase(const CampaignSpec& c, long k) {
-  CaseRng rng(c.seed, k);
   CaseDraws out;
   YAML::Node doc;
   YAML::Node truthGravity;
@@ -270,7 +269,6 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
   // Always draw in the same order, each dispersion from its own calls, so that adding one
   // dispersion to a campaign does not change the others' draws (each uses a sub-stream).
   CaseRng insertion(c.seed ^ 0x1111, k), truth(c.seed ^ 0x2222, k), nav(c.seed ^ 0x3333, k), timing(c.seed ^ 0x4444, k);
-  (void)rng;
   if (c.dvMagnitude_mmps || c.dvDirection == CampaignSpec::Direction::kPerAxis) {
     Vec3 dv;
     if (c.dvDirection == CampaignSpec::Direction::kPerAxis) {
