@@ -8,13 +8,14 @@ add_custom_command(OUTPUT ${SRPGNC_EMBED}
             -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake
     DEPENDS ${SRPGNC_DEFAULT_SCENARIO} ${PROJECT_SOURCE_DIR}/cmake/embed_scenario.cmake)
 
-add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cli_args.cpp srpgnc/cmd_basic.cpp srpgnc/cmd_gravity.cpp srpgnc/cmd_run.cpp srpgnc/cmd_campaign.cpp srpgnc/data_dir.cpp srpgnc/cmd_tools.cpp ${SRPGNC_EMBED})
+add_executable(srpgnc_cli srpgnc/main.cpp srpgnc/cmd_basic.cpp srpgnc/cmd_gravity.cpp srpgnc/cmd_run.cpp srpgnc/cmd_campaign.cpp srpgnc/data_dir.cpp srpgnc/cmd_tools.cpp ${SRPGNC_EMBED})
 # The build-tree fallback of data_dir.cpp: the source tree, for this build folder's executable only.
 target_compile_definitions(srpgnc_cli PRIVATE SRPGNC_SOURCE_TREE="${PROJECT_SOURCE_DIR}"
                            SRPGNC_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 target_include_directories(srpgnc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(srpgnc_cli PROPERTIES OUTPUT_NAME srpgnc)
-target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
+find_package(CLI11 REQUIRED)  # Debian libcli11-dev (header only)
+target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings Threads::Threads CLI11::CLI11)
 # MPI campaigns (docs/campaigns.md): on when OpenMPI is found.
 find_package(MPI COMPONENTS CXX)
 option(SRPGNC_MPI "Run campaigns under mpirun" ${MPI_CXX_FOUND})

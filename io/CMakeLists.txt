@@ -1,6 +1,7 @@
 # srpgnc::io: YAML scenarios -> sim::SimConfig, body, mesh and coefficient files, epochs,
 # SHA-256, output writers. Exceptions (InputError: file, key, value) live here.
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)  # Debian nlohmann-json3-dev, header only: summary.json, campaign.json
 srpgnc_add_layer(io SOURCES
     src/yaml_reader.cpp
     src/epoch_parse.cpp
@@ -13,3 +14,5 @@ srpgnc_add_layer(io SOURCES
     src/run_outputs.cpp
     src/campaign.cpp)
 target_link_libraries(srpgnc_io PUBLIC srpgnc::sim yaml-cpp)
+# Used in .cpp files only, header only: consumers of the installed package need nothing of it.
+target_link_libraries(srpgnc_io PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -62,6 +62,11 @@ add_test(NAME packaging.find_package
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "closed loop: ok.*consumer: .* ok.*installed: run, scenario and campaign from .* ok")
 
+# summary.json and campaign.json of every shipped scenario and campaign against docs/schema/.
+add_test(NAME schema.outputs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/schema/check_outputs.py
+         $<TARGET_FILE:srpgnc_cli> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/schema_outputs)
+set_tests_properties(schema.outputs PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "checked [0-9]+ summaries")
+
 find_program(SRPGNC_DPKG_DEB dpkg-deb)
 if(SRPGNC_DPKG_DEB)
   add_test(NAME packaging.deb COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check_deb.sh ${PROJECT_BINARY_DIR})

@@ -1,10 +1,10 @@
 //! `srpgnc version` and `srpgnc ephemeris`.
 #include <Eigen/Core>
+#include <sundials/sundials_config.h>
 #include <cmath>
 #include <cstdio>
 
 #include "srpgnc/io/body_file.hpp"
-#include "cli_args.hpp"
 #include "commands.hpp"
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
@@ -16,24 +16,18 @@
 
 namespace srpgnc::app {
 
-int commandVersion(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {}, {});
-  if (!cli.positional().empty()) throw InputError("usage: srpgnc version (no arguments; got '" + cli.positional()[0] + "')");
+int commandVersion() {
   std::printf("srpgnc %s\n", kVersionString);
   std::printf("Eigen %d.%d.%d\n", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
+  std::printf("SUNDIALS %s\n", SUNDIALS_VERSION);
   return 0;
 }
 
-int commandEphemeris(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {"--body", "--epoch", "--sigma-m2-per-kg"}, {});
-  if (!cli.positional().empty()) {
-    throw InputError("usage: srpgnc ephemeris --body FILE --epoch EPOCH [--sigma-m2-per-kg S] (unexpected '" +
-                     cli.positional()[0] + "')");
-  }
-  const BodyDescription body = loadBodyFile(cli.require("--body"));
-  const time::Epoch epoch = parseEpoch(cli.require("--epoch"), "option --epoch");
-  const double sigma = cli.number("--sigma-m2-per-kg", 1.0 / 74.0);
-  if (!(sigma > 0.0)) throw InputError("option --sigma-m2-per-kg: value must be > 0");
+int commandEphemeris(const EphemerisOptions& o) {
+  const BodyDescription body = loadBodyFile(o.body);
+  const time::Epoch epoch = parseEpoch(o.epoch, "option --epoch");
+  const double sigma = o.sigma_m2PerKg;
+  if (!std::isfinite(sigma)) throw InputError("option --sigma-m2-per-kg: value must be finite");
 
   ephemeris::HeliocentricOrbit orbit;
   if (const ParamStatus st = orbit.configure(body.orbit); !st.ok()) {

@@ -18,7 +18,6 @@
 #include <mpi.h>
 #endif
 
-#include "cli_args.hpp"
 #include "commands.hpp"
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/input_error.hpp"
@@ -84,23 +83,23 @@ int mpiWorker(const CampaignSpec& spec, const std::string& outDir) {
 
 }  // namespace
 
-int commandCampaign(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {"--out", "--jobs", "--export-case", "--cases"}, {"--resume", "--quiet"});
-  if (cli.positional().size() != 1) {
-    throw InputError("usage: srpgnc campaign CAMPAIGN.yaml [--out DIR] [--jobs N] [--cases N] [--resume] [--quiet] [--export-case K]");
-  }
-  CampaignSpec loaded = loadCampaign(cli.positional()[0]);
+int commandCampaign(const CampaignOptions& o) {
+  CampaignSpec loaded = loadCampaign(o.campaign);
   // --cases N: the first N cases only (a quick look at a large campaign; the draws are unchanged).
-  if (cli.value("--cases")) loaded.cases = std::min<long>(loaded.cases, cli.integer("--cases", 1, 10000000));
+  if (o.cases) loaded.cases = std::min<long>(loaded.cases, *o.cases);
   const CampaignSpec& spec = loaded;
   namespace fs = std::filesystem;
-  const std::string outDir = cli.value("--out").value_or("runs/" + spec.name);
+  const std::string outDir = o.outDir.empty() ? "runs/" + spec.name : o.outDir;
   std::error_code ec;
   fs::create_directories(outDir, ec);
   if (ec || !fs::is_directory(outDir)) throw OutputError(outDir + ": cannot create the output folder");
 
-  if (cli.value("--export-case")) {
-    const long k = cli.integer("--export-case", 0, static_cast<int>(std::min<long>(spec.cases - 1, 2147483647L)));
+  if (o.exportCase) {
+    const long k = *o.exportCase;
+    if (k >= spec.cases) {
+      throw InputError("option --export-case: value " + std::to_string(k) + " must be below the campaign's " +
+                       std::to_string(spec.cases) + " cases");
+    }
     const std::string path = (fs::path(outDir) / ("case_" + std::to_string(k) + ".yaml")).string();
     writeFileAtomically(path, caseScenarioText(spec, k));
     std::printf("wrote %s (srpgnc run %s reproduces case %ld)\n", path.c_str(), path.c_str(), k);
@@ -126,8 +125,8 @@ int commandCampaign(const std::vector<std::string>& args) {
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   // Under MPI each rank is one process on one core: rank 0 runs one worker thread beside
   // handing out cases, unless --jobs says otherwise.
-  const int jobs = cli.value("--jobs") ? cli.integer("--jobs", 1, 1024) : (ranks > 1 ? 1 : static_cast<int>(hw));
-  const bool quiet = cli.flag("--quiet");
+  const int jobs = o.jobs ? *o.jobs : (ranks > 1 ? 1 : static_cast<int>(hw));
+  const bool quiet = o.quiet;
   const bool bar = !quiet && isatty(STDERR_FILENO) != 0;
   const std::size_t nDraws = drawColumns(spec).size();
   const fs::path journal = fs::path(outDir) / "cases.partial.csv";
@@ -135,7 +134,7 @@ int commandCampaign(const std::vector<std::string>& args) {
 
   // Resume: the complete rows of the journal are done; anything else starts afresh.
   std::map<long, std::string> rows;
-  if (cli.flag("--resume")) {
+  if (o.resume) {
     for (const fs::path& p : {journal, casesCsv}) {
       std::ifstream in(p);
       std::string line;

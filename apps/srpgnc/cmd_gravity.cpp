@@ -3,34 +3,38 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cli_args.hpp"
 #include "commands.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/shape_field.hpp"
 
 namespace srpgnc::app {
 
-int commandGravityFromShape(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {"--degree", "--mu", "--ref-radius-m", "--out"}, {});
-  if (cli.positional().size() != 1) {
-    throw InputError("usage: srpgnc gravity-from-shape SHAPE --degree N --mu MU_M3_PER_S2 --ref-radius-m R|auto --out FILE");
-  }
-  const int degree = cli.integer("--degree", 0, kMaxGravityDegree);
-  const double mu = cli.number("--mu", NAN);
-  if (!std::isfinite(mu)) throw InputError("missing option --mu (m^3/s^2)");
-  const std::string radiusText = cli.require("--ref-radius-m");
-  const double radius = radiusText == "auto" ? 0.0 : cli.number("--ref-radius-m", NAN);
-  if (radiusText != "auto" && !(radius > 0.0)) throw InputError("option --ref-radius-m: value '" + radiusText + "' must be > 0 or 'auto'");
-  const std::string outFile = cli.require("--out");
-  {
-    std::error_code ec;
-    if (std::filesystem::weakly_canonical(outFile, ec) == std::filesystem::weakly_canonical(cli.positional()[0], ec)) {
-      throw InputError("option --out: '" + outFile + "' is the input shape file: it would be overwritten");
+int commandGravityFromShape(const GravityFromShapeOptions& o) {
+  // The option ranges (degree 0..16, mu > 0) are CLI11's; the radius and the file pair are ours.
+  double radius = 0.0;  // "auto"
+  if (o.refRadius != "auto") {
+    std::size_t used = 0;
+    try {
+      radius = std::stod(o.refRadius, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != o.refRadius.size() || !std::isfinite(radius) || !(radius > 0.0)) {
+      throw InputError("option --ref-radius-m: value '" + o.refRadius + "' must be a finite number > 0 or 'auto'");
     }
   }
+  if (!std::isfinite(o.mu_m3PerS2)) throw InputError("option --mu: value must be finite");
+  {
+    std::error_code ec;
+    if (std::filesystem::weakly_canonical(o.out, ec) == std::filesystem::weakly_canonical(o.shape, ec)) {
+      throw InputError("option --out: '" + o.out + "' is the input shape file: it would be overwritten");
+    }
+  }
+  const double mu = o.mu_m3PerS2;
+  const bool autoRadius = o.refRadius == "auto";
 
-  const ShapeField field = computeShapeField(cli.positional()[0], degree, mu, radius);
-  writeShFile(outFile, field.coefficients, field.header);
+  const ShapeField field = computeShapeField(o.shape, o.degree, mu, radius);
+  writeShFile(o.out, field.coefficients, field.header);
 
   const auto& c = field.coefficients;
   const Mat3& I = field.mass.inertiaPerMass;
@@ -45,9 +49,9 @@ int commandGravityFromShape(const std::vector<std::string>& args) {
               I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2),
               std::max({std::abs(I(0, 1)), std::abs(I(0, 2)), std::abs(I(1, 2))}) / I.diagonal().minCoeff());
   std::printf("max vertex radius %.4f m about the centre of mass; reference radius %.4f m%s\n", field.maxVertexRadius,
-              c.radius, radiusText == "auto" ? " (auto: rounded up to the metre)" : "");
+              c.radius, autoRadius ? " (auto: rounded up to the metre)" : "");
   std::printf("C20 %.9e  C22 %.9e  S22 %.9e  C40 %.9e\n", c.c(2, 0), c.c(2, 2), c.s(2, 2), c.degree >= 4 ? c.c(4, 0) : 0.0);
-  std::printf("wrote             %s (degree %d)\n", outFile.c_str(), c.degree);
+  std::printf("wrote             %s (degree %d)\n", o.out.c_str(), c.degree);
   return 0;
 }
 

@@ -1,4 +1,4 @@
-//! `srpgnc run [SCENARIO.yaml] [--out DIR] [--quiet]`
+//! `srpgnc run [SCENARIO] [--out DIR] [--quiet]`
 #include <unistd.h>
 
 #include <chrono>
@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cli_args.hpp"
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "srpgnc/core/units.hpp"
@@ -50,17 +49,15 @@ class RunObserver final : public sim::SimObserver {
 };
 }  // namespace
 
-int commandRun(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {"--out"}, {"--quiet"});
-  if (cli.positional().size() > 1) throw io::InputError("usage: srpgnc run [SCENARIO.yaml] [--out DIR] [--quiet]");
-  const bool quiet = cli.flag("--quiet");
+int commandRun(const RunOptions& o) {
+  const bool quiet = o.quiet;
   // The embedded S2 resolves its files (body, field) in the data folder of this installation.
-  io::Scenario sc = cli.positional().empty()
+  io::Scenario sc = o.scenario.empty()
                         ? io::parseScenario(kDefaultScenarioText, "(embedded default: scenarios/paper/s2_stationkeeping_qlaw.yaml)",
                                             dataDir() + "/scenarios/paper")
-                        : io::loadScenario(cli.positional()[0]);
+                        : io::loadScenario(o.scenario);
   sc.config.keepSamples = false;  // streamed to trajectory.csv
-  const std::string outDir = cli.value("--out").value_or("runs/" + sc.name);
+  const std::string outDir = o.outDir.empty() ? "runs/" + sc.name : o.outDir;
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(outDir, ec);

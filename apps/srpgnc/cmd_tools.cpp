@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <vector>
 
-#include "cli_args.hpp"
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "srpgnc/io/campaign.hpp"
@@ -16,10 +15,7 @@
 
 namespace srpgnc::app {
 
-int commandValidate(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {}, {});
-  if (cli.positional().size() != 1) throw InputError("usage: srpgnc validate SCENARIO.yaml|CAMPAIGN.yaml");
-  const std::string file = cli.positional()[0];
+int commandValidate(const std::string& file) {
   // A campaign has `cases` and `base`; anything else is read as a scenario. Every check a run
   // or a campaign makes is made (files read, frozen orbits designed, controller configured,
   // case 0 of a campaign built); nothing is simulated.
@@ -34,11 +30,9 @@ int commandValidate(const std::vector<std::string>& args) {
   return 0;
 }
 
-int commandPlot(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {}, {});
-  if (cli.positional().size() != 1) throw InputError("usage: srpgnc plot DIR (a run or campaign output folder)");
+int commandPlot(const std::string& dirName) {
   namespace fs = std::filesystem;
-  const fs::path dir = cli.positional()[0];
+  const fs::path dir = dirName;
   std::string tool;
   if (fs::is_regular_file(dir / "cases.csv")) {
     tool = "plot_campaign.py";

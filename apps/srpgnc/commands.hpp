@@ -1,21 +1,52 @@
 #pragma once
-//! Subcommands of the srpgnc executable; each returns the process exit code and throws
-//! InputError for bad input.
+//! Subcommands of the srpgnc executable. main.cpp parses the command line (CLI11) into these
+//! option structs; each command returns the process exit code and throws InputError for bad
+//! input that only the command can see (a file, a value that depends on a file).
+#include <optional>
 #include <string>
 
 #include "srpgnc/io/input_error.hpp"
-#include <vector>
 
 namespace srpgnc::app {
 
 using namespace srpgnc::io;  // the CLI is the I/O layer's front end
 
-int commandVersion(const std::vector<std::string>& args);
-int commandEphemeris(const std::vector<std::string>& args);
-int commandGravityFromShape(const std::vector<std::string>& args);
-int commandRun(const std::vector<std::string>& args);
-int commandCampaign(const std::vector<std::string>& args);
-int commandValidate(const std::vector<std::string>& args);
-int commandPlot(const std::vector<std::string>& args);
+struct RunOptions {
+  std::string scenario;  //!< empty: the embedded paper S2
+  std::string outDir;    //!< empty: runs/<scenario name>
+  bool quiet = false;
+};
+
+struct CampaignOptions {
+  std::string campaign;
+  std::string outDir;  //!< empty: runs/<campaign name>
+  std::optional<int> jobs;
+  std::optional<int> cases;
+  std::optional<int> exportCase;
+  bool resume = false;
+  bool quiet = false;
+};
+
+struct EphemerisOptions {
+  std::string body;
+  std::string epoch;
+  double sigma_m2PerKg = 1.0 / 74.0;
+};
+
+struct GravityFromShapeOptions {
+  std::string shape;
+  int degree = 0;
+  double mu_m3PerS2 = 0.0;
+  std::string refRadius;  //!< metres, or "auto"
+  std::string out;
+};
+
+int commandVersion();
+int commandEphemeris(const EphemerisOptions& o);
+int commandGravityFromShape(const GravityFromShapeOptions& o);
+int commandRun(const RunOptions& o);
+int commandCampaign(const CampaignOptions& o);
+int commandValidate(const std::string& file);
+int commandPlot(const std::string& dir);
 
 }  // namespace srpgnc::app

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "json_out.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
@@ -481,53 +482,41 @@ std::string campaignJson(const CampaignSpec& c, const std::vector<CaseResult>& r
   }
   std::sort(times.begin(), times.end());
   const long n = static_cast<long>(results.size());
-  std::ostringstream j;
-  j << "{\n  \"campaign\": \"" << c.name << "\",\n  \"campaign_file\": \"" << c.file << "\",\n  \"base\": \"" << c.baseFile
-    << "\",\n  \"srpgnc_version\": \"" << kVersionString << "\",\n  \"cases\": " << n << ",\n  \"seed\": " << c.seed
-    << ",\n  \"outcomes\": {";
-  bool first = true;
+  Json outcomes = Json::object();
   for (const auto& entry : kCaseOutcomeNames) {
     const long k = counts.count(entry.value) != 0 ? counts[entry.value] : 0;
     double lo = 0.0, hi = 0.0;
     wilsonInterval(k, n, lo, hi);
-    j << (first ? "\n" : ",\n") << "    \"" << entry.name << "\": {\"count\": " << k << ", \"fraction\": "
-      << num(n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0) << ", \"wilson95\": [" << num(lo) << ", " << num(hi)
-      << "]}";
-    first = false;
+    outcomes[entry.name] = {{"count", k},
+                            {"fraction", n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0},
+                            {"wilson95", {lo, hi}}};
   }
-  j << "\n  },\n  \"t_converged_day_quantiles\": ";
-  if (times.empty()) {
-    j << "null";
-  } else {
+  Json quantiles = nullptr;  // no case converged
+  if (!times.empty()) {
     const auto q = [&](double p) {
       const double x = p * static_cast<double>(times.size() - 1);
       const std::size_t i = static_cast<std::size_t>(std::floor(x));
       const double f = x - static_cast<double>(i);
       return i + 1 < times.size() ? times[i] * (1.0 - f) + times[i + 1] * f : times[i];
     };
-    j << "{\"p05\": " << num(q(0.05)) << ", \"p25\": " << num(q(0.25)) << ", \"median\": " << num(q(0.5)) << ", \"p75\": "
-      << num(q(0.75)) << ", \"p95\": " << num(q(0.95)) << ", \"max\": " << num(times.back()) << "}";
+    quantiles = {{"p05", q(0.05)}, {"p25", q(0.25)}, {"median", q(0.5)}, {"p75", q(0.75)}, {"p95", q(0.95)}, {"max", times.back()}};
   }
-  // The configuration echo: the campaign file as it was read (a JSON string).
-  {
-    std::ifstream in(c.file);
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
-    std::string quoted;
-    for (const char ch : text) {
-      if (ch == '"' || ch == '\\') {
-        quoted += '\\';
-        quoted += ch;
-      } else if (ch == '\n') {
-        quoted += "\\n";
-      } else if (static_cast<unsigned char>(ch) >= 0x20) {
-        quoted += ch;
-      }
-    }
-    j << ",\n  \"campaign_yaml\": \"" << quoted << "\"";
-  }
-  j << ",\n  \"workers\": " << workers << ",\n  \"wall_s\": " << num(wallSeconds) << ",\n  \"cases_per_s\": "
-    << num(wallSeconds > 0.0 ? static_cast<double>(n) / wallSeconds : 0.0) << "\n}\n";
-  return j.str();
+  std::ifstream in(c.file);  // the configuration echo: the campaign file as it was read
+  const std::string yaml((std::istreambuf_iterator<char>(in)), {});
+  Json j;
+  j["campaign"] = c.name;
+  j["campaign_file"] = c.file;
+  j["base"] = c.baseFile;
+  j["srpgnc_version"] = kVersionString;
+  j["cases"] = n;
+  j["seed"] = c.seed;
+  j["outcomes"] = outcomes;
+  j["t_converged_day_quantiles"] = quantiles;
+  j["campaign_yaml"] = yaml;
+  j["workers"] = workers;
+  j["wall_s"] = wallSeconds;
+  j["cases_per_s"] = wallSeconds > 0.0 ? static_cast<double>(n) / wallSeconds : 0.0;
+  return dumpJson(j);
 }
 
 }  // namespace srpgnc::io

@@ -8,7 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "json_out.hpp"
 #include "srpgnc/io/epoch_parse.hpp"
+#include "srpgnc/version.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/core/units.hpp"
 
@@ -16,35 +18,9 @@ namespace srpgnc::io {
 
 namespace {
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";  // never expected; JSON has no NaN
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
+Json elementsJson(const orbit::OrbitalElements& el) {
+  return {{"a_m", el.a}, {"e", el.e}, {"i_rad", el.i}, {"omega_rad", el.omega}, {"raan_rad", el.raan}};
 }
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string elementsJson(const orbit::OrbitalElements& el) {
-  return "{\"a_m\": " + num(el.a) + ", \"e\": " + num(el.e) + ", \"i_rad\": " + num(el.i) + ", \"omega_rad\": " +
-         num(el.omega) + ", \"raan_rad\": " + num(el.raan) + "}";
-}
-
 
 }  // namespace
 
@@ -122,26 +98,21 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 
 namespace {
 
-std::string finalErrorsJson(const sim::Convergence& c) {
-  if (!c.finalMeanAvailable) return "null";
+Json finalErrorsJson(const sim::Convergence& c) {
+  if (!c.finalMeanAvailable) return nullptr;
   const Vec5& d = c.finalMeanErrors;
-  return "{\"da_m\": " + num(d(0)) + ", \"de\": " + num(d(1)) + ", \"di_rad\": " + num(d(2)) + ", \"domega_rad\": " +
-         num(d(3)) + ", \"draan_rad\": " + num(d(4)) + "}";
+  return {{"da_m", d(0)}, {"de", d(1)}, {"di_rad", d(2)}, {"domega_rad", d(3)}, {"draan_rad", d(4)}};
 }
 
-std::string statusCountsJson(const sim::ControlStats& st) {
-  std::string out = "{";
-  bool first = true;
+Json statusCountsJson(const sim::ControlStats& st) {
+  Json out = Json::object();
   for (std::size_t k = 0; k < sim::kStatusCount; ++k) {
-    if (st.statusCounts[k] == 0) continue;
-    out += std::string(first ? "" : ", ") + quoted(toString(static_cast<Status>(k))) + ": " + std::to_string(st.statusCounts[k]);
-    first = false;
+    if (st.statusCounts[k] != 0) out[toString(static_cast<Status>(k))] = st.statusCounts[k];
   }
-  return out + "}";
+  return out;
 }
 
-std::string boolJson(bool b) { return b ? "true" : "false"; }
-std::string dayOrNull(bool ok, double t) { return ok ? num(secondsToDays(t)) : "null"; }
+Json dayOrNull(bool ok, double t) { return ok ? Json(secondsToDays(t)) : Json(nullptr); }
 
 }  // namespace
 
@@ -150,68 +121,75 @@ void writeSummaryJson(const std::string& path, const Scenario& sc, const sim::Si
   const control::ControllerParams& cp = cfg.controller;
   const sim::Convergence& c = r.convergence;
   const sim::IntegratorStats& st = r.solver;
-  std::ostringstream j;
-  j << "{\n";
-  j << "  \"scenario\": " << quoted(sc.name) << ",\n";
-  j << "  \"scenario_file\": " << quoted(sc.file) << ",\n";
-  j << "  \"description\": " << quoted(sc.description) << ",\n";
-  j << "  \"epoch\": " << quoted(formatEpoch(cfg.epoch)) << ",\n";
-  j << "  \"duration_day\": " << num(secondsToDays(cfg.duration)) << ",\n";
-  j << "  \"t_end_day\": " << num(secondsToDays(r.tEnd)) << ",\n";
-  j << "  \"complete\": " << boolJson(r.complete) << ",\n";
-  j << "  \"d_epoch_au\": " << num(metresToAu(r.dEpoch)) << ",\n";
-  j << "  \"g0_epoch_mps2\": " << num(r.g0Epoch) << ",\n";
-  j << "  \"mu_m3ps2\": " << num(sc.body.mu) << ",\n";
-  j << "  \"initial_elements_centre\": " << elementsJson(r.initialCentre) << ",\n";
-  j << "  \"initial_elements_controller\": " << elementsJson(r.initialController) << ",\n";
-  j << "  \"initial_elements_reference_origin\": " << elementsJson(r.initialReference) << ",\n";
-  j << "  \"reference\": {\"a_m\": " << num(cp.reference.a) << ", \"e\": " << num(cp.reference.e)
-    << ", \"i_rad\": " << num(cp.reference.i) << ", \"omega_rad\": " << num(cp.reference.omega)
-    << ", \"raan_rad\": " << num(cp.reference.raan) << ", \"x_offset_m\": " << num(cp.xOffset)
-    << ", \"e_eq21\": " << num(sc.referenceEq21E) << ", \"period_day\": " << num(secondsToDays(c.period)) << "},\n";
-  j << "  \"events\": [";
-  for (std::size_t k = 0; k < r.events.size(); ++k) {
-    j << (k ? ", " : "") << "{\"type\": " << quoted(sim::toString(r.events[k].kind)) << ", \"t_day\": " << num(secondsToDays(r.events[k].t));
-    if (!r.events[k].detail.empty()) j << ", \"detail\": " << quoted(r.events[k].detail);
-    j << "}";
+  Json events = Json::array();
+  for (const sim::Event& e : r.events) {
+    Json ev = {{"type", sim::toString(e.kind)}, {"t_day", secondsToDays(e.t)}};
+    if (!e.detail.empty()) ev["detail"] = e.detail;
+    events.push_back(ev);
   }
-  j << "],\n";
-  j << "  \"converged\": " << boolJson(c.converged) << ",\n";
-  j << "  \"t_converged_day\": " << dayOrNull(c.converged, c.tConverged) << ",\n";
-  j << "  \"t_converged_confirmed_day\": " << dayOrNull(c.converged, c.tConfirmed) << ",\n";
-  j << "  \"converged_strict\": " << boolJson(c.strictConverged) << ",\n";
-  j << "  \"t_converged_strict_day\": " << dayOrNull(c.strictConverged, c.tStrictConverged) << ",\n";
-  j << "  \"convergence_criterion\": \"elements about the reference orbit's own origin (r - x_offset x_ACH); trailing "
-       "one-orbit mean |a - a_r| < 50 m and |e - e_r| < 0.01 held for one more orbit (strict: 10 m, 0.005); "
-       "t_converged_day is the first window's start, t_converged_confirmed_day = that + 2 orbits\",\n";
-  j << "  \"final_mean_errors\": " << finalErrorsJson(c) << ",\n";
-  j << "  \"r_min_m\": " << num(r.rMin) << ",\n";
-  j << "  \"r_max_m\": " << num(r.rMax) << ",\n";
-  j << "  \"impact_radius_m\": " << num(cfg.events.impactRadius) << ",\n";
-  j << "  \"inside_reference_sphere_evaluations\": " << r.insideReferenceSphereEvaluations << ",\n";
-  j << "  \"control_updates\": " << r.control.updates << ",\n";
-  j << "  \"alpha_at_limit_fraction\": "
-    << num(r.control.updates > 0 ? static_cast<double>(r.control.alphaAtLimit) / static_cast<double>(r.control.updates) : 0.0)
-    << ",\n";
-  j << "  \"controller_status_counts\": " << statusCountsJson(r.control) << ",\n";
-  j << "  \"solver\": {\"method\": " << quoted(nameOf(sim::kIntegratorMethodNames, cfg.integrator.method))
-    << ", \"rtol\": " << num(cfg.integrator.rtol) << ", \"atol_position_m\": " << num(cfg.integrator.atolPosition)
-    << ", \"atol_velocity_mps\": " << num(cfg.integrator.atolVelocity) << ", \"steps\": " << st.steps
-    << ", \"rhs_evals\": " << st.rhsEvals << ", \"error_test_failures\": " << st.errTestFails
-    << ", \"nonlinear_iterations\": " << st.nonlinIters << ", \"nonlinear_convergence_failures\": " << st.nonlinConvFails
-    << ", \"reinits\": " << st.reinits << ", \"root_evals\": " << st.rootEvals << "},\n";
-  j << "  \"config\": {\"control_period_s\": " << num(cfg.controlPeriod) << ", \"output_cadence_s\": " << num(cfg.outputCadence)
-    << ", \"controller\": " << quoted(nameOf(kControllerKindNames, sc.controller))
-    << ", \"element_origin\": " << quoted(nameOf(control::kElementOriginNames, cp.origin))
-    << ", \"angle_derivative\": " << quoted(nameOf(control::kAngleDistanceDerivativeNames, cp.qlaw.angleDerivative))
-    << ", \"gravity\": " << quoted(nameOf(sim::kGravityModelNames, cfg.truth.gravity))
-    << ", \"gravity_degree\": " << sc.gravityDegree << ", \"solar_tide\": " << boolJson(cfg.truth.solarTide)
-    << ", \"srp\": " << boolJson(cfg.truth.srp) << ", \"sigma_m2_per_kg\": " << num(cfg.truth.srpParams.sigma)
-    << ", \"alpha_max_deg\": " << num(radToDeg(cp.alphaMax)) << "},\n";
-  j << "  \"numerical_error\": " << (r.failed() ? quoted(r.failureMessage()) : "null") << ",\n";
-  j << "  \"wall_s\": " << num(r.wallSeconds) << "\n";
-  j << "}\n";
-  writeFileAtomically(path, j.str());
+  Json j;
+  j["scenario"] = sc.name;
+  j["scenario_file"] = sc.file;
+  j["description"] = sc.description;
+  j["srpgnc_version"] = kVersionString;
+  j["epoch"] = formatEpoch(cfg.epoch);
+  j["duration_day"] = secondsToDays(cfg.duration);
+  j["t_end_day"] = secondsToDays(r.tEnd);
+  j["complete"] = r.complete;
+  j["d_epoch_au"] = metresToAu(r.dEpoch);
+  j["g0_epoch_mps2"] = r.g0Epoch;
+  j["mu_m3ps2"] = sc.body.mu;
+  j["initial_elements_centre"] = elementsJson(r.initialCentre);
+  j["initial_elements_controller"] = elementsJson(r.initialController);
+  j["initial_elements_reference_origin"] = elementsJson(r.initialReference);
+  j["reference"] = {{"a_m", cp.reference.a},         {"e", cp.reference.e},
+                    {"i_rad", cp.reference.i},       {"omega_rad", cp.reference.omega},
+                    {"raan_rad", cp.reference.raan}, {"x_offset_m", cp.xOffset},
+                    {"e_eq21", sc.referenceEq21E},   {"period_day", secondsToDays(c.period)}};
+  j["events"] = events;
+  j["converged"] = c.converged;
+  j["t_converged_day"] = dayOrNull(c.converged, c.tConverged);
+  j["t_converged_confirmed_day"] = dayOrNull(c.converged, c.tConfirmed);
+  j["converged_strict"] = c.strictConverged;
+  j["t_converged_strict_day"] = dayOrNull(c.strictConverged, c.tStrictConverged);
+  j["convergence_criterion"] =
+      "elements about the reference orbit's own origin (r - x_offset x_ACH); trailing one-orbit mean |a - a_r| < 50 m and "
+      "|e - e_r| < 0.01 held for one more orbit (strict: 10 m, 0.005); t_converged_day is the first window's start, "
+      "t_converged_confirmed_day = that + 2 orbits";
+  j["final_mean_errors"] = finalErrorsJson(c);
+  j["r_min_m"] = r.rMin;
+  j["r_max_m"] = r.rMax;
+  j["impact_radius_m"] = cfg.events.impactRadius;
+  j["inside_reference_sphere_evaluations"] = r.insideReferenceSphereEvaluations;
+  j["control_updates"] = r.control.updates;
+  j["alpha_at_limit_fraction"] =
+      r.control.updates > 0 ? static_cast<double>(r.control.alphaAtLimit) / static_cast<double>(r.control.updates) : 0.0;
+  j["controller_status_counts"] = statusCountsJson(r.control);
+  j["solver"] = {{"method", nameOf(sim::kIntegratorMethodNames, cfg.integrator.method)},
+                 {"rtol", cfg.integrator.rtol},
+                 {"atol_position_m", cfg.integrator.atolPosition},
+                 {"atol_velocity_mps", cfg.integrator.atolVelocity},
+                 {"steps", st.steps},
+                 {"rhs_evals", st.rhsEvals},
+                 {"error_test_failures", st.errTestFails},
+                 {"nonlinear_iterations", st.nonlinIters},
+                 {"nonlinear_convergence_failures", st.nonlinConvFails},
+                 {"reinits", st.reinits},
+                 {"root_evals", st.rootEvals}};
+  j["config"] = {{"control_period_s", cfg.controlPeriod},
+                 {"output_cadence_s", cfg.outputCadence},
+                 {"controller", nameOf(kControllerKindNames, sc.controller)},
+                 {"element_origin", nameOf(control::kElementOriginNames, cp.origin)},
+                 {"angle_derivative", nameOf(control::kAngleDistanceDerivativeNames, cp.qlaw.angleDerivative)},
+                 {"gravity", nameOf(sim::kGravityModelNames, cfg.truth.gravity)},
+                 {"gravity_degree", sc.gravityDegree},
+                 {"solar_tide", cfg.truth.solarTide},
+                 {"srp", cfg.truth.srp},
+                 {"sigma_m2_per_kg", cfg.truth.srpParams.sigma},
+                 {"alpha_max_deg", radToDeg(cp.alphaMax)}};
+  j["numerical_error"] = r.failed() ? Json(r.failureMessage()) : Json(nullptr);
+  j["wall_s"] = r.wallSeconds;
+  writeFileAtomically(path, dumpJson(j));
 }
 
 }  // namespace srpgnc::io

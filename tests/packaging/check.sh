@@ -12,15 +12,16 @@ cmake -S "$source_dir/tests/packaging/consumer" -B "$work/build" -G Ninja -DCMAK
 cmake --build "$work/build" > /dev/null
 "$work/build/consumer_closed_loop"
 "$work/build/consumer"
-# The installed executable with its data, from a folder outside the source and build trees:
-# the embedded S2, a shipped scenario and a few cases of a shipped campaign.
+# The installed executable from outside the source and build trees; hidden (an empty tmpfs over
+# each) when unshare can make a mount namespace, so that nothing there can be read.
 prefix="$work/prefix"
-cd "$work"
-unset SRPGNC_DATA_DIR
-"$prefix/bin/srpgnc" run --out "$work/s2" --quiet
-grep -q '"converged": true' "$work/s2/summary.json"
-"$prefix/bin/srpgnc" run "$prefix/share/srpgnc/scenarios/paper/s3_transfer_osirisrex.yaml" --out "$work/s3" --quiet
-grep -q '"converged": true' "$work/s3/summary.json"
-"$prefix/bin/srpgnc" campaign "$prefix/share/srpgnc/scenarios/campaigns/capture_8mmps.yaml" --cases 4 --jobs 2 --out "$work/camp" --quiet
-test "$(wc -l < "$work/camp/cases.csv")" -eq 5
-echo "installed: run, scenario and campaign from $prefix ok"
+cp "$source_dir/tests/packaging/installed_run.sh" "$work/"
+if unshare -rm true 2> /dev/null; then
+  unshare -rm bash -c "mount -t tmpfs none '$source_dir' && mount -t tmpfs none '$build_dir' 2> /dev/null; \
+                       bash '$work/installed_run.sh' '$prefix' '$work'"
+  hidden="source and build trees hidden"
+else
+  bash "$work/installed_run.sh" "$prefix" "$work"
+  hidden="source tree present: this machine has no mount namespaces"
+fi
+echo "installed: run, scenario and campaign from $prefix ok ($hidden)"

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -21,9 +22,8 @@ using namespace srpgnc;
 using namespace srpgnc::io;
 
 namespace {
-std::string bennuShape() {
-  return (test::sharedDir() / "data/bennu/radar_nolan2013_EAR_A_I0037_5_BENNUSHAPE_V1_0/data/101955bennu.tab").string();
-}
+//! The copy shipped in data/ (third_party_notes.md); BennuShapeCopyIsTheStagedFile checks it.
+std::string bennuShape() { return (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string(); }
 std::string committed(const std::string& rel) { return (test::sourceDir() / rel).string(); }
 
 void expectRegenerates(const std::string& shape, const std::string& file, double mu) {
@@ -44,8 +44,18 @@ void expectRegenerates(const std::string& shape, const std::string& file, double
 }
 }  // namespace
 
-TEST(GravityFields, BennuFileRegeneratesFromTheRadarShape) {
+TEST(GravityFields, BennuShapeCopyIsTheStagedFile) {
   SRPGNC_REQUIRE_SHARED();
+  const auto read = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string copy = read(bennuShape());
+  EXPECT_EQ(copy.size(), 161600u);
+  EXPECT_EQ(copy, read(test::sharedDir() / "data/bennu/radar_nolan2013_EAR_A_I0037_5_BENNUSHAPE_V1_0/data/101955bennu.tab"));
+}
+
+TEST(GravityFields, BennuFileRegeneratesFromTheRadarShape) {
   expectRegenerates(bennuShape(), "data/bennu/bennu_radar_16x16.csv", 4.0);
   const ShFile f = readShFile(committed("data/bennu/bennu_radar_16x16.csv"));
   EXPECT_EQ(f.coefficients.radius, 290.0);  // max vertex radius 289.73 m, rounded up
@@ -59,7 +69,6 @@ TEST(GravityFields, ErosFileRegeneratesFromItsShape) {
 }
 
 TEST(GravityFields, BennuSeriesAgainstPolyhedron) {
-  SRPGNC_REQUIRE_SHARED();
   const ShapeField shape = computeShapeField(bennuShape(), 1, 4.0, 0.0);  // mesh and mass only
   ground::PolyhedronModel model;
   ASSERT_EQ(model.build(shape.mesh.vertices, shape.mesh.faces, 4.0).status, Status::kOk);
@@ -140,7 +149,6 @@ TEST(GravityFields, LowDegreesAgainstTheMeasuredBennuField) {
 
 TEST(GravityFields, ToolReportsBadInput) {
   EXPECT_THROW((void)computeShapeField("/nonexistent.obj", 16, 4.0, 0.0), InputError);
-  SRPGNC_REQUIRE_SHARED();
   EXPECT_THROW((void)computeShapeField(bennuShape(), 17, 4.0, 0.0), InputError);
   EXPECT_THROW((void)computeShapeField(bennuShape(), 4, -1.0, 0.0), InputError);
 }

@@ -2,12 +2,14 @@
 // maps bad input to exit code 2 with a message naming the problem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -40,9 +42,11 @@ TEST(Cli, BadInputExitsWithCode2) {
   Result r = run("ephemeris --body /nonexistent.yaml --epoch '2025-01-01T00:00:00 TDB'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("/nonexistent.yaml: cannot open file"), std::string::npos) << r.output;
-  r = run("ephemeris --bodyy x");
+  r = run("ephemeris --body b --epoch e --bodyy x");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("unknown option '--bodyy'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("srpgnc ephemeris: The following arguments were not expected: x --bodyy"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(srpgnc ephemeris --help for usage)"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
   r = run("frobnicate");
   EXPECT_EQ(r.code, 2);
   r = run("version");
@@ -127,16 +131,34 @@ TEST(Cli, InterruptedRunStopsAtTheNextTickAndSaysSo) {
 TEST(Cli, NumericOptionsAreRangeCheckedAndStrayArgumentsRejected) {
   // Before: --degree 1e10 was an undefined cast and --degree "" parsed as 0.
   const std::string shape = "/nonexistent.obj";
-  for (const std::string v : {"1e10", "''", "16.5", "-1", "17"}) {
+  for (const std::string v : {"1e10", "''", "16.5", "-1", "17", "nan"}) {
     const Result r = run("gravity-from-shape " + shape + " --degree " + v + " --mu 4 --ref-radius-m auto --out /tmp/x.csv");
     EXPECT_EQ(r.code, 2) << v << ": " << r.output;
-    EXPECT_NE(r.output.find("option --degree"), std::string::npos) << v << ": " << r.output;
+    EXPECT_NE(r.output.find("--degree"), std::string::npos) << v << ": " << r.output;
+  }
+  for (const std::string v : {"0", "-4", "nan", "x"}) {
+    const Result r = run("gravity-from-shape " + shape + " --degree 2 --mu " + v + " --ref-radius-m auto --out /tmp/x.csv");
+    EXPECT_EQ(r.code, 2) << v << ": " << r.output;
+    EXPECT_NE(r.output.find("--mu"), std::string::npos) << v << ": " << r.output;
+  }
+  for (const std::string v : {"0", "-1", "inf", "12m", "''"}) {
+    const Result r = run("gravity-from-shape " + shape + " --degree 2 --mu 4 --ref-radius-m " + v + " --out /tmp/x.csv");
+    EXPECT_EQ(r.code, 2) << v << ": " << r.output;
+    EXPECT_NE(r.output.find("--ref-radius-m"), std::string::npos) << v << ": " << r.output;
+  }
+  for (const std::string v : {"0", "1025", "2.5"}) {
+    const Result r = run("campaign /nonexistent.yaml --jobs " + v);
+    EXPECT_EQ(r.code, 2) << v << ": " << r.output;
+    EXPECT_NE(r.output.find("--jobs"), std::string::npos) << v << ": " << r.output;
   }
   Result r = run("version extra");
   EXPECT_EQ(r.code, 2) << r.output;
   r = run("ephemeris stray --body x --epoch y");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("unexpected 'stray'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not expected: stray"), std::string::npos) << r.output;
+  r = run("");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("A subcommand is required"), std::string::npos) << r.output;
   const std::string obj = (std::filesystem::temp_directory_path() / "srpgnc_same.obj").string();
   std::ofstream(obj) << "v 1 0 0\n";
   r = run("gravity-from-shape " + obj + " --degree 2 --mu 4 --ref-radius-m auto --out " + obj);
@@ -144,17 +166,24 @@ TEST(Cli, NumericOptionsAreRangeCheckedAndStrayArgumentsRejected) {
   EXPECT_NE(r.output.find("is the input shape file"), std::string::npos) << r.output;
 }
 
+const std::vector<std::string> kCommands = {"run", "campaign", "validate", "plot", "ephemeris", "gravity-from-shape", "version"};
+
 TEST(Cli, EverySubcommandAnswersHelpAndValidateChecksWithoutRunning) {
-  for (const std::string command : {"run", "campaign", "validate", "plot", "ephemeris", "gravity-from-shape", "version"}) {
+  for (const std::string& command : kCommands) {
     const Result r = run(command + " --help");
     EXPECT_EQ(r.code, 0) << command;
-    EXPECT_EQ(r.output.rfind("usage: srpgnc " + command, 0), 0u) << r.output;
+    EXPECT_NE(r.output.find("Usage: srpgnc " + command), std::string::npos) << r.output;
+    const Result top = run("--help");
+    EXPECT_NE(top.output.find("  " + command + " "), std::string::npos) << "srpgnc --help lacks " << command;
   }
   EXPECT_EQ(run("--version").code, 0);
   const std::string paper = (srpgnc::test::sourceDir() / "scenarios").string();
   Result r = run("validate " + paper + "/paper/s2_stationkeeping_qlaw.yaml");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("valid scenario 's2_stationkeeping_qlaw'"), std::string::npos) << r.output;
+  r = run("validate " + paper + "/examples/s2_polyhedron.yaml");  // the shipped shape, data/bennu/
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("valid scenario 's2_polyhedron'"), std::string::npos) << r.output;
   r = run("validate " + paper + "/campaigns/capture_8mmps.yaml");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("valid campaign 'capture_8mmps' (1000 cases"), std::string::npos) << r.output;
@@ -166,13 +195,16 @@ TEST(Cli, EverySubcommandAnswersHelpAndValidateChecksWithoutRunning) {
 }
 
 TEST(Cli, DocsMatchTheHelpText) {
-  // docs/cli.md lists each command's synopsis: it must be the one `COMMAND --help` prints.
+  // docs/cli.md carries each command's help text (tools/regen_cli_doc.py writes it): it must be
+  // what the executable prints today.
   std::ifstream in(srpgnc::test::sourceDir() / "docs/cli.md");
-  std::string doc((std::istreambuf_iterator<char>(in)), {});
-  for (std::size_t at; (at = doc.find("\\|")) != std::string::npos;) doc.replace(at, 2, "|");  // Markdown escapes
-  for (const std::string command : {"run", "campaign", "validate", "plot", "ephemeris", "gravity-from-shape", "version"}) {
-    const Result r = run(command + " --help");
-    const std::string synopsis = r.output.substr(std::string("usage: ").size(), r.output.find('\n') - std::string("usage: ").size());
-    EXPECT_NE(doc.find("`" + synopsis + "`"), std::string::npos) << "docs/cli.md lacks `" << synopsis << "`";
+  const std::string doc((std::istreambuf_iterator<char>(in)), {});
+  std::vector<std::string> all = kCommands;
+  all.insert(all.begin(), "srpgnc");
+  for (const std::string& command : all) {
+    const Result r = run(command == "srpgnc" ? "--help" : command + " --help");
+    const std::string block = "<!-- help: " + command + " -->\n```text\n" + r.output + "```\n<!-- /help -->";
+    EXPECT_NE(doc.find(block), std::string::npos) << "docs/cli.md: the help block of '" << command
+                                                   << "' differs from the executable's; run tools/regen_cli_doc.py";
   }
 }
