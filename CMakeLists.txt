@@ -27,6 +27,16 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # libFuzzer builds (clang): every target instrumented for coverage and the sanitizers; the
 # entry points are in tests/fuzz (docs/reliability.md).
+# The Python package (python/): on when pybind11 and the Python headers are found; off in the
+# sanitizer build (an instrumented extension cannot load into an uninstrumented interpreter).
+# Debian's interpreter (numpy, matplotlib from apt), whatever python3 comes first on PATH.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.10 CONFIG QUIET)
+option(SRPGNC_PYTHON "Build the Python package srpgnc (pybind11)" ${pybind11_FOUND})
 option(SRPGNC_FUZZERS "Build the libFuzzer entry points (needs clang)" OFF)
 if(SRPGNC_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
@@ -97,6 +107,9 @@ endif()
 if(SRPGNC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SRPGNC_PYTHON)
+  add_subdirectory(python)
 endif()
 add_subdirectory(examples)
 if(SRPGNC_BUILD_BENCH)

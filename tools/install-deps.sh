@@ -6,7 +6,7 @@ packages=(build-essential cmake ninja-build libeigen3-dev libsundials-dev libyam
           libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-numpy
           libopenmpi-dev openmpi-bin dpkg-dev file
           libcli11-dev nlohmann-json3-dev pybind11-dev python3-pybind11 python3-dev
-          python3-pytest python3-jsonschema python3-venv)
+          python3-pytest python3-jsonschema python3-venv python3-yaml)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -15,7 +15,7 @@ echo "test.sh: release leg done in $(( $(date +%s) - start )) s"
 if [ "${SRPGNC_TEST_LEGS:-all}" = "release" ]; then exit 0; fi
 start=$(date +%s)
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSRPGNC_WERROR=ON -DSRPGNC_BUILD_BENCH=OFF \
+cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSRPGNC_WERROR=ON -DSRPGNC_BUILD_BENCH=OFF -DSRPGNC_PYTHON=OFF \
       -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize"
 cmake --build build-check --parallel "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"

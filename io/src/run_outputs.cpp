@@ -116,7 +116,7 @@ Json dayOrNull(bool ok, double t) { return ok ? Json(secondsToDays(t)) : Json(nu
 
 }  // namespace
 
-void writeSummaryJson(const std::string& path, const Scenario& sc, const sim::SimResult& r) {
+std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
   const sim::SimConfig& cfg = sc.config;
   const control::ControllerParams& cp = cfg.controller;
   const sim::Convergence& c = r.convergence;
@@ -189,7 +189,11 @@ void writeSummaryJson(const std::string& path, const Scenario& sc, const sim::Si
                  {"alpha_max_deg", radToDeg(cp.alphaMax)}};
   j["numerical_error"] = r.failed() ? Json(r.failureMessage()) : Json(nullptr);
   j["wall_s"] = r.wallSeconds;
-  writeFileAtomically(path, dumpJson(j));
+  return dumpJson(j);
+}
+
+void writeSummaryJson(const std::string& path, const Scenario& sc, const sim::SimResult& r) {
+  writeFileAtomically(path, summaryJson(sc, r));
 }
 
 }  // namespace srpgnc::io

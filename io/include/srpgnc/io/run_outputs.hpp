@@ -38,6 +38,8 @@ class TrajectoryCsvWriter final : public sim::SimObserver {
 
 //! summary.json, written to a temporary name and renamed; OutputError on any write failure.
 void writeSummaryJson(const std::string& path, const Scenario& scenario, const sim::SimResult& result);
+//! The text of summary.json (docs/schema/summary.schema.json).
+[[nodiscard]] std::string summaryJson(const Scenario& scenario, const sim::SimResult& result);
 
 //! Write `text` to `path` through PATH.partial and a rename; OutputError naming the path.
 void writeFileAtomically(const std::string& path, const std::string& text);

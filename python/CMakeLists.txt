@@ -1,0 +1,42 @@
+# The Python package `srpgnc` (pybind11 + numpy): python/srpgnc/*.py and the extension _core,
+# assembled in <build>/python/srpgnc so that PYTHONPATH=<build>/python imports it.
+find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)  # Python_EXECUTABLE: CMakeLists.txt
+find_package(pybind11 2.10 CONFIG REQUIRED)
+pybind11_add_module(srpgnc_python MODULE src/module.cpp)
+set_target_properties(srpgnc_python PROPERTIES OUTPUT_NAME _core
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/srpgnc)
+target_link_libraries(srpgnc_python PRIVATE srpgnc::io srpgnc_warnings)
+set(SRPGNC_PY_FILES __init__.py _core.pyi py.typed)
+foreach(f ${SRPGNC_PY_FILES})  # copied again whenever the source changes (configure_file)
+  configure_file(srpgnc/${f} ${PROJECT_BINARY_DIR}/python/srpgnc/${f} COPYONLY)
+endforeach()
+# Where the data folder is for a build-tree import (the source tree) is written next to the module.
+file(WRITE ${PROJECT_BINARY_DIR}/python/srpgnc/_paths.py "data_dir = r\"${PROJECT_SOURCE_DIR}\"\n")
+
+# Installed: <prefix>/lib/python3/dist-packages/srpgnc (Debian's layout) unless a pip build
+# (scikit-build-core) gives its own folder.
+if(DEFINED SKBUILD_PLATLIB_DIR)
+  set(SRPGNC_PYTHON_INSTALL_DIR ${SKBUILD_PLATLIB_DIR}/srpgnc)
+else()
+  set(SRPGNC_PYTHON_INSTALL_DIR lib/python3/dist-packages/srpgnc CACHE STRING "Install folder of the Python package")
+endif()
+install(TARGETS srpgnc_python LIBRARY DESTINATION ${SRPGNC_PYTHON_INSTALL_DIR})
+list(TRANSFORM SRPGNC_PY_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/srpgnc/)
+install(FILES ${SRPGNC_PY_FILES} DESTINATION ${SRPGNC_PYTHON_INSTALL_DIR})
+
+if(SRPGNC_BUILD_TESTS)
+  # pytest (Debian python3-pytest) on the build-tree package; the executable is the oracle of run().
+  set(SRPGNC_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "SRPGNC_CLI=$<TARGET_FILE:srpgnc_cli>"
+                    "SRPGNC_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "SRPGNC_DATA_DIR=")
+  add_test(NAME python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  add_test(NAME example.python.fig8 COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/fig8_s2.py
+                                            ${PROJECT_BINARY_DIR}/fig8_s2.png)
+  add_test(NAME example.python.own_propagator
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/controller_in_own_propagator.py)
+  add_test(NAME example.python.own_propagator_rk4
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/controller_in_own_propagator.py --rk4)
+  set_tests_properties(python.pytest example.python.fig8 example.python.own_propagator example.python.own_propagator_rk4
+                       PROPERTIES ENVIRONMENT "${SRPGNC_PY_ENV}" LABELS python)
+  set_tests_properties(example.python.fig8 PROPERTIES PASS_REGULAR_EXPRESSION "converged=True")
+  set_tests_properties(python.pytest PROPERTIES RUN_SERIAL TRUE)  # the GIL test times two threads on two cores
+endif()

@@ -1,0 +1,495 @@
+//! srpgnc._core: the pybind11 layer under the Python package `srpgnc` (python/srpgnc/__init__.py
+//! is the documented API). Arrays in and out are float64 numpy arrays in SI units; every loop
+//! over points runs without the GIL. Bad input raises ValueError with the CLI's message.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/core/units.hpp"
+#include "srpgnc/frames/ach_frame.hpp"
+#include "srpgnc/gravity/sh_gravity.hpp"
+#include "srpgnc/io/campaign.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/io/scenario.hpp"
+#include "srpgnc/io/sh_file.hpp"
+#include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/sim/simulate.hpp"
+#include "srpgnc/version.hpp"
+
+namespace py = pybind11;
+using namespace srpgnc;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+//! A scenario from a path, or from YAML/JSON text with relative paths against base_dir.
+io::Scenario scenarioOf(const std::string& pathOrText, bool isText, const std::string& baseDir) {
+  return isText ? io::parseScenario(pathOrText, "(scenario dict)", baseDir) : io::loadScenario(pathOrText);
+}
+
+//! Rows of an (N, width) array, or a single (width,) vector as one row; ValueError otherwise.
+std::size_t rowsOf(const Array& a, py::ssize_t width, const char* name) {
+  if (a.ndim() == 1 && a.shape(0) == width) return 1;
+  if (a.ndim() == 2 && a.shape(1) == width) return static_cast<std::size_t>(a.shape(0));
+  throw py::value_error(std::string(name) + ": expected an array of shape (N, " + std::to_string(width) + ") or (" +
+                        std::to_string(width) + ",)");
+}
+
+Array newArray(std::size_t n, py::ssize_t width) {
+  return Array({static_cast<py::ssize_t>(n), width});
+}
+
+std::string rowError(const char* what, std::size_t k, Status st) {
+  return std::string(what) + ": row " + std::to_string(k) + ": " + toString(st);
+}
+
+py::dict elementsDict(const orbit::OrbitalElements& el) {
+  py::dict d;
+  d["a_m"] = el.a;
+  d["e"] = el.e;
+  d["i_rad"] = el.i;
+  d["omega_rad"] = el.omega;
+  d["raan_rad"] = el.raan;
+  d["f_rad"] = el.f;
+  return d;
+}
+
+py::array_t<double> vec3(const Vec3& v) {
+  py::array_t<double> out(3);
+  for (int k = 0; k < 3; ++k) out.mutable_at(k) = v(k);
+  return out;
+}
+
+//! --- run ---------------------------------------------------------------------------------
+py::tuple runScenario(const std::string& pathOrText, bool isText, const std::string& baseDir) {
+  io::Scenario sc = scenarioOf(pathOrText, isText, baseDir);
+  sc.config.keepSamples = true;
+  sim::SimResult result;
+  {
+    py::gil_scoped_release release;
+    result = sim::simulate(sc.config);
+  }
+  const auto& columns = io::trajectoryColumns();
+  const std::size_t nNumeric = columns.size() - 1;  // the last column is the elements status
+  Array table = newArray(result.samples.size(), static_cast<py::ssize_t>(nNumeric));
+  std::vector<std::string> status;
+  status.reserve(result.samples.size());
+  auto t = table.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < result.samples.size(); ++k) {
+    const std::vector<double> row = io::trajectoryRow(result.samples[k]);
+    for (std::size_t j = 0; j < nNumeric; ++j) t(static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(j)) = row[j];
+    status.push_back(toString(result.samples[k].elementsStatus));
+  }
+  return py::make_tuple(columns, table, status, io::summaryJson(sc, result));
+}
+
+//! --- campaign ----------------------------------------------------------------------------
+py::tuple runCampaign(const std::string& file, long cases, int jobs) {
+  io::CampaignSpec spec = io::loadCampaign(file);
+  if (cases > 0) spec.cases = std::min(spec.cases, cases);
+  std::vector<io::CaseResult> results(static_cast<std::size_t>(spec.cases));
+  double wall = 0.0;
+  {
+    py::gil_scoped_release release;
+    io::ScenarioFiles files;
+    std::atomic<long> next{0};
+    std::mutex errorMutex;
+    std::string error;
+    const auto start = std::chrono::steady_clock::now();
+    const auto worker = [&] {
+      for (long k; (k = next++) < spec.cases;) {
+        try {
+          results[static_cast<std::size_t>(k)] = io::runCase(spec, k, files);
+        } catch (const std::exception& ex) {
+          const std::lock_guard<std::mutex> lock(errorMutex);
+          if (error.empty()) error = ex.what();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 0; w < jobs; ++w) pool.emplace_back(worker);
+    for (std::thread& th : pool) th.join();
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!error.empty()) {
+      py::gil_scoped_acquire acquire;
+      throw py::value_error(error);
+    }
+  }
+  const std::vector<std::string> drawNames = io::drawColumns(spec);
+  const std::size_t n = results.size();
+  py::dict out;
+  py::array_t<long> k(static_cast<py::ssize_t>(n));
+  Array draws = newArray(n, static_cast<py::ssize_t>(drawNames.size()));
+  Array numbers = newArray(n, 10);  // t_converged_day, da..draan, r_min, r_max, alpha_at_limit, wall
+  std::vector<std::string> outcome, message;
+  for (std::size_t c = 0; c < n; ++c) {
+    const io::CaseResult& r = results[c];
+    k.mutable_at(static_cast<py::ssize_t>(c)) = r.k;
+    for (std::size_t j = 0; j < drawNames.size(); ++j) draws.mutable_at(static_cast<py::ssize_t>(c), static_cast<py::ssize_t>(j)) = r.draws[j];
+    const double v[10] = {r.tConverged_day >= 0.0 ? r.tConverged_day : std::nan(""), r.finalMeanErrors(0), r.finalMeanErrors(1),
+                          r.finalMeanErrors(2), r.finalMeanErrors(3), r.finalMeanErrors(4), r.rMin, r.rMax, r.alphaAtLimit, r.wall};
+    for (py::ssize_t j = 0; j < 10; ++j) numbers.mutable_at(static_cast<py::ssize_t>(c), j) = v[j];
+    outcome.push_back(nameOf(io::kCaseOutcomeNames, r.outcome));
+    message.push_back(r.message);
+  }
+  return py::make_tuple(k, drawNames, draws, numbers, outcome, message, io::campaignJson(spec, results, wall, jobs));
+}
+
+//! --- gravity -----------------------------------------------------------------------------
+class PyShGravity {
+ public:
+  PyShGravity(const std::string& path, int degree) {
+    const io::ShFile file = io::readShFile(path, degree);
+    if (const ParamStatus st = field_.configure(file.coefficients); !st.ok()) {
+      throw py::value_error(path + ": " + std::string(st.field) + " " + st.rule);
+    }
+  }
+  Array acceleration(const Array& r) const {
+    const std::size_t n = rowsOf(r, 3, "r");
+    Array out = newArray(n, 3);
+    const double* in = r.data();
+    double* o = out.mutable_data();
+    Status bad = Status::kOk;
+    std::size_t badRow = 0;
+    {
+      py::gil_scoped_release release;
+      for (std::size_t k = 0; k < n; ++k) {
+        Vec3 a;
+        const Status st = field_.acceleration(Vec3(in[3 * k], in[3 * k + 1], in[3 * k + 2]), a);
+        if (st == Status::kNonFinite && bad == Status::kOk) {
+          bad = st;
+          badRow = k;
+        }
+        for (int j = 0; j < 3; ++j) o[3 * k + static_cast<std::size_t>(j)] = a(j);
+      }
+    }
+    if (bad != Status::kOk) throw py::value_error(rowError("r", badRow, bad));
+    return out;
+  }
+  Array potential(const Array& r) const {
+    const std::size_t n = rowsOf(r, 3, "r");
+    Array out(static_cast<py::ssize_t>(n));
+    const double* in = r.data();
+    double* o = out.mutable_data();
+    Status bad = Status::kOk;
+    std::size_t badRow = 0;
+    {
+      py::gil_scoped_release release;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Status st = field_.potential(Vec3(in[3 * k], in[3 * k + 1], in[3 * k + 2]), o[k]);
+        if (st == Status::kNonFinite && bad == Status::kOk) {
+          bad = st;
+          badRow = k;
+        }
+      }
+    }
+    if (bad != Status::kOk) throw py::value_error(rowError("r", badRow, bad));
+    return out;
+  }
+  int degree() const { return field_.degree(); }
+  double radius() const { return field_.radius(); }
+  double mu() const { return field_.mu(); }
+
+ private:
+  gravity::ShGravity<kMaxGravityDegree> field_;
+};
+
+class PyPolyhedronGravity {
+ public:
+  PyPolyhedronGravity(const std::string& path, double mu) {
+    io::ScenarioFiles files;
+    model_ = files.polyhedron(path, mu, path);
+  }
+  //! Rows of (potential, ax, ay, az).
+  Array evaluate(const Array& r) const {
+    const std::size_t n = rowsOf(r, 3, "r");
+    Array out = newArray(n, 4);
+    const double* in = r.data();
+    double* o = out.mutable_data();
+    Status bad = Status::kOk;
+    std::size_t badRow = 0;
+    {
+      py::gil_scoped_release release;
+      gravity::PolyhedronEvaluation ev;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Status st = model_->gravity().evaluate(Vec3(in[3 * k], in[3 * k + 1], in[3 * k + 2]), ev);
+        if (st != Status::kOk && bad == Status::kOk) {
+          bad = st;
+          badRow = k;
+        }
+        o[4 * k] = ev.potential;
+        for (int j = 0; j < 3; ++j) o[4 * k + 1 + static_cast<std::size_t>(j)] = ev.acceleration(j);
+      }
+    }
+    if (bad != Status::kOk) throw py::value_error(rowError("r", badRow, bad));
+    return out;
+  }
+  double volume() const { return model_->volume(); }
+  std::size_t faces() const { return model_->faceCount(); }
+
+ private:
+  std::shared_ptr<const ground::PolyhedronModel> model_;
+};
+
+//! --- elements ----------------------------------------------------------------------------
+Array elementsFromCartesian(const Array& states, double mu) {
+  if (!(mu > 0.0) || !std::isfinite(mu)) throw py::value_error("mu: must be finite and > 0 (m^3/s^2)");
+  const std::size_t n = rowsOf(states, 6, "states");
+  Array out = newArray(n, 6);
+  const double* in = states.data();
+  double* o = out.mutable_data();
+  std::size_t badRow = n;
+  {
+    py::gil_scoped_release release;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double* s = in + 6 * k;
+      orbit::OrbitalElements el;
+      if (orbit::elementsFromCartesian(Vec3(s[0], s[1], s[2]), Vec3(s[3], s[4], s[5]), mu, el) == Status::kNonFinite && badRow == n) {
+        badRow = k;
+      }
+      const double row[6] = {el.a, el.e, el.i, el.omega, el.raan, el.f};
+      std::copy(row, row + 6, o + 6 * k);
+    }
+  }
+  if (badRow < n) throw py::value_error(rowError("states", badRow, Status::kNonFinite) + " (non-finite, or r x v = 0)");
+  return out;
+}
+
+Array cartesianFromElements(const Array& elements, double mu) {
+  if (!(mu > 0.0) || !std::isfinite(mu)) throw py::value_error("mu: must be finite and > 0 (m^3/s^2)");
+  const std::size_t n = rowsOf(elements, 6, "elements");
+  Array out = newArray(n, 6);
+  const double* in = elements.data();
+  double* o = out.mutable_data();
+  std::size_t badRow = n;
+  Status bad = Status::kOk;
+  {
+    py::gil_scoped_release release;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double* x = in + 6 * k;
+      orbit::OrbitalElements el;
+      el.a = x[0];
+      el.e = x[1];
+      el.i = x[2];
+      el.omega = x[3];
+      el.raan = x[4];
+      el.f = x[5];
+      el.p = orbit::semiLatusRectum(el.a, el.e);
+      Vec3 r, v;
+      const Status st = std::isfinite(el.p) && std::isfinite(el.i) && std::isfinite(el.omega) && std::isfinite(el.raan) &&
+                                std::isfinite(el.f)
+                            ? orbit::cartesianFromElements(el, mu, r, v)
+                            : Status::kNonFinite;
+      if (st != Status::kOk && badRow == n) {
+        badRow = k;
+        bad = st;
+      }
+      const double row[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+      std::copy(row, row + 6, o + 6 * k);
+    }
+  }
+  if (badRow < n) throw py::value_error(rowError("elements", badRow, bad) + " (needs a(1 - e^2) > 0, e >= 0, 1 + e cos f > 0)");
+  return out;
+}
+
+//! --- SRP ---------------------------------------------------------------------------------
+srp::OpticalSrpParams srpParams(const py::dict& d) {
+  srp::OpticalSrpParams p;
+  for (const auto& item : d) {
+    const std::string key = py::str(item.first);
+    const double v = item.second.cast<double>();
+    if (key == "sigma_m2_per_kg") p.sigma = v;
+    else if (key == "rho") p.rho = v;
+    else if (key == "s") p.s = v;
+    else if (key == "eps_front") p.epsFront = v;
+    else if (key == "eps_back") p.epsBack = v;
+    else if (key == "lambertian") p.lambertian = v;
+    else throw py::value_error("params: unknown key '" + key + "' (sigma_m2_per_kg, rho, s, eps_front, eps_back, lambertian)");
+  }
+  return p;
+}
+
+Array opticalSrpAcceleration(const Array& alpha, const Array& beta, const Array& d, const py::dict& params) {
+  srp::OpticalSrp model;
+  if (const ParamStatus st = model.configure(srpParams(params)); !st.ok()) {
+    throw py::value_error(std::string("params.") + st.field + ": " + st.rule);
+  }
+  const std::size_t n = static_cast<std::size_t>(alpha.size());
+  if (beta.size() != alpha.size() || d.size() != alpha.size()) throw py::value_error("alpha, beta and d must have the same size");
+  Array out = newArray(n, 3);
+  const double *a = alpha.data(), *b = beta.data(), *dd = d.data();
+  double* o = out.mutable_data();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(a[k] >= 0.0 && a[k] <= kPi / 2.0)) throw py::value_error("alpha: row " + std::to_string(k) + ": must be in [0, pi/2] rad");
+    if (!(dd[k] > 0.0) || !std::isfinite(dd[k]) || !std::isfinite(b[k])) {
+      throw py::value_error("d, beta: row " + std::to_string(k) + ": d must be finite and > 0 (m), beta finite (rad)");
+    }
+  }
+  {
+    py::gil_scoped_release release;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3 acc = model.accelerationACH(a[k], b[k], dd[k]);
+      for (int j = 0; j < 3; ++j) o[3 * k + static_cast<std::size_t>(j)] = acc(j);
+    }
+  }
+  return out;
+}
+
+//! --- controller --------------------------------------------------------------------------
+class PyController {
+ public:
+  PyController(const std::string& pathOrText, bool isText, const std::string& baseDir) {
+    const io::Scenario sc = scenarioOf(pathOrText, isText, baseDir);
+    params_ = sc.config.controller;
+    if (const ParamStatus st = controller_.configure(params_); !st.ok()) throw py::value_error(std::string("controller.") + st.field + ": " + st.rule);
+    if (const ParamStatus st = orbit_.configure(sc.config.body.orbit); !st.ok()) throw py::value_error(std::string("body orbit.") + st.field + ": " + st.rule);
+    epoch_ = sc.config.epoch;
+    r0_ACH_ = sc.config.r0_ACH;
+    v0_ACH_ = sc.config.v0_ACH;
+  }
+
+  ephemeris::HeliocentricState sunAt(double t) const {
+    ephemeris::HeliocentricState s;
+    orbit_.evaluate(epoch_.plusSeconds(t), s);
+    return s;
+  }
+
+  py::dict sunState(double t) const {
+    const ephemeris::HeliocentricState s = sunAt(t);
+    const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(s);
+    py::dict d;
+    d["r_AO_N_m"] = vec3(s.r_AO_N);
+    d["v_AO_N_mps"] = vec3(s.v_AO_N);
+    d["d_m"] = s.d;
+    d["f_rad"] = s.f;
+    d["fdot_radps"] = s.fdot;
+    py::array_t<double> dcm({3, 3});
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) dcm.mutable_at(i, j) = ach.dcm_ACH_N(i, j);
+    d["dcm_ACH_N"] = dcm;
+    return d;
+  }
+
+  py::dict step(double t, const Array& r_N, const Array& v_N) const {
+    if (rowsOf(r_N, 3, "r_N") != 1 || rowsOf(v_N, 3, "v_N") != 1) throw py::value_error("r_N, v_N: one state of shape (3,)");
+    control::ControllerInput in;
+    in.r_SA_N = Vec3(r_N.data()[0], r_N.data()[1], r_N.data()[2]);
+    in.v_SA_N = Vec3(v_N.data()[0], v_N.data()[1], v_N.data()[2]);
+    in.sun = sunAt(t);
+    control::ControllerOutput out;
+    const Status st = controller_.step(in, out);
+    const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(in.sun);
+    py::dict d;
+    d["status"] = toString(st);
+    d["alpha_rad"] = out.alpha;
+    d["beta_rad"] = out.beta;
+    d["n_ACH"] = vec3(out.n_ACH);
+    py::array_t<double> q(4);
+    q.mutable_at(0) = out.quat_ACH_P.w();
+    q.mutable_at(1) = out.quat_ACH_P.x();
+    q.mutable_at(2) = out.quat_ACH_P.y();
+    q.mutable_at(3) = out.quat_ACH_P.z();
+    d["quat_ACH_P_wxyz"] = q;
+    d["chi_ACH"] = vec3(out.chi_ACH);
+    d["V"] = out.V;
+    d["vdot_control"] = out.vDotControl;
+    d["g0_mps2"] = out.g0;
+    d["elements"] = elementsDict(out.elements);
+    d["elements_status"] = toString(out.elementsStatus);
+    py::array_t<double> err(5);
+    for (int k = 0; k < 5; ++k) err.mutable_at(k) = out.elementErrors(k);
+    d["element_errors"] = err;
+    d["r_ACH_m"] = vec3(out.r_SA_ACH);
+    d["v_ACH_mps"] = vec3(out.v_SA_ACH);
+    d["a_srp_ACH_mps2"] = vec3(out.a_srp_ACH);
+    d["a_srp_N_mps2"] = vec3(ach.dcm_ACH_N.transpose() * out.a_srp_ACH);
+    return d;
+  }
+
+  double mu() const { return params_.mu; }
+  py::dict reference() const {
+    py::dict d = elementsDict(params_.reference);
+    d["x_offset_m"] = params_.xOffset;
+    return d;
+  }
+  //! Initial state of the scenario in N at t = 0 (r, v).
+  py::tuple initialState() const {
+    const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(sunAt(0.0));
+    return py::make_tuple(vec3(ach.dcm_ACH_N.transpose() * r0_ACH_), vec3(ach.dcm_ACH_N.transpose() * v0_ACH_));
+  }
+
+ private:
+  control::ControllerParams params_{};
+  control::OrbitController controller_{};
+  ephemeris::HeliocentricOrbit orbit_{};
+  time::Epoch epoch_{};
+  Vec3 r0_ACH_ = Vec3::Zero(), v0_ACH_ = Vec3::Zero();
+};
+
+//! --- frozen terminator orbit ---------------------------------------------------------------
+py::dict frozenTerminatorOrbit(const std::string& pathOrText, bool isText, const std::string& baseDir) {
+  const io::Scenario sc = scenarioOf(pathOrText, isText, baseDir);
+  py::dict d = elementsDict(sc.config.controller.reference);
+  d["x_offset_m"] = sc.config.controller.xOffset;
+  d["e_eq21"] = sc.referenceEq21E;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "srpgnc C++ core (use the srpgnc package, not this module)";
+  m.attr("__version__") = kVersionString;
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const io::InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const sim::ConfigError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const io::OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const sim::NumericalError& e) {
+      PyErr_SetString(PyExc_ArithmeticError, e.what());
+    }
+  });
+  m.def("run_scenario", &runScenario, py::arg("scenario"), py::arg("is_text"), py::arg("base_dir"));
+  m.def("run_campaign", &runCampaign, py::arg("file"), py::arg("cases"), py::arg("jobs"));
+  m.def("elements_from_cartesian", &elementsFromCartesian, py::arg("states"), py::arg("mu"));
+  m.def("cartesian_from_elements", &cartesianFromElements, py::arg("elements"), py::arg("mu"));
+  m.def("optical_srp_acceleration", &opticalSrpAcceleration, py::arg("alpha"), py::arg("beta"), py::arg("d"), py::arg("params"));
+  m.def("frozen_terminator_orbit", &frozenTerminatorOrbit, py::arg("scenario"), py::arg("is_text"), py::arg("base_dir"));
+  m.def("solar_pressure", [](double d) { return srp::solarPressure(d); }, py::arg("d"));
+  py::class_<PyShGravity>(m, "ShGravity")
+      .def(py::init<const std::string&, int>(), py::arg("path"), py::arg("degree"))
+      .def("acceleration", &PyShGravity::acceleration, py::arg("r"))
+      .def("potential", &PyShGravity::potential, py::arg("r"))
+      .def_property_readonly("degree", &PyShGravity::degree)
+      .def_property_readonly("radius", &PyShGravity::radius)
+      .def_property_readonly("mu", &PyShGravity::mu);
+  py::class_<PyPolyhedronGravity>(m, "PolyhedronGravity")
+      .def(py::init<const std::string&, double>(), py::arg("path"), py::arg("mu"))
+      .def("evaluate", &PyPolyhedronGravity::evaluate, py::arg("r"))
+      .def_property_readonly("volume", &PyPolyhedronGravity::volume)
+      .def_property_readonly("faces", &PyPolyhedronGravity::faces);
+  py::class_<PyController>(m, "OrbitController")
+      .def(py::init<const std::string&, bool, const std::string&>(), py::arg("scenario"), py::arg("is_text"), py::arg("base_dir"))
+      .def("step", &PyController::step, py::arg("t"), py::arg("r_N"), py::arg("v_N"))
+      .def("sun_state", &PyController::sunState, py::arg("t"))
+      .def("initial_state", &PyController::initialState)
+      .def_property_readonly("mu", &PyController::mu)
+      .def_property_readonly("reference", &PyController::reference);
+}

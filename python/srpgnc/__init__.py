@@ -1,0 +1,276 @@
+"""srpgnc: SRP-based orbit control at small bodies (Oguri & McMahon), from Python.
+
+Every array is a float64 numpy array in SI units (m, m/s, m/s^2, rad, s) unless its name says
+otherwise (``t_day``). Frames: N is the ecliptic J2000 inertial frame, ACH the
+asteroid-centred Hill-like frame (x_ACH from the Sun to the body), ACAF the body-fixed frame of
+a gravity field. Bad input raises ValueError with the message the ``srpgnc`` command line
+prints (file, line, key and value).
+
+High level:   run(scenario), campaign(file), data_dir()
+Low level:    ShGravity, PolyhedronGravity, elements_from_cartesian, cartesian_from_elements,
+              optical_srp_acceleration, frozen_terminator_orbit, solar_pressure
+Controller:   OrbitController(scenario).step(t, r_N, v_N)
+"""
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+from typing import Any, Mapping, Union
+
+import numpy as np
+
+from . import _core
+
+__version__: str = _core.__version__
+__all__ = ["run", "RunResult", "campaign", "CampaignResult", "data_dir", "ShGravity", "PolyhedronGravity",
+           "elements_from_cartesian", "cartesian_from_elements", "optical_srp_acceleration",
+           "frozen_terminator_orbit", "solar_pressure", "OrbitController"]
+
+Scenario = Union[str, os.PathLike, Mapping[str, Any]]
+
+
+def data_dir() -> pathlib.Path:
+    """The folder with the shipped ``scenarios/``, ``data/`` and ``tools/``.
+
+    ``SRPGNC_DATA_DIR`` when set; else the source tree for a build-tree import, the package's
+    ``share/`` for a pip install, ``<prefix>/share/srpgnc`` for a ``cmake --install``.
+    """
+    if os.environ.get("SRPGNC_DATA_DIR"):
+        return pathlib.Path(os.environ["SRPGNC_DATA_DIR"])
+    here = pathlib.Path(__file__).resolve().parent
+    try:
+        from . import _paths  # written by the build into the build tree only
+        return pathlib.Path(_paths.data_dir)
+    except ImportError:
+        pass
+    if (here / "share").is_dir():
+        return here / "share"
+    return here.parents[3] / "share" / "srpgnc"  # <prefix>/lib/python3/dist-packages/srpgnc
+
+
+def _scenario_args(scenario: Scenario, base_dir: Union[str, os.PathLike, None]) -> tuple[str, bool, str]:
+    """(path or text, is_text, base folder): a dict goes to the C++ reader as JSON (a YAML subset)."""
+    if isinstance(scenario, Mapping):
+        return json.dumps(scenario), True, str(pathlib.Path(base_dir or os.getcwd()).resolve())
+    if isinstance(scenario, (str, os.PathLike)):
+        return os.fspath(scenario), False, ""
+    raise TypeError(f"scenario: a path or a dict with the YAML's keys, not {type(scenario).__name__}")
+
+
+class RunResult:
+    """The result of :func:`run`.
+
+    Attributes:
+        trajectory: dict of numpy arrays, one per trajectory.csv column (scenarios/README.md):
+            ``t_s``, ``x_ACH_m`` ... ``raan_ref_rad`` (float64) and ``elements_status`` (str).
+        summary: summary.json as a dict (docs/schema/summary.schema.json).
+        events: the summary's events, a list of dicts (``type``, ``t_day``, ``detail``).
+    """
+
+    def __init__(self, columns: list[str], table: np.ndarray, status: list[str], summary_json: str):
+        self.trajectory: dict[str, np.ndarray] = {name: table[:, k] for k, name in enumerate(columns[:-1])}
+        self.trajectory[columns[-1]] = np.array(status, dtype=object)
+        self.summary: dict[str, Any] = json.loads(summary_json)
+        self.events: list[dict[str, Any]] = self.summary["events"]
+
+    @property
+    def converged(self) -> bool:
+        """The orbit-mean convergence verdict about the reference origin (summary['converged'])."""
+        return bool(self.summary["converged"])
+
+    def to_pandas(self):
+        """The trajectory as a pandas DataFrame (needs pandas)."""
+        import pandas as pd  # optional dependency
+        return pd.DataFrame(self.trajectory)
+
+    def __repr__(self) -> str:
+        s = self.summary
+        return (f"RunResult({s['scenario']!r}, {len(self.trajectory['t_s'])} samples, converged={s['converged']}, "
+                f"events={[e['type'] for e in self.events]})")
+
+
+def run(scenario: Scenario, base_dir: Union[str, os.PathLike, None] = None) -> RunResult:
+    """Run a scenario: a YAML path, or a dict with the YAML's keys (relative file paths in a dict
+    resolve against ``base_dir``, default the current folder). The GIL is released while it runs.
+    """
+    columns, table, status, summary = _core.run_scenario(*_scenario_args(scenario, base_dir))
+    return RunResult(columns, table, status, summary)
+
+
+class CampaignResult:
+    """The result of :func:`campaign`: ``cases`` is a dict of arrays, one entry per case, named as
+    the cases.csv columns of docs/campaigns.md: ``case``, the drawn values, ``outcome``,
+    ``t_converged_day`` (NaN when not converged), ``final_da_m`` ... ``final_draan_rad``,
+    ``r_min_m``, ``r_max_m``, ``alpha_at_limit_fraction``, ``wall_s``, ``message``; ``summary`` is
+    campaign.json as a dict."""
+
+    def __init__(self, k, draw_names, draws, numbers, outcome, message, summary_json):
+        self.cases: dict[str, np.ndarray] = {"case": np.asarray(k)}
+        for j, name in enumerate(draw_names):
+            self.cases[name] = draws[:, j]
+        self.cases["outcome"] = np.array(outcome, dtype=object)
+        for j, name in enumerate(["t_converged_day", "final_da_m", "final_de", "final_di_rad",
+                                  "final_domega_rad", "final_draan_rad", "r_min_m", "r_max_m",
+                                  "alpha_at_limit_fraction", "wall_s"]):
+            self.cases[name] = numbers[:, j]
+        self.cases["message"] = np.array(message, dtype=object)
+        self.summary: dict[str, Any] = json.loads(summary_json)
+
+    def to_pandas(self):
+        """The cases as a pandas DataFrame (needs pandas)."""
+        import pandas as pd
+        return pd.DataFrame(self.cases)
+
+
+def campaign(file: Union[str, os.PathLike], cases: int | None = None, jobs: int | None = None) -> CampaignResult:
+    """Run a Monte Carlo campaign file (docs/campaigns.md): the first ``cases`` cases (default all)
+    on ``jobs`` threads (default one per core), without the GIL. Same draws and results as
+    ``srpgnc campaign``."""
+    if cases is not None and cases < 1:
+        raise ValueError(f"cases: {cases} must be >= 1")
+    jobs = jobs if jobs is not None else (os.cpu_count() or 1)
+    if not 1 <= jobs <= 1024:
+        raise ValueError(f"jobs: {jobs} must be in [1, 1024]")
+    return CampaignResult(*_core.run_campaign(os.fspath(file), cases or 0, jobs))
+
+
+class ShGravity:
+    """Spherical-harmonic gravity from a coefficient file (docs/gravity_file_format.md), truncated
+    to ``degree`` (<= 16), in the body-fixed frame ACAF. Vectorised over points, GIL released."""
+
+    def __init__(self, path: Union[str, os.PathLike], degree: int):
+        self._field = _core.ShGravity(os.fspath(path), degree)
+
+    @classmethod
+    def from_file(cls, path: Union[str, os.PathLike], degree: int) -> "ShGravity":
+        return cls(path, degree)
+
+    @property
+    def degree(self) -> int:
+        return self._field.degree
+
+    @property
+    def radius(self) -> float:
+        """Reference radius R [m]; the series may diverge inside it (values are still returned)."""
+        return self._field.radius
+
+    @property
+    def mu(self) -> float:
+        """Gravitational parameter [m^3/s^2]."""
+        return self._field.mu
+
+    def acceleration(self, r) -> np.ndarray:
+        """[m/s^2] acceleration at r [m], shape (N, 3) or (3,), ACAF; same shape out."""
+        r = np.asarray(r, dtype=float)
+        out = self._field.acceleration(r)
+        return out.reshape(r.shape)
+
+    def potential(self, r) -> np.ndarray:
+        """[m^2/s^2] potential U (a = -grad U; U = -mu/r for a point mass) at r [m], (N, 3) -> (N,)."""
+        r = np.asarray(r, dtype=float)
+        out = self._field.potential(r)
+        return out if r.ndim == 2 else out[0]
+
+
+class PolyhedronGravity:
+    """Constant-density polyhedron gravity (Werner & Scheeres 1997) of a shape model in km
+    (OBJ, PDS .tab), centred on its centre of mass, scaled to ``mu``. Valid down to the surface."""
+
+    def __init__(self, path: Union[str, os.PathLike], mu: float):
+        self._model = _core.PolyhedronGravity(os.fspath(path), float(mu))
+
+    @classmethod
+    def from_file(cls, path: Union[str, os.PathLike], mu: float) -> "PolyhedronGravity":
+        return cls(path, mu)
+
+    @property
+    def volume(self) -> float:
+        """[m^3] volume of the mesh."""
+        return self._model.volume
+
+    def acceleration(self, r) -> np.ndarray:
+        """[m/s^2] acceleration at r [m] (centre-of-mass frame of the mesh), (N, 3) -> (N, 3)."""
+        r = np.asarray(r, dtype=float)
+        return self._model.evaluate(r)[:, 1:].reshape(r.shape)
+
+    def potential(self, r) -> np.ndarray:
+        """[m^2/s^2] potential (a = -grad U, negative outside) at r [m], (N, 3) -> (N,)."""
+        r = np.asarray(r, dtype=float)
+        out = self._model.evaluate(r)[:, 0]
+        return out if r.ndim == 2 else out[0]
+
+
+def elements_from_cartesian(states, mu: float) -> np.ndarray:
+    """Osculating elements of states (N, 6) = (r [m], v [m/s]) about the origin: (N, 6) =
+    (a [m], e, i, omega, raan, f [rad]). Circular and equatorial orbits get the conventional
+    angles (omega = 0, raan = 0) of docs/conventions.md."""
+    states = np.asarray(states, dtype=float)
+    out = _core.elements_from_cartesian(states, float(mu))
+    return out.reshape(states.shape)
+
+
+def cartesian_from_elements(elements, mu: float) -> np.ndarray:
+    """States (N, 6) = (r [m], v [m/s]) of elements (N, 6) = (a [m], e, i, omega, raan, f [rad])."""
+    elements = np.asarray(elements, dtype=float)
+    out = _core.cartesian_from_elements(elements, float(mu))
+    return out.reshape(elements.shape)
+
+
+def optical_srp_acceleration(alpha, beta, d, params: Mapping[str, float]) -> np.ndarray:
+    """[m/s^2] SRP acceleration in ACH (paper Eq. 3) of a flat panel at pitch alpha in [0, pi/2]
+    [rad], clock beta [rad] and Sun distance d [m] (arrays broadcast to one shape N -> (N, 3)).
+    ``params``: sigma_m2_per_kg, rho, s, eps_front, eps_back and optionally lambertian."""
+    alpha, beta, d = np.broadcast_arrays(np.asarray(alpha, float), np.asarray(beta, float), np.asarray(d, float))
+    out = _core.optical_srp_acceleration(alpha.ravel(), beta.ravel(), d.ravel(), dict(params))
+    return out.reshape(alpha.shape + (3,))
+
+
+def solar_pressure(d: float) -> float:
+    """[N/m^2] solar radiation pressure P(d) at Sun distance d [m] (paper Eq. 1)."""
+    return _core.solar_pressure(float(d))
+
+
+def frozen_terminator_orbit(scenario: Scenario, base_dir: Union[str, os.PathLike, None] = None) -> dict[str, float]:
+    """The reference orbit a scenario designs (Eqs. 21-22, its ``reference:`` block): elements
+    about the shifted origin (a_m, e, i_rad, omega_rad, raan_rad, f_rad), x_offset_m (along
+    +x_ACH) and e_eq21 (Eq. 21's eccentricity)."""
+    return _core.frozen_terminator_orbit(*_scenario_args(scenario, base_dir))
+
+
+class OrbitController:
+    """The flight controller of a scenario (its ``controller:``, ``reference:``, spacecraft and body
+    blocks), for use inside a propagator of one's own.
+
+    ``step(t, r_N, v_N)`` takes the time t [s] since the scenario's epoch and the spacecraft's
+    position [m] and inertial velocity [m/s] relative to the body in N, and returns a dict: the
+    command (``alpha_rad``, ``beta_rad``, panel normal ``n_ACH``, ``quat_ACH_P_wxyz``), its SRP
+    acceleration (``a_srp_ACH_mps2``, ``a_srp_N_mps2``), the diagnostics (``status``, ``chi_ACH``,
+    ``V``, ``vdot_control``, ``g0_mps2``, ``elements``, ``elements_status``, ``element_errors``
+    [m, -, rad, rad, rad]) and the state in ACH (``r_ACH_m``, ``v_ACH_mps``).
+    """
+
+    def __init__(self, scenario: Scenario, base_dir: Union[str, os.PathLike, None] = None):
+        self._c = _core.OrbitController(*_scenario_args(scenario, base_dir))
+
+    def step(self, t: float, r_N, v_N) -> dict[str, Any]:
+        return self._c.step(float(t), np.asarray(r_N, dtype=float), np.asarray(v_N, dtype=float))
+
+    def sun_state(self, t: float) -> dict[str, Any]:
+        """The body's heliocentric state at t [s] (r_AO_N_m, v_AO_N_mps, d_m, f_rad, fdot_radps) and
+        the rotation dcm_ACH_N (N components to ACH components)."""
+        return self._c.sun_state(float(t))
+
+    def initial_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """The scenario's initial (r_N [m], v_N [m/s]) relative to the body."""
+        return self._c.initial_state()
+
+    @property
+    def mu(self) -> float:
+        """The controller's gravitational parameter [m^3/s^2]."""
+        return self._c.mu
+
+    @property
+    def reference(self) -> dict[str, float]:
+        """Target elements about the shifted origin and its x_offset_m."""
+        return self._c.reference
