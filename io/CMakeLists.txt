@@ -12,7 +12,8 @@ srpgnc_add_layer(io SOURCES
     src/shape_field.cpp
     src/scenario.cpp
     src/run_outputs.cpp
-    src/campaign.cpp)
+    src/campaign.cpp
+    src/ccsds.cpp)
 target_link_libraries(srpgnc_io PUBLIC srpgnc::sim yaml-cpp)
 # Used in .cpp files only, header only: consumers of the installed package need nothing of it.
 target_link_libraries(srpgnc_io PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

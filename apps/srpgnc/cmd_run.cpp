@@ -5,10 +5,12 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "srpgnc/core/units.hpp"
+#include "srpgnc/io/ccsds.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 
@@ -22,11 +24,16 @@ namespace {
 volatile std::sig_atomic_t gStopSignal = 0;
 extern "C" void onStopSignal(int signal) { gStopSignal = signal; }
 
-//! The CSV writer plus a progress bar on a TTY.
+//! The CSV writer, the CCSDS files when asked for, and a progress bar on a TTY.
 class RunObserver final : public sim::SimObserver {
  public:
-  RunObserver(const std::string& csvPath, bool bar) : csv_(csvPath), bar_(bar) {}
-  void onSample(const sim::Sample& s) override { csv_.onSample(s); }
+  RunObserver(const io::Scenario& sc, const std::string& outDir, bool bar) : csv_(outDir + "/trajectory.csv"), bar_(bar) {
+    if (sc.writeOem || sc.writeAem) ccsds_ = std::make_unique<io::CcsdsWriter>(sc, outDir, sc.writeOem, sc.writeAem);
+  }
+  void onSample(const sim::Sample& s) override {
+    csv_.onSample(s);
+    if (ccsds_) ccsds_->onSample(s);
+  }
   void onProgress(double t, double duration) override {
     if (!bar_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -39,10 +46,14 @@ class RunObserver final : public sim::SimObserver {
                  "##############################", days, total, elapsed, days / std::max(elapsed, 1e-9));
   }
   bool stopRequested() override { return gStopSignal != 0; }
-  void close() { csv_.close(); }
+  void close() {
+    csv_.close();
+    if (ccsds_) ccsds_->close();
+  }
 
  private:
   io::TrajectoryCsvWriter csv_;
+  std::unique_ptr<io::CcsdsWriter> ccsds_;
   bool bar_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point lastDraw_ = start_;
@@ -66,7 +77,7 @@ int commandRun(const RunOptions& o) {
   }
   // An older run's files must never pass for this run's: remove them first (each is written
   // under a temporary name and renamed when complete).
-  for (const char* stale : {"trajectory.csv", "summary.json"}) {
+  for (const char* stale : {"trajectory.csv", "summary.json", "trajectory.oem", "attitude.aem"}) {
     fs::remove(fs::path(outDir) / stale, ec);
     if (ec) throw OutputError((fs::path(outDir) / stale).string() + ": cannot remove the previous run's file (" + ec.message() + ")");
   }
@@ -76,7 +87,7 @@ int commandRun(const RunOptions& o) {
 
   const bool bar = !quiet && isatty(STDERR_FILENO) != 0;
   if (!quiet) std::printf("srpgnc run: %s (%s)\n", sc.name.c_str(), sc.file.c_str());
-  RunObserver observer(outDir + "/trajectory.csv", bar);
+  RunObserver observer(sc, outDir, bar);
   const sim::SimResult result = sim::simulate(sc.config, observer);
   if (bar) std::fprintf(stderr, "\n");
   observer.close();
@@ -96,7 +107,8 @@ int commandRun(const RunOptions& o) {
     if (c.finalMeanAvailable) {
       std::printf("  final one-orbit mean errors: da = %.1f m, de = %.4f\n", c.finalMeanErrors(0), c.finalMeanErrors(1));
     }
-    std::printf("  wrote %s/trajectory.csv and %s/summary.json\n", outDir.c_str(), outDir.c_str());
+    std::printf("  wrote %s/trajectory.csv%s%s and %s/summary.json\n", outDir.c_str(), sc.writeOem ? ", trajectory.oem" : "",
+                sc.writeAem ? ", attitude.aem" : "", outDir.c_str());
   }
   if (result.failed()) {
     std::fprintf(stderr, "srpgnc: %s\n", result.failureMessage().c_str());

@@ -369,6 +369,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   }
   if (auto m = root.optionalMap("output")) {
     cfg.outputCadence = m->optionalDouble("cadence_s", cfg.outputCadence, Range{1.0, 1e7, false, false});
+    sc.writeOem = m->optionalBool("oem", false);
+    sc.writeAem = m->optionalBool("aem", false);
     m->finish();
   }
   if (auto m = root.optionalMap("events")) {

@@ -52,6 +52,8 @@ integrator:
   atol_velocity_mps: 1.0e-12
 output:
   cadence_s: 600
+  oem: true                     # trajectory.oem, CCSDS OEM in ICRF (docs/outputs.md)
+  aem: true                     # attitude.aem, CCSDS AEM of the panel frame
 events:
   escape_radius_km: 10
   escape_on_positive_energy: true

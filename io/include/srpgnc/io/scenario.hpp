@@ -49,6 +49,8 @@ struct Scenario {
   ControllerKind controller = ControllerKind::kQlaw;
   OrbitSpec reference;                      //!< the target orbit as written
   double referenceEq21E = 0.0;              //!< [-] e_r of Eq. 21 (for the record when e is tabulated)
+  bool writeOem = false;                    //!< output.oem: trajectory.oem (CCSDS OEM, io/ccsds.hpp)
+  bool writeAem = false;                    //!< output.aem: attitude.aem (CCSDS AEM)
   sim::SimConfig config;                    //!< what simulate() runs
 };
 

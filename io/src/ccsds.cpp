@@ -1,0 +1,145 @@
+#include "srpgnc/io/ccsds.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+#include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/frames/ach_frame.hpp"
+#include "srpgnc/io/epoch_parse.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/version.hpp"
+
+namespace srpgnc::io {
+
+Mat3 dcmIcrfFromEclipticJ2000() noexcept {
+  const double c = std::cos(kObliquityJ2000), s = std::sin(kObliquityJ2000);
+  Mat3 m;
+  m << 1.0, 0.0, 0.0,  //
+      0.0, c, -s,      //
+      0.0, s, c;
+  return m;
+}
+
+Eigen::Vector4d ccsdsQuaternion(const Mat3& dcm_B_A) noexcept {
+  // Eigen's quaternion of a matrix M has the active rotation matrix M; the attitude matrix of
+  // the same quaternion is its transpose: so the quaternion of dcm_A_B = dcm_B_A^T.
+  Eigen::Quaterniond q(Mat3(dcm_B_A.transpose()));
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+namespace {
+
+//! "YYYY-MM-DDTHH:MM:SS.sss" (TDB), the CCSDS ASCII time code A.
+std::string ccsdsTime(time::Epoch e) {
+  std::string s = formatEpoch(e);
+  return s.substr(0, s.size() - 4);  // " TDB"
+}
+
+std::string creationDateUtc() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &utc);
+  return buf;
+}
+
+//! Upper case, spaces for anything outside [A-Za-z0-9_-] (a KVN value on one line).
+std::string kvnName(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    out += (std::isalnum(u) != 0 || c == '_' || c == '-') ? static_cast<char>(std::toupper(u)) : ' ';
+  }
+  return out.empty() ? "UNNAMED" : out;
+}
+
+void appendNumbers(std::string& line, const double* v, int n) {
+  char buf[40];
+  for (int k = 0; k < n; ++k) {
+    std::snprintf(buf, sizeof buf, " % .15e", v[k]);
+    line += buf;
+  }
+}
+
+}  // namespace
+
+CcsdsWriter::CcsdsWriter(const Scenario& scenario, const std::string& dir, bool oem, bool aem)
+    : scenario_(scenario), dir_(dir), oem_(oem), aem_(aem), dcmIcrfN_(dcmIcrfFromEclipticJ2000()) {
+  if (const ParamStatus st = orbit_.configure(scenario.config.body.orbit); !st.ok()) {
+    throw InputError(scenario.body.file + ": heliocentric_orbit." + st.field + " " + st.rule);
+  }
+}
+
+void CcsdsWriter::onSample(const sim::Sample& s) {
+  const time::Epoch epoch = scenario_.config.epoch.plusSeconds(s.t);
+  ephemeris::HeliocentricState sun;
+  orbit_.evaluate(epoch, sun);
+  const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(sun);
+  const Mat3 dcm_Icrf_Ach = dcmIcrfN_ * ach.dcm_ACH_N.transpose();
+  if (samples_ == 0) tFirst_ = s.t;
+  tLast_ = s.t;
+  ++samples_;
+  const std::string time = ccsdsTime(epoch);
+  if (oem_) {
+    const Vec3 r = dcm_Icrf_Ach * s.r_SA_ACH / 1000.0, v = dcm_Icrf_Ach * s.v_SA_ACH / 1000.0;  // km, km/s
+    const double values[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+    oemData_ += time;
+    appendNumbers(oemData_, values, 6);
+    oemData_ += '\n';
+  }
+  if (aem_) {
+    control::ControllerOutput frames;
+    control::OrbitController::attitudeFrames(s.alpha, s.beta, frames);
+    const Mat3 dcm_P_Icrf = frames.dcm_P_ACH * dcm_Icrf_Ach.transpose();
+    const Eigen::Vector4d q = ccsdsQuaternion(dcm_P_Icrf);
+    aemData_ += time;
+    appendNumbers(aemData_, q.data(), 4);
+    aemData_ += '\n';
+  }
+}
+
+void CcsdsWriter::close() {
+  if (samples_ == 0) throw OutputError(dir_ + ": no sample to write to the CCSDS files");
+  const time::Epoch& epoch0 = scenario_.config.epoch;
+  const std::string start = ccsdsTime(epoch0.plusSeconds(tFirst_)), stop = ccsdsTime(epoch0.plusSeconds(tLast_));
+  const std::string object = kvnName(scenario_.name), centre = kvnName(scenario_.body.name);
+  const std::string header = "CREATION_DATE = " + creationDateUtc() + "\nORIGINATOR = SRPGNC " + kVersionString + "\n";
+  const std::string frameNote =
+      "COMMENT REF_FRAME ICRF: the ecliptic J2000 axes of srpgnc turned about x by the IAU 1976 obliquity\n"
+      "COMMENT 84381.448 arcsec; the ICRF-EME2000 frame bias (< 0.1 arcsec) is neglected\n";
+  if (oem_) {
+    std::string t = "CCSDS_OEM_VERS = 2.0\n";
+    t += "COMMENT srpgnc run '" + scenario_.name + "' (" + scenario_.file + "): spacecraft relative to " + scenario_.body.name +
+         "'s centre of mass\n";
+    t += header + "\nMETA_START\n";
+    t += "OBJECT_NAME = " + object + "\nOBJECT_ID = " + object + "\nCENTER_NAME = " + centre + "\n";
+    t += "REF_FRAME = ICRF\nTIME_SYSTEM = TDB\nSTART_TIME = " + start + "\nSTOP_TIME = " + stop + "\n";
+    t += "INTERPOLATION = HERMITE\nINTERPOLATION_DEGREE = 5\nMETA_STOP\n\n";
+    t += frameNote + "COMMENT epoch (TDB), position X Y Z [km], velocity X_DOT Y_DOT Z_DOT [km/s]\n";
+    writeFileAtomically(dir_ + "/trajectory.oem", t + oemData_);
+  }
+  if (aem_) {
+    std::string t = "CCSDS_AEM_VERS = 2.0\n";
+    t += "COMMENT srpgnc run '" + scenario_.name + "' (" + scenario_.file +
+         "): attitude of the SRP panel frame P (z_P = panel normal n, x_P = dn/dalpha, y_P = z_P x x_P)\n";
+    t += header + "\nMETA_START\n";
+    t += "OBJECT_NAME = " + object + "\nOBJECT_ID = " + object + "\nCENTER_NAME = " + centre + "\n";
+    t += "REF_FRAME_A = ICRF\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = A2B\nTIME_SYSTEM = TDB\n";
+    t += "START_TIME = " + start + "\nSTOP_TIME = " + stop + "\n";
+    t += "ATTITUDE_TYPE = QUATERNION\nQUATERNION_TYPE = LAST\nINTERPOLATION_METHOD = LINEAR\nINTERPOLATION_DEGREE = 1\nMETA_STOP\n\n";
+    t += "DATA_START\n" + frameNote +
+         "COMMENT SC_BODY_1 is the panel frame P; each command is held (zero-order hold) until the next update\n"
+         "COMMENT epoch (TDB), Q1 Q2 Q3 QC: scalar last, QC >= 0; the attitude matrix\n"
+         "COMMENT (QC^2 - |q|^2) I + 2 q q^T - 2 QC [q x] maps ICRF components to SC_BODY_1 components\n";
+    writeFileAtomically(dir_ + "/attitude.aem", t + aemData_ + "DATA_STOP\n");
+  }
+}
+
+}  // namespace srpgnc::io
