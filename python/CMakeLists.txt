@@ -20,9 +20,13 @@ if(DEFINED SKBUILD_PLATLIB_DIR)
 else()
   set(SRPGNC_PYTHON_INSTALL_DIR lib/python3/dist-packages/srpgnc CACHE STRING "Install folder of the Python package")
 endif()
-install(TARGETS srpgnc_python LIBRARY DESTINATION ${SRPGNC_PYTHON_INSTALL_DIR})
+install(TARGETS srpgnc_python LIBRARY DESTINATION ${SRPGNC_PYTHON_INSTALL_DIR} COMPONENT python)
 list(TRANSFORM SRPGNC_PY_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/srpgnc/)
-install(FILES ${SRPGNC_PY_FILES} DESTINATION ${SRPGNC_PYTHON_INSTALL_DIR})
+install(FILES ${SRPGNC_PY_FILES} DESTINATION ${SRPGNC_PYTHON_INSTALL_DIR} COMPONENT python)
+if(DEFINED SKBUILD_PLATLIB_DIR)  # a wheel carries its data: srpgnc.data_dir() is <package>/share
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/data DESTINATION ${SRPGNC_PYTHON_INSTALL_DIR}/share
+          COMPONENT python)
+endif()
 
 if(SRPGNC_BUILD_TESTS)
   # pytest (Debian python3-pytest) on the build-tree package; the executable is the oracle of run().

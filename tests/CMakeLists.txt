@@ -68,6 +68,12 @@ add_test(NAME schema.outputs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test
          $<TARGET_FILE:srpgnc_cli> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/schema_outputs)
 set_tests_properties(schema.outputs PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "checked [0-9]+ summaries")
 
+if(SRPGNC_PYTHON)
+  add_test(NAME packaging.pip COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check_pip.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(packaging.pip PROPERTIES LABELS packaging SKIP_RETURN_CODE 77 TIMEOUT 900
+                       PASS_REGULAR_EXPRESSION "pip: srpgnc .* converged: True")
+endif()
+
 find_program(SRPGNC_DPKG_DEB dpkg-deb)
 if(SRPGNC_DPKG_DEB)
   add_test(NAME packaging.deb COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check_deb.sh ${PROJECT_BINARY_DIR})

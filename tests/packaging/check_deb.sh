@@ -13,4 +13,13 @@ dpkg -x "$deb" "$work/root"
 cd "$work"
 "$work/root/usr/bin/srpgnc" run --out "$work/s2" --quiet
 grep -q '"converged": true' "$work/s2/summary.json"
+test -s "$work/s2/trajectory.oem" && test -s "$work/s2/attitude.aem"
+if [ -d "$work/root/usr/lib/python3/dist-packages/srpgnc" ]; then
+  PYTHONPATH="$work/root/usr/lib/python3/dist-packages" SRPGNC_DATA_DIR= /usr/bin/python3 -c "
+import srpgnc
+r = srpgnc.run(srpgnc.data_dir() / 'scenarios/paper/s3_transfer_osirisrex.yaml')
+assert str(srpgnc.data_dir()).startswith('$work/root/usr/share/srpgnc'), srpgnc.data_dir()
+assert r.converged, r
+print('deb: python module from the unpacked package ok')"
+fi
 echo "deb: S2 from the unpacked package ok"

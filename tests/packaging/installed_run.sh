@@ -13,3 +13,12 @@ grep -q '"converged": true' "$work/s3/summary.json"
 "$prefix/bin/srpgnc" campaign "$prefix/share/srpgnc/scenarios/campaigns/capture_8mmps.yaml" --cases 4 --jobs 2 --out "$work/camp" --quiet
 test "$(wc -l < "$work/camp/cases.csv")" -eq 5
 "$prefix/bin/srpgnc" validate "$prefix/share/srpgnc/scenarios/campaigns/realistic.yaml" > /dev/null
+# The Python module when this build has it (not in the sanitizer build).
+if [ -d "$prefix/lib/python3/dist-packages/srpgnc" ]; then
+  PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import srpgnc
+assert str(srpgnc.data_dir()) == '$prefix/share/srpgnc', srpgnc.data_dir()
+r = srpgnc.run(srpgnc.data_dir() / 'scenarios/paper/s2_stationkeeping_qlaw.yaml')
+assert r.converged and len(r.trajectory['t_s']) == 5041, r
+print('installed: python module ok')"
+fi
