@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
@@ -383,12 +384,33 @@ class PyController {
     return d;
   }
 
-  py::dict step(double t, const Array& r_N, const Array& v_N) const {
+  //! The body's heliocentric state from a caller's ephemeris: position and velocity relative to
+  //! the Sun in N; d, fdot and f follow (f from the osculating heliocentric orbit).
+  static ephemeris::HeliocentricState sunFrom(const py::dict& sun) {
+    if (!sun.contains("r_AO_N_m") || !sun.contains("v_AO_N_mps")) {
+      throw py::value_error("sun: a dict with r_AO_N_m and v_AO_N_mps (the body relative to the Sun, N axes)");
+    }
+    const Array r = py::cast<Array>(sun["r_AO_N_m"]), v = py::cast<Array>(sun["v_AO_N_mps"]);
+    if (rowsOf(r, 3, "sun['r_AO_N_m']") != 1 || rowsOf(v, 3, "sun['v_AO_N_mps']") != 1) throw py::value_error("sun: vectors of shape (3,)");
+    ephemeris::HeliocentricState s;
+    s.r_AO_N = Vec3(r.data()[0], r.data()[1], r.data()[2]);
+    s.v_AO_N = Vec3(v.data()[0], v.data()[1], v.data()[2]);
+    s.d = s.r_AO_N.norm();
+    s.fdot = s.r_AO_N.cross(s.v_AO_N).norm() / (s.d * s.d);
+    orbit::OrbitalElements el;
+    if (orbit::elementsFromCartesian(s.r_AO_N, s.v_AO_N, kMuSun, el) == Status::kNonFinite || !(s.d > 0.0)) {
+      throw py::value_error("sun: non-finite or degenerate heliocentric state");
+    }
+    s.f = el.f;
+    return s;
+  }
+
+  py::dict step(double t, const Array& r_N, const Array& v_N, const py::object& sun) const {
     if (rowsOf(r_N, 3, "r_N") != 1 || rowsOf(v_N, 3, "v_N") != 1) throw py::value_error("r_N, v_N: one state of shape (3,)");
     control::ControllerInput in;
     in.r_SA_N = Vec3(r_N.data()[0], r_N.data()[1], r_N.data()[2]);
     in.v_SA_N = Vec3(v_N.data()[0], v_N.data()[1], v_N.data()[2]);
-    in.sun = sunAt(t);
+    in.sun = sun.is_none() ? sunAt(t) : sunFrom(py::cast<py::dict>(sun));
     control::ControllerOutput out;
     const Status st = controller_.step(in, out);
     const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(in.sun);
@@ -487,7 +509,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("faces", &PyPolyhedronGravity::faces);
   py::class_<PyController>(m, "OrbitController")
       .def(py::init<const std::string&, bool, const std::string&>(), py::arg("scenario"), py::arg("is_text"), py::arg("base_dir"))
-      .def("step", &PyController::step, py::arg("t"), py::arg("r_N"), py::arg("v_N"))
+      .def("step", &PyController::step, py::arg("t"), py::arg("r_N"), py::arg("v_N"), py::arg("sun") = py::none())
       .def("sun_state", &PyController::sunState, py::arg("t"))
       .def("initial_state", &PyController::initialState)
       .def_property_readonly("mu", &PyController::mu)

@@ -242,8 +242,11 @@ class OrbitController:
     """The flight controller of a scenario (its ``controller:``, ``reference:``, spacecraft and body
     blocks), for use inside a propagator of one's own.
 
-    ``step(t, r_N, v_N)`` takes the time t [s] since the scenario's epoch and the spacecraft's
-    position [m] and inertial velocity [m/s] relative to the body in N, and returns a dict: the
+    ``step(t, r_N, v_N, sun=None)`` takes the time t [s] since the scenario's epoch and the
+    spacecraft's position [m] and inertial velocity [m/s] relative to the body in N, and
+    optionally the body's heliocentric state from one's own ephemeris (a dict with ``r_AO_N_m``
+    and ``v_AO_N_mps``, the body relative to the Sun in N; default: the scenario's body orbit at
+    t), and returns a dict: the
     command (``alpha_rad``, ``beta_rad``, panel normal ``n_ACH``, ``quat_ACH_P_wxyz``), its SRP
     acceleration (``a_srp_ACH_mps2``, ``a_srp_N_mps2``), the diagnostics (``status``, ``chi_ACH``,
     ``V``, ``vdot_control``, ``g0_mps2``, ``elements``, ``elements_status``, ``element_errors``
@@ -253,8 +256,9 @@ class OrbitController:
     def __init__(self, scenario: Scenario, base_dir: Union[str, os.PathLike, None] = None):
         self._c = _core.OrbitController(*_scenario_args(scenario, base_dir))
 
-    def step(self, t: float, r_N, v_N) -> dict[str, Any]:
-        return self._c.step(float(t), np.asarray(r_N, dtype=float), np.asarray(v_N, dtype=float))
+    def step(self, t: float, r_N, v_N, sun: Mapping[str, Any] | None = None) -> dict[str, Any]:
+        return self._c.step(float(t), np.asarray(r_N, dtype=float), np.asarray(v_N, dtype=float),
+                            None if sun is None else dict(sun))
 
     def sun_state(self, t: float) -> dict[str, Any]:
         """The body's heliocentric state at t [s] (r_AO_N_m, v_AO_N_mps, d_m, f_rad, fdot_radps) and

@@ -116,8 +116,14 @@ def test_frozen_orbit_and_controller_agree_with_the_run():
     assert out["V"] == tr["V"][0]
     assert out["status"] == "ok"
     np.testing.assert_allclose(np.linalg.norm(out["quat_ACH_P_wxyz"]), 1.0, rtol=1e-15)
-    dcm = controller.sun_state(0.0)["dcm_ACH_N"]
+    sun = controller.sun_state(0.0)
+    dcm = sun["dcm_ACH_N"]
     np.testing.assert_allclose(dcm.T @ out["a_srp_ACH_mps2"], out["a_srp_N_mps2"], rtol=1e-15, atol=1e-24)
+    # The body's state from one's own ephemeris (here the same one) gives the same command.
+    own = controller.step(0.0, r0, v0, sun={"r_AO_N_m": sun["r_AO_N_m"], "v_AO_N_mps": sun["v_AO_N_mps"]})
+    assert own["alpha_rad"] == out["alpha_rad"] and own["beta_rad"] == out["beta_rad"] and own["V"] == out["V"]
+    with pytest.raises(ValueError, match="sun"):
+        controller.step(0.0, r0, v0, sun={"r_AO_N_m": [1.0, 0, 0]})
 
 
 def test_the_gil_is_released_during_a_multi_point_evaluation():
