@@ -24,6 +24,10 @@ Json elementsJson(const orbit::OrbitalElements& el) {
 
 }  // namespace
 
+std::array<const char*, kTrajectoryTextColumns> trajectoryText(const sim::Sample& s) {
+  return {toString(s.elementsStatus), nameOf(control::kControlModeNames, s.mode)};
+}
+
 const std::vector<std::string>& trajectoryColumns() {
   static const std::vector<std::string> kColumns = {
       "t_s",          "x_ACH_m",       "y_ACH_m",       "z_ACH_m",     "vx_ACH_mps",      "vy_ACH_mps",
@@ -31,7 +35,7 @@ const std::vector<std::string>& trajectoryColumns() {
       "alpha_rad",    "beta_rad",      "V",             "chi_x",       "chi_y",           "chi_z",
       "d_sun_m",      "g0_mps2",       "t_day",         "f_rad",       "r_m",             "energy_m2ps2",
       "vdot_control", "a_ref_m",       "e_ref",         "i_ref_rad",   "omega_ref_rad",   "raan_ref_rad",
-      "elements_status"};
+      "elements_status", "control_mode"};
   return kColumns;
 }
 
@@ -64,8 +68,11 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
     line_.append(buf, res.ptr);
     line_.push_back(',');
   }
-  line_ += toString(s.elementsStatus);
-  line_.push_back('\n');
+  const auto text = trajectoryText(s);
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    line_ += text[k];
+    line_.push_back(k + 1 < text.size() ? ',' : '\n');
+  }
   out_ << line_;
 }
 
@@ -164,6 +171,8 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
   j["control_updates"] = r.control.updates;
   j["alpha_at_limit_fraction"] =
       r.control.updates > 0 ? static_cast<double>(r.control.alphaAtLimit) / static_cast<double>(r.control.updates) : 0.0;
+  j["escape_guard_fraction"] =
+      r.control.updates > 0 ? static_cast<double>(r.control.escapeGuardUpdates) / static_cast<double>(r.control.updates) : 0.0;
   j["controller_status_counts"] = statusCountsJson(r.control);
   j["solver"] = {{"method", nameOf(sim::kIntegratorMethodNames, cfg.integrator.method)},
                  {"rtol", cfg.integrator.rtol},
@@ -186,7 +195,8 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                  {"solar_tide", cfg.truth.solarTide},
                  {"srp", cfg.truth.srp},
                  {"sigma_m2_per_kg", cfg.truth.srpParams.sigma},
-                 {"alpha_max_deg", radToDeg(cp.alphaMax)}};
+                 {"alpha_max_deg", radToDeg(cp.alphaMax)},
+                 {"escape_guard_apoapsis_km", mToKm(cp.escapeGuardApoapsis)}};
   j["numerical_error"] = r.failed() ? Json(r.failureMessage()) : Json(nullptr);
   j["wall_s"] = r.wallSeconds;
   return dumpJson(j);

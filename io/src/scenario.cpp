@@ -302,6 +302,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
       q.k = m.optionalDouble("penalty_k", q.k, bounds::kShape0);
       q.angleDerivative = m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
     }
+    // 0: off (the paper's law); checked against the reference apoapsis by configure().
+    p.escapeGuardApoapsis = kmToM(m.optionalDouble("escape_guard_apoapsis_km", 0.0, Range::closed(0.0, 1e4)));
     m.finish();
   }
   cfg.controlPeriod = root.requireDouble("control_period_s", Range{1.0, 86400.0, false, false});
@@ -406,6 +408,11 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   {
     control::OrbitController probe;
     if (const ParamStatus st = probe.configure(cfg.controller); !st.ok()) {
+      if (std::string(st.field) == "escapeGuardApoapsis") {
+        throw InputError(sc.file + ": controller.escape_guard_apoapsis_km: value " + std::to_string(mToKm(cfg.controller.escapeGuardApoapsis)) +
+                         " km must be 0 (off) or above the reference apoapsis " +
+                         std::to_string(mToKm(cfg.controller.reference.a * (1.0 + cfg.controller.reference.e))) + " km");
+      }
       throw InputError(sc.file + ": controller: " + st.field + " " + st.rule);
     }
   }

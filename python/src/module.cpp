@@ -84,17 +84,17 @@ py::tuple runScenario(const std::string& pathOrText, bool isText, const std::str
     result = sim::simulate(sc.config);
   }
   const auto& columns = io::trajectoryColumns();
-  const std::size_t nNumeric = columns.size() - 1;  // the last column is the elements status
+  const std::size_t nNumeric = columns.size() - io::kTrajectoryTextColumns;
   Array table = newArray(result.samples.size(), static_cast<py::ssize_t>(nNumeric));
-  std::vector<std::string> status;
-  status.reserve(result.samples.size());
+  std::vector<std::vector<std::string>> text(io::kTrajectoryTextColumns);
   auto t = table.mutable_unchecked<2>();
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
     const std::vector<double> row = io::trajectoryRow(result.samples[k]);
     for (std::size_t j = 0; j < nNumeric; ++j) t(static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(j)) = row[j];
-    status.push_back(toString(result.samples[k].elementsStatus));
+    const auto words = io::trajectoryText(result.samples[k]);
+    for (std::size_t j = 0; j < words.size(); ++j) text[j].emplace_back(words[j]);
   }
-  return py::make_tuple(columns, table, status, io::summaryJson(sc, result));
+  return py::make_tuple(columns, table, text, io::summaryJson(sc, result));
 }
 
 //! --- campaign ----------------------------------------------------------------------------
@@ -416,6 +416,8 @@ class PyController {
     const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(in.sun);
     py::dict d;
     d["status"] = toString(st);
+    d["mode"] = nameOf(control::kControlModeNames, out.mode);
+    d["energy_m2ps2"] = out.energy;
     d["alpha_rad"] = out.alpha;
     d["beta_rad"] = out.beta;
     d["n_ACH"] = vec3(out.n_ACH);

@@ -63,14 +63,17 @@ class RunResult:
 
     Attributes:
         trajectory: dict of numpy arrays, one per trajectory.csv column (scenarios/README.md):
-            ``t_s``, ``x_ACH_m`` ... ``raan_ref_rad`` (float64) and ``elements_status`` (str).
+            ``t_s``, ``x_ACH_m`` ... ``raan_ref_rad`` (float64), ``elements_status`` and
+            ``control_mode`` (str).
         summary: summary.json as a dict (docs/schema/summary.schema.json).
         events: the summary's events, a list of dicts (``type``, ``t_day``, ``detail``).
     """
 
-    def __init__(self, columns: list[str], table: np.ndarray, status: list[str], summary_json: str):
-        self.trajectory: dict[str, np.ndarray] = {name: table[:, k] for k, name in enumerate(columns[:-1])}
-        self.trajectory[columns[-1]] = np.array(status, dtype=object)
+    def __init__(self, columns: list[str], table: np.ndarray, text: list[list[str]], summary_json: str):
+        numeric = len(columns) - len(text)
+        self.trajectory: dict[str, np.ndarray] = {name: table[:, k] for k, name in enumerate(columns[:numeric])}
+        for name, values in zip(columns[numeric:], text):
+            self.trajectory[name] = np.array(values, dtype=object)
         self.summary: dict[str, Any] = json.loads(summary_json)
         self.events: list[dict[str, Any]] = self.summary["events"]
 
@@ -248,7 +251,8 @@ class OrbitController:
     and ``v_AO_N_mps``, the body relative to the Sun in N; default: the scenario's body orbit at
     t), and returns a dict: the
     command (``alpha_rad``, ``beta_rad``, panel normal ``n_ACH``, ``quat_ACH_P_wxyz``), its SRP
-    acceleration (``a_srp_ACH_mps2``, ``a_srp_N_mps2``), the diagnostics (``status``, ``chi_ACH``,
+    acceleration (``a_srp_ACH_mps2``, ``a_srp_N_mps2``), the diagnostics (``status``, ``mode``
+    (``lyapunov`` or ``escape_guard``), ``energy_m2ps2`` (about the centre), ``chi_ACH``,
     ``V``, ``vdot_control``, ``g0_mps2``, ``elements``, ``elements_status``, ``element_errors``
     [m, -, rad, rad, rad]) and the state in ACH (``r_ACH_m``, ``v_ACH_mps``).
     """

@@ -114,7 +114,7 @@ def test_frozen_orbit_and_controller_agree_with_the_run():
     np.testing.assert_allclose(out["r_ACH_m"], [tr["x_ACH_m"][0], tr["y_ACH_m"][0], tr["z_ACH_m"][0]], rtol=1e-14, atol=1e-9)
     assert out["alpha_rad"] == tr["alpha_rad"][0] and out["beta_rad"] == tr["beta_rad"][0]
     assert out["V"] == tr["V"][0]
-    assert out["status"] == "ok"
+    assert out["status"] == "ok" and out["mode"] == "lyapunov" and out["energy_m2ps2"] == tr["energy_m2ps2"][0]
     np.testing.assert_allclose(np.linalg.norm(out["quat_ACH_P_wxyz"]), 1.0, rtol=1e-15)
     sun = controller.sun_state(0.0)
     dcm = sun["dcm_ACH_N"]

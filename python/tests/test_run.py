@@ -33,7 +33,7 @@ def test_run_matches_the_command_line_bit_for_bit(scratch):
     table = read_csv(scratch / "trajectory.csv")
     assert set(table) == set(result.trajectory)
     for name, column in table.items():
-        if name == "elements_status":
+        if name in ("elements_status", "control_mode"):
             assert list(result.trajectory[name]) == column
         else:  # the CSV holds the shortest round-trip form: parsing it gives the same doubles
             np.testing.assert_array_equal(result.trajectory[name], np.array(column, dtype=float), err_msg=name)

@@ -17,6 +17,7 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
   s.elementsRefStatus = orbit::elementsFromCartesian(s.r_SA_ACH - control::referenceOrigin_ACH(p), s.v_SA_ACH, p.mu, s.elementsRef);
   s.alpha = held.alpha;
   s.beta = held.beta;
+  s.mode = held.mode;
   s.chi_ACH = held.chi_ACH;
   s.V = now.V;
   // Control part of dV/dt at this state under the command in force (truth SRP of the held attitude).

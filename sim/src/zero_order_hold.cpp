@@ -69,6 +69,7 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   // [-] alpha within this fraction of alpha_max counts as at the limit (the law returns it exactly).
   constexpr double kAtLimitFraction = 1.0 - 1e-12;
   if (p.controlEnabled && held_.alpha >= p.alphaMax * kAtLimitFraction) ++stats_.alphaAtLimit;
+  if (held_.mode == control::ControlMode::kEscapeGuard) ++stats_.escapeGuardUpdates;
   executedAlpha_ = held_.alpha;
   executedBeta_ = held_.beta;
   if (err.pointingSigma > 0.0 || !err.pointingBias_ACH.isZero()) {

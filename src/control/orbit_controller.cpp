@@ -30,6 +30,10 @@ ParamStatus OrbitController::configure(const ControllerParams& p) noexcept {
   }
   if (!(r.a > 0.0)) return {Status::kInvalidParameter, "reference.a", "must be > 0"};
   if (!(r.e > 0.0) || !(r.e < 1.0)) return {Status::kInvalidParameter, "reference.e", "must be in (0, 1)"};
+  if (!std::isfinite(p.escapeGuardApoapsis) || p.escapeGuardApoapsis < 0.0 ||
+      (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= r.a * (1.0 + r.e))) {
+    return {Status::kInvalidParameter, "escapeGuardApoapsis", "must be 0 (off) or above the reference apoapsis a_r (1 + e_r)"};
+  }
   if (!(r.i > 0.0) || !(r.i < kPi)) return {Status::kInvalidParameter, "reference.i", "must be in (0, 180) deg"};
   params_ = p;
   xRef_ << r.a, r.e, r.i, r.omega, r.raan;
@@ -65,6 +69,33 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
 
   out.elementsStatus = elementsFromCartesian(out.r_SA_ACH - controllerOrigin_ACH(params_), out.v_SA_ACH, params_.mu, out.elements);
   if (out.elementsStatus == Status::kNonFinite) return Status::kNonFinite;
+  const double r = out.r_SA_ACH.norm();
+  out.energy = 0.5 * out.v_SA_ACH.squaredNorm() - params_.mu / r;
+
+  // Escape guard: unbound, or apoapsis r_a = -mu/E - r_p... written without elements as
+  // r_a = a (1 + e) with a = -mu / (2E), e from the angular momentum (h^2 = mu a (1 - e^2)).
+  if (params_.escapeGuardApoapsis > 0.0) {
+    bool guard = out.energy >= 0.0;
+    if (!guard) {
+      const double a = -params_.mu / (2.0 * out.energy);
+      const double h2 = out.r_SA_ACH.cross(out.v_SA_ACH).squaredNorm();
+      const double e = std::sqrt(std::max(0.0, 1.0 - h2 / (params_.mu * a)));
+      guard = a * (1.0 + e) > params_.escapeGuardApoapsis;
+    }
+    if (guard) {
+      out.mode = ControlMode::kEscapeGuard;
+      out.chi_ACH = -out.v_SA_ACH;
+      AttitudeCommand cmd;
+      const Status st = law_.solve(out.chi_ACH, cmd);
+      if (st == Status::kNonFinite) return st;
+      out.alpha = cmd.alpha;
+      out.beta = cmd.beta;
+      out.vDotControl = cmd.jPerG0 * out.g0;  // [m^2/s^3] here: dE/dt of the command
+      attitudeFrames(cmd.alpha, cmd.beta, out);
+      out.a_srp_ACH = srp_.accelerationACH(cmd.alpha, cmd.beta, in.sun.d);
+      return st;
+    }
+  }
 
   GainInput gi;
   gi.x << out.elements.a, out.elements.e, out.elements.i, out.elements.omega, out.elements.raan;

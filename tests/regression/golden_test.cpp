@@ -51,24 +51,26 @@ TEST(Golden, S2TwoDayTrajectoryMatchesTheCommittedOne) {
       {"omega_rad", 1e-8},  {"raan_rad", 1e-9},   {"alpha_rad", 1e-7}, {"beta_rad", 1e-7},  {"d_sun_m", 1.0},
       {"g0_mps2", 1e-18},   {"t_day", 1e-12},     {"f_rad", 1e-8},     {"r_m", 1e-3},       {"energy_m2ps2", 1e-12},
       {"a_ref_m", 1e-3},    {"e_ref", 1e-9},      {"i_ref_rad", 1e-9}, {"omega_ref_rad", 1e-8}, {"raan_ref_rad", 1e-9}};
+  const auto isText = [](const std::string& c) { return c == "elements_status" || c == "control_mode"; };
   const std::map<std::string, double> relTol = {{"V", 1e-6}, {"chi_x", 1e-6}, {"chi_y", 1e-6}, {"chi_z", 1e-6},
                                                 {"vdot_control", 1e-6}};
   for (const std::string& column : golden[0]) {
-    EXPECT_TRUE(absTol.count(column) + relTol.count(column) == 1 || column == "elements_status")
+    EXPECT_TRUE(absTol.count(column) + relTol.count(column) == 1 || isText(column))
         << "column " << column << " has no tolerance";
   }
   // Relative columns are compared against the column's largest magnitude (chi has components
   // that are rounding noise next to the others).
   std::vector<double> colMax(golden[0].size(), 0.0);
   for (std::size_t i = 1; i < golden.size(); ++i) {
-    for (std::size_t k = 0; k + 1 < golden[0].size(); ++k) colMax[k] = std::max(colMax[k], std::abs(std::stod(golden[i][k])));
+    for (std::size_t k = 0; k < golden[0].size(); ++k)
+      if (!isText(golden[0][k])) colMax[k] = std::max(colMax[k], std::abs(std::stod(golden[i][k])));
   }
   for (std::size_t i = 1; i < golden.size(); ++i) {
     ASSERT_EQ(golden[i].size(), golden[0].size());
     ASSERT_EQ(fresh[i].size(), golden[0].size());
     for (std::size_t k = 0; k < golden[0].size(); ++k) {
       const std::string& column = golden[0][k];
-      if (column == "elements_status") {
+      if (isText(column)) {
         EXPECT_EQ(fresh[i][k], golden[i][k]) << "row " << i;
         continue;
       }

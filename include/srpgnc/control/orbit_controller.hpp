@@ -29,6 +29,14 @@ enum class ElementOrigin {
 inline constexpr std::array<EnumName<ElementOrigin>, 2> kElementOriginNames{{{ElementOrigin::kCentre, "centre"},
                                                                              {ElementOrigin::kShifted, "shifted"}}};
 
+//! What the command of an update was chosen for.
+enum class ControlMode {
+  kLyapunov,     //!< the Lyapunov / Q-law command (Eq. 9 with the gain's chi)
+  kEscapeGuard,  //!< escape guard: the attitude that removes orbital energy fastest (chi = -v)
+};
+inline constexpr std::array<EnumName<ControlMode>, 2> kControlModeNames{{{ControlMode::kLyapunov, "lyapunov"},
+                                                                         {ControlMode::kEscapeGuard, "escape_guard"}}};
+
 struct ControllerParams {
   double mu = 0.0;                      //!< [m^3/s^2] gravitational parameter of the body, > 0
   srp::OpticalSrpParams srp{};          //!< spacecraft optical properties and sigma
@@ -40,6 +48,10 @@ struct ControllerParams {
   ElementOrigin origin = ElementOrigin::kUnset;    //!< must be chosen (docs/control.md)
   orbit::OrbitalElements reference{};   //!< target elements about the shifted origin (ACH axes)
   double xOffset = 0.0;                 //!< [m] shifted origin at xOffset x_ACH from the body centre
+  //! [m] escape guard (docs/control.md): when the osculating orbit about the body centre is
+  //! unbound or its apoapsis radius exceeds this, the command is the attitude that makes
+  //! dE/dt = v . a_srp smallest (the attitude law with chi = -v); 0 (the paper): off.
+  double escapeGuardApoapsis = 0.0;
 };
 
 struct ControllerInput {
@@ -65,6 +77,8 @@ struct ControllerOutput {
   Vec3 r_SA_ACH = Vec3::Zero();                 //!< [m] position in ACH axes (about the centre)
   Vec3 v_SA_ACH = Vec3::Zero();                 //!< [m/s] inertial velocity in ACH axes
   Vec3 a_srp_ACH = Vec3::Zero();                //!< [m/s^2] SRP acceleration of the command
+  ControlMode mode = ControlMode::kLyapunov;    //!< what the command was chosen for
+  double energy = 0.0;                          //!< [m^2/s^2] osculating two-body energy about the centre
 };
 
 //! [m] origin of the reference orbit in ACH axes: x_offset x_ACH from the body centre (Eq. 22).

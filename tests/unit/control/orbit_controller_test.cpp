@@ -197,3 +197,66 @@ TEST(OrbitController, RejectsBadConfiguration) {
     EXPECT_EQ(ctrl.step(test::stationkeepingInput(), out), Status::kNotConfigured) << b.name;
   }
 }
+
+TEST(OrbitController, EscapeGuardSwitchesOnTheApoapsisAndRemovesEnergyFastest) {
+  // Oracles: the apoapsis from the project's elements about the centre (a (1 + e)) for the
+  // switch; a brute-force (alpha, beta) grid over the cone for the command: no admissible
+  // attitude gives a smaller dE/dt = v . a_srp.
+  control::ControllerParams p = test::stationkeepingParams();
+  const control::ControllerInput in = test::stationkeepingInput(0.008);  // +8 mm/s: apoapsis about 5 km
+  frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(in.sun);
+  const Vec3 r = ach.dcm_ACH_N * in.r_SA_N, v = ach.dcm_ACH_N * in.v_SA_N;
+  orbit::OrbitalElements el;
+  ASSERT_EQ(orbit::elementsFromCartesian(r, v, p.mu, el), Status::kOk);
+  const double apoapsis = el.a * (1.0 + el.e);
+  ASSERT_GT(apoapsis, 4000.0);
+
+  control::OrbitController off;
+  ASSERT_TRUE(off.configure(p).ok());
+  control::ControllerOutput outOff;
+  (void)off.step(in, outOff);
+  EXPECT_EQ(outOff.mode, control::ControlMode::kLyapunov);
+
+  for (const double threshold : {apoapsis * 1.001, apoapsis * 0.999}) {
+    p.escapeGuardApoapsis = threshold;
+    control::OrbitController c;
+    ASSERT_TRUE(c.configure(p).ok());
+    control::ControllerOutput out;
+    ASSERT_EQ(c.step(in, out), Status::kOk);
+    if (threshold > apoapsis) {
+      EXPECT_EQ(out.mode, control::ControlMode::kLyapunov);
+      EXPECT_EQ(out.alpha, outOff.alpha);
+      EXPECT_EQ(out.beta, outOff.beta);
+      continue;
+    }
+    EXPECT_EQ(out.mode, control::ControlMode::kEscapeGuard);
+    EXPECT_NEAR(out.energy, 0.5 * v.squaredNorm() - p.mu / r.norm(), 1e-18);
+    const double dEdt = v.dot(out.a_srp_ACH);
+    double best = 1e300;
+    for (int ia = 0; ia <= 300; ++ia) {
+      for (int ib = 0; ib < 720; ++ib) {
+        const double alpha = p.alphaMax * ia / 300.0, beta = -kPi + 2.0 * kPi * ib / 720.0;
+        best = std::min(best, v.dot(c.srp().accelerationACH(alpha, beta, in.sun.d)));
+      }
+    }
+    EXPECT_LE(dEdt, best + 1e-6 * std::abs(best)) << "grid found a smaller dE/dt";
+    EXPECT_GT(dEdt, best - 1e-3 * std::abs(best)) << "the grid is fine enough to come within 0.1 %";
+    EXPECT_LT(dEdt, 0.0);  // SRP can remove energy here
+  }
+  // Unbound (E >= 0): the guard whatever the threshold.
+  control::ControllerInput fast = in;
+  fast.v_SA_N *= 2.0;
+  p.escapeGuardApoapsis = 1e7;
+  control::OrbitController c;
+  ASSERT_TRUE(c.configure(p).ok());
+  control::ControllerOutput out;
+  (void)c.step(fast, out);
+  EXPECT_GT(out.energy, 0.0);
+  EXPECT_EQ(out.mode, control::ControlMode::kEscapeGuard);
+  // A guard at or below the reference apoapsis would fight stationkeeping: rejected.
+  p.escapeGuardApoapsis = p.reference.a * (1.0 + p.reference.e);
+  control::OrbitController bad;
+  EXPECT_EQ(std::string(bad.configure(p).field), "escapeGuardApoapsis");
+  p.escapeGuardApoapsis = -1.0;
+  EXPECT_FALSE(bad.configure(p).ok());
+}

@@ -1,6 +1,7 @@
 #pragma once
 //! Files a run writes: trajectory.csv, streamed sample by sample as an observer of the loop
 //! (columns documented in scenarios/README.md), and summary.json.
+#include <array>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -10,12 +11,14 @@
 
 namespace srpgnc::io {
 
-//! Column names of trajectory.csv, in order.
+//! Column names of trajectory.csv, in order: the numbers, then kTrajectoryTextColumns of text.
 [[nodiscard]] const std::vector<std::string>& trajectoryColumns();
+inline constexpr std::size_t kTrajectoryTextColumns = 2;  //!< elements_status, control_mode
 
-//! The numbers of one row, in the order of trajectoryColumns() (the last column, the elements
-//! status, is text and not among them).
+//! The numbers of one row, in the order of trajectoryColumns() (the text columns not among them).
 [[nodiscard]] std::vector<double> trajectoryRow(const sim::Sample& s);
+//! The text columns of one row.
+[[nodiscard]] std::array<const char*, kTrajectoryTextColumns> trajectoryText(const sim::Sample& s);
 
 //! Streams samples to trajectory.csv; only finite numbers ever reach it (the loop stops at a
 //! non-finite sample with an event).

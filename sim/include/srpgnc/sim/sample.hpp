@@ -22,6 +22,7 @@ struct Sample {
   double dSun = 0.0;                       //!< [m]
   double g0 = 0.0;                         //!< [m/s^2]
   double energy = 0.0;                     //!< [m^2/s^2] osculating two-body energy about the centre
+  control::ControlMode mode = control::ControlMode::kLyapunov;  //!< what the command in force was chosen for
 };
 
 //! The sample of state y at t under the command held (the controller's diagnostics at the row's

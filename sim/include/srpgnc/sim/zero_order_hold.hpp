@@ -15,6 +15,7 @@ inline constexpr std::size_t kStatusCount = static_cast<std::size_t>(Status::kNo
 struct ControlStats {
   long updates = 0;
   long alphaAtLimit = 0;                     //!< updates with alpha = alpha_max (control on)
+  long escapeGuardUpdates = 0;               //!< updates commanded by the escape guard
   std::array<long, kStatusCount> statusCounts{};  //!< updates per controller Status (cause kept)
   [[nodiscard]] long count(Status s) const noexcept { return statusCounts[static_cast<std::size_t>(s)]; }
 };
