@@ -74,6 +74,27 @@ py::array_t<double> vec3(const Vec3& v) {
   return out;
 }
 
+//! f(k, point) for every row of r (N, 3), without the GIL; ValueError naming the first row
+//! whose status f returns is not kOk.
+template <class F>
+void forEachPoint(const Array& r, F f) {
+  const std::size_t n = rowsOf(r, 3, "r");
+  const double* in = r.data();
+  Status bad = Status::kOk;
+  std::size_t badRow = 0;
+  {
+    py::gil_scoped_release release;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Status st = f(k, Vec3(in[3 * k], in[3 * k + 1], in[3 * k + 2]));
+      if (st != Status::kOk && bad == Status::kOk) {
+        bad = st;
+        badRow = k;
+      }
+    }
+  }
+  if (bad != Status::kOk) throw py::value_error(rowError("r", badRow, bad));
+}
+
 //! --- run ---------------------------------------------------------------------------------
 py::tuple runScenario(const std::string& pathOrText, bool isText, const std::string& baseDir) {
   io::Scenario sc = scenarioOf(pathOrText, isText, baseDir);
@@ -159,45 +180,23 @@ class PyShGravity {
     }
   }
   Array acceleration(const Array& r) const {
-    const std::size_t n = rowsOf(r, 3, "r");
-    Array out = newArray(n, 3);
-    const double* in = r.data();
+    Array out = newArray(rowsOf(r, 3, "r"), 3);
     double* o = out.mutable_data();
-    Status bad = Status::kOk;
-    std::size_t badRow = 0;
-    {
-      py::gil_scoped_release release;
-      for (std::size_t k = 0; k < n; ++k) {
-        Vec3 a;
-        const Status st = field_.acceleration(Vec3(in[3 * k], in[3 * k + 1], in[3 * k + 2]), a);
-        if (st == Status::kNonFinite && bad == Status::kOk) {
-          bad = st;
-          badRow = k;
-        }
-        for (int j = 0; j < 3; ++j) o[3 * k + static_cast<std::size_t>(j)] = a(j);
-      }
-    }
-    if (bad != Status::kOk) throw py::value_error(rowError("r", badRow, bad));
+    forEachPoint(r, [&](std::size_t k, const Vec3& p) {
+      Vec3 a;
+      const Status st = field_.acceleration(p, a);
+      for (int j = 0; j < 3; ++j) o[3 * k + static_cast<std::size_t>(j)] = a(j);
+      return st == Status::kInsideReferenceSphere ? Status::kOk : st;  // inside R: the value is still returned
+    });
     return out;
   }
   Array potential(const Array& r) const {
-    const std::size_t n = rowsOf(r, 3, "r");
-    Array out(static_cast<py::ssize_t>(n));
-    const double* in = r.data();
+    Array out(static_cast<py::ssize_t>(rowsOf(r, 3, "r")));
     double* o = out.mutable_data();
-    Status bad = Status::kOk;
-    std::size_t badRow = 0;
-    {
-      py::gil_scoped_release release;
-      for (std::size_t k = 0; k < n; ++k) {
-        const Status st = field_.potential(Vec3(in[3 * k], in[3 * k + 1], in[3 * k + 2]), o[k]);
-        if (st == Status::kNonFinite && bad == Status::kOk) {
-          bad = st;
-          badRow = k;
-        }
-      }
-    }
-    if (bad != Status::kOk) throw py::value_error(rowError("r", badRow, bad));
+    forEachPoint(r, [&](std::size_t k, const Vec3& p) {
+      const Status st = field_.potential(p, o[k]);
+      return st == Status::kInsideReferenceSphere ? Status::kOk : st;
+    });
     return out;
   }
   int degree() const { return field_.degree(); }
@@ -216,26 +215,15 @@ class PyPolyhedronGravity {
   }
   //! Rows of (potential, ax, ay, az).
   Array evaluate(const Array& r) const {
-    const std::size_t n = rowsOf(r, 3, "r");
-    Array out = newArray(n, 4);
-    const double* in = r.data();
+    Array out = newArray(rowsOf(r, 3, "r"), 4);
     double* o = out.mutable_data();
-    Status bad = Status::kOk;
-    std::size_t badRow = 0;
-    {
-      py::gil_scoped_release release;
+    forEachPoint(r, [&](std::size_t k, const Vec3& p) {
       gravity::PolyhedronEvaluation ev;
-      for (std::size_t k = 0; k < n; ++k) {
-        const Status st = model_->gravity().evaluate(Vec3(in[3 * k], in[3 * k + 1], in[3 * k + 2]), ev);
-        if (st != Status::kOk && bad == Status::kOk) {
-          bad = st;
-          badRow = k;
-        }
-        o[4 * k] = ev.potential;
-        for (int j = 0; j < 3; ++j) o[4 * k + 1 + static_cast<std::size_t>(j)] = ev.acceleration(j);
-      }
-    }
-    if (bad != Status::kOk) throw py::value_error(rowError("r", badRow, bad));
+      const Status st = model_->gravity().evaluate(p, ev);
+      o[4 * k] = ev.potential;
+      for (int j = 0; j < 3; ++j) o[4 * k + 1 + static_cast<std::size_t>(j)] = ev.acceleration(j);
+      return st;
+    });
     return out;
   }
   double volume() const { return model_->volume(); }
