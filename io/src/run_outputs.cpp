@@ -35,6 +35,7 @@ const std::vector<std::string>& trajectoryColumns() {
       "alpha_rad",    "beta_rad",      "V",             "chi_x",       "chi_y",           "chi_z",
       "d_sun_m",      "g0_mps2",       "t_day",         "f_rad",       "r_m",             "energy_m2ps2",
       "vdot_control", "a_ref_m",       "e_ref",         "i_ref_rad",   "omega_ref_rad",   "raan_ref_rad",
+      "alpha_actual_rad", "beta_actual_rad",
       "elements_status", "control_mode"};
   return kColumns;
 }
@@ -46,7 +47,8 @@ std::vector<double> trajectoryRow(const sim::Sample& s) {
           s.v_SA_ACH.z(), el.a,         el.e,           el.i,           el.omega,              el.raan,
           s.alpha,      s.beta,         s.V,            s.chi_ACH.x(),  s.chi_ACH.y(),         s.chi_ACH.z(),
           s.dSun,       s.g0,           secondsToDays(s.t), el.f,       s.r_SA_ACH.norm(),     s.energy,
-          s.vDotControl, ref.a,         ref.e,          ref.i,          ref.omega,             ref.raan};
+          s.vDotControl, ref.a,         ref.e,          ref.i,          ref.omega,             ref.raan,
+          s.alphaActual, s.betaActual};
 }
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path)
@@ -196,7 +198,8 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                  {"srp", cfg.truth.srp},
                  {"sigma_m2_per_kg", cfg.truth.srpParams.sigma},
                  {"alpha_max_deg", radToDeg(cp.alphaMax)},
-                 {"escape_guard_apoapsis_km", mToKm(cp.escapeGuardApoapsis)}};
+                 {"escape_guard_apoapsis_km", mToKm(cp.escapeGuardApoapsis)},
+                 {"max_slew_rate_deg_s", radToDeg(cfg.truth.maxSlewRate)}};
   j["numerical_error"] = r.failed() ? Json(r.failureMessage()) : Json(nullptr);
   j["wall_s"] = r.wallSeconds;
   return dumpJson(j);

@@ -205,6 +205,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     cfg.truth.srpParams.epsBack = m.requireDouble("eps_back", Range::closed(0.0, 1.0));
     if (cfg.truth.srpParams.epsFront + cfg.truth.srpParams.epsBack <= 0.0) m.fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
     cfg.truth.srpParams.lambertian = m.optionalDouble("lambertian", kLambertianCoefficient, Range::closed(0.0, 1.0));
+    cfg.truth.maxSlewRate = degToRad(m.optionalDouble("max_slew_rate_deg_s", 0.0, Range::closed(0.0, 180.0)));
     cfg.controller.alphaMax = degToRad(m.requireDouble("alpha_max_deg", bounds::kAlphaMax_deg));
     m.finish();
   }

@@ -18,6 +18,7 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
   s.alpha = held.alpha;
   s.beta = held.beta;
   s.mode = held.mode;
+  dynamics.attitudeAt(t, s.alphaActual, s.betaActual);
   s.chi_ACH = held.chi_ACH;
   s.V = now.V;
   // Control part of dV/dt at this state under the command in force (truth SRP of the held attitude).

@@ -35,6 +35,7 @@ void checkConfig(const SimConfig& c) {
           cat("starts inside the body (|r0| = ", str(r0), " m <= impact radius ", str(c.events.impactRadius), " m)"));
   require(r0 < c.events.escapeRadius, "events.escapeRadius",
           cat("(", str(c.events.escapeRadius), " m) must exceed the initial radius ", str(r0), " m"));
+  require(std::isfinite(c.truth.maxSlewRate) && c.truth.maxSlewRate >= 0.0, "truth.maxSlewRate", "must be finite and >= 0 (0: at once)");
   switch (c.truth.gravity) {
     case GravityModel::kPointMass: break;
     case GravityModel::kSphericalHarmonics:

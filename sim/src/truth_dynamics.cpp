@@ -4,6 +4,9 @@
 #include "srpgnc/gravity/point_mass.hpp"
 #include "srpgnc/gravity/solar_tide.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace srpgnc::sim {
 
 namespace {
@@ -18,6 +21,40 @@ TruthDynamics::TruthDynamics(const SimConfig& config) : config_(&config), mu_(co
   require(spin_.configure(config.body.rotation), "body.rotation");
   require(srp_.configure(config.truth.srpParams), "truth.srpParams");
   if (config.truth.gravity == GravityModel::kSphericalHarmonics) require(sh_.configure(config.truth.field), "truth.field");
+}
+
+void TruthDynamics::hold(double t, double alpha, double beta) noexcept {
+  const double rate = config_->truth.maxSlewRate;
+  if (rate > 0.0 && slew_.started) {
+    double a0 = alpha_, b0 = beta_;
+    attitudeAt(t, a0, b0);
+    const Vec3 from = srp::panelNormalACH(a0, b0), to = srp::panelNormalACH(alpha, beta);
+    const Vec3 ortho = to - from.dot(to) * from;  // the part of the target normal to `from`
+    const double angle = std::atan2(ortho.norm(), from.dot(to));
+    slew_.t0 = t;
+    slew_.from = from;
+    slew_.rate = rate;
+    slew_.duration = angle > 0.0 ? angle / rate : 0.0;
+    slew_.across = angle > 0.0 ? Vec3(ortho / ortho.norm()) : Vec3::Zero();
+  }
+  slew_.started = true;
+  alpha_ = alpha;
+  beta_ = beta;
+}
+
+void TruthDynamics::attitudeAt(double t, double& alpha, double& beta) const noexcept {
+  if (!(t < slew_.t0 + slew_.duration)) {
+    alpha = alpha_;
+    beta = beta_;
+    return;
+  }
+  // On the great circle from `from` towards the target, phi = rate (t - t0) from `from`. The
+  // cone alpha <= alpha_max is a spherical cap smaller than a hemisphere, hence convex: the
+  // arc stays inside it.
+  const double phi = slew_.rate * std::max(0.0, t - slew_.t0);
+  const Vec3 n = std::cos(phi) * slew_.from + std::sin(phi) * slew_.across;
+  alpha = std::acos(std::clamp(-n.x(), -1.0, 1.0));
+  beta = std::atan2(n.y(), n.z());
 }
 
 void TruthDynamics::beginSegment(double t0, double t1) noexcept {
@@ -80,7 +117,11 @@ Vec3 TruthDynamics::acceleration(double t, const Vec3& r_N) const noexcept {
     }
   }
   if (truth.solarTide) a_N += gravity::solarTidalAcceleration(config_->body.orbit.muSun, r_N, c.sun.r_AO_N);
-  if (truth.srp) a_N += c.dcm_ACH_N.transpose() * srp_.accelerationACH(alpha_, beta_, c.sun.d);
+  if (truth.srp) {
+    double alpha = alpha_, beta = beta_;
+    if (t < slew_.t0 + slew_.duration) attitudeAt(t, alpha, beta);
+    a_N += c.dcm_ACH_N.transpose() * srp_.accelerationACH(alpha, beta, c.sun.d);
+  }
   return a_N;
 }
 

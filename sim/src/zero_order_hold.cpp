@@ -85,7 +85,7 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
     if (executedAlpha_ > 0.5 * kPi) executedAlpha_ = 0.5 * kPi;
     executedBeta_ = std::atan2(m.y(), m.z());
   }
-  dynamics_.hold(executedAlpha_, executedBeta_);
+  dynamics_.hold(t, executedAlpha_, executedBeta_);
   return st;
 }
 

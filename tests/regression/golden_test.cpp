@@ -50,7 +50,8 @@ TEST(Golden, S2TwoDayTrajectoryMatchesTheCommittedOne) {
       {"vy_ACH_mps", 1e-9}, {"vz_ACH_mps", 1e-9}, {"a_m", 1e-3},       {"e", 1e-9},         {"i_rad", 1e-9},
       {"omega_rad", 1e-8},  {"raan_rad", 1e-9},   {"alpha_rad", 1e-7}, {"beta_rad", 1e-7},  {"d_sun_m", 1.0},
       {"g0_mps2", 1e-18},   {"t_day", 1e-12},     {"f_rad", 1e-8},     {"r_m", 1e-3},       {"energy_m2ps2", 1e-12},
-      {"a_ref_m", 1e-3},    {"e_ref", 1e-9},      {"i_ref_rad", 1e-9}, {"omega_ref_rad", 1e-8}, {"raan_ref_rad", 1e-9}};
+      {"a_ref_m", 1e-3},    {"e_ref", 1e-9},      {"i_ref_rad", 1e-9}, {"omega_ref_rad", 1e-8}, {"raan_ref_rad", 1e-9},
+      {"alpha_actual_rad", 1e-7}, {"beta_actual_rad", 1e-7}};
   const auto isText = [](const std::string& c) { return c == "elements_status" || c == "control_mode"; };
   const std::map<std::string, double> relTol = {{"V", 1e-6}, {"chi_x", 1e-6}, {"chi_y", 1e-6}, {"chi_z", 1e-6},
                                                 {"vdot_control", 1e-6}};

@@ -6,13 +6,20 @@
 // without any YAML: a SimConfig filled in C++ as a user would.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <array>
 #include <functional>
+#include <memory>
+#include <vector>
 
 #include "srpgnc/control/orbit_controller.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/sim/truth_dynamics.hpp"
+#include "srpgnc/gravity/point_mass.hpp"
+#include "srpgnc/gravity/solar_tide.hpp"
+#include "srpgnc/srp/optical_srp.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "bennu_fixture.hpp"
 #include "test_meshes.hpp"
@@ -169,4 +176,78 @@ TEST(TruthDynamics, SegmentInterpolationOfTheSunChangesNothingTheDynamicsSee) {
   EXPECT_LT(worstAxis, 1e-12);
   EXPECT_LT(worstR, 2e-2);
   EXPECT_LT(worstV, 1e-4);
+}
+
+TEST(TruthDynamics, SlewFollowsTheGreatCircleAtTheRateLimit) {
+  // Oracle: the closed form of a slew between two panel normals n1, n2 at rate w: at t0 + dt the
+  // normal is at angle w dt from n1 in the plane of n1 and n2, it reaches n2 at angle/w and stays.
+  SimConfig c = s2PointMass();
+  c.truth.maxSlewRate = 0.05 * kDegToRad;
+  TruthDynamics dyn(c);
+  const double a1 = 0.1, b1 = 0.3, a2 = 0.25, b2 = -2.0;
+  dyn.hold(0.0, a1, b1);  // the first attitude is set at once
+  double alpha = 0.0, beta = 0.0;
+  dyn.attitudeAt(10.0, alpha, beta);
+  EXPECT_EQ(alpha, a1);
+  EXPECT_EQ(beta, b1);
+  dyn.hold(100.0, a2, b2);
+  const Vec3 n1 = srp::panelNormalACH(a1, b1), n2 = srp::panelNormalACH(a2, b2);
+  const double angle = std::acos(n1.dot(n2));
+  const double duration = angle / c.truth.maxSlewRate;
+  ASSERT_GT(duration, 300.0);  // longer than a control period: the next hold starts mid-slew
+  const Vec3 normal = n1.cross(n2).normalized();
+  for (const double dt : {0.0, 50.0, 0.5 * duration, duration - 1.0}) {
+    dyn.attitudeAt(100.0 + dt, alpha, beta);
+    const Vec3 n = srp::panelNormalACH(alpha, beta);
+    EXPECT_NEAR(std::acos(std::clamp(n.dot(n1), -1.0, 1.0)), c.truth.maxSlewRate * dt, 1e-9) << dt;
+    EXPECT_NEAR(n.dot(normal), 0.0, 1e-12) << "on the great circle";
+    EXPECT_LE(alpha, std::max(a1, a2) + 1e-12) << "inside the cone";
+  }
+  dyn.attitudeAt(100.0 + duration + 1.0, alpha, beta);
+  EXPECT_EQ(alpha, a2);
+  EXPECT_EQ(beta, b2);
+  // A new command mid-slew starts from where the panel is.
+  dyn.hold(200.0, a1, b1);
+  dyn.attitudeAt(200.0, alpha, beta);
+  EXPECT_NEAR(std::acos(std::clamp(srp::panelNormalACH(alpha, beta).dot(n1), -1.0, 1.0)), c.truth.maxSlewRate * 100.0, 1e-9);
+  // The SRP force follows the slewing normal.
+  const TimeTerms& terms = dyn.at(250.0);
+  dyn.attitudeAt(250.0, alpha, beta);
+  const Vec3 r(2000.0, 0.0, 0.0);
+  const Vec3 expected = gravity::pointMassAcceleration(4.0, r) +
+                        gravity::solarTidalAcceleration(c.body.orbit.muSun, r, terms.sun.r_AO_N) +
+                        terms.dcm_ACH_N.transpose() * dyn.srp().accelerationACH(alpha, beta, terms.sun.d);
+  EXPECT_LT((dyn.acceleration(250.0, r) - expected).norm(), 1e-20);
+}
+
+TEST(Simulate, AFastSlewIsTheZeroOrderHold) {
+  // Limiting case: an open-loop schedule that alternates the pitch between 0 and 15 deg at every
+  // update. At 1000 deg/s the panel gets there in 15 ms and the run matches the instantaneous
+  // hold to the integrator's tolerance (measured 9e-6 m after two days); at 0.01 deg/s a 15 deg
+  // slew takes 1500 s, longer than the 300 s period, and the orbit differs by hundreds of metres.
+  SimConfig c = s2PointMass();
+  auto schedule = std::make_shared<std::vector<std::array<double, 2>>>();
+  for (int k = 0; k < 600; ++k) schedule->push_back({k % 2 == 0 ? 0.0 : 15.0 * kDegToRad, 0.3});
+  c.commandSchedule = schedule;
+  const SimResult base = simulate(c);
+  c.truth.maxSlewRate = 1000.0 * kDegToRad;
+  const SimResult quick = simulate(c);
+  c.truth.maxSlewRate = 0.01 * kDegToRad;
+  const SimResult slow = simulate(c);
+  ASSERT_EQ(base.samples.size(), quick.samples.size());
+  ASSERT_EQ(base.samples.size(), slow.samples.size());
+  const double dQuick = (quick.samples.back().r_SA_ACH - base.samples.back().r_SA_ACH).norm();
+  const double dSlow = (slow.samples.back().r_SA_ACH - base.samples.back().r_SA_ACH).norm();
+  std::printf("final |dr| after 2 d: 1000 deg/s %.2e m, 0.01 deg/s %.2e m\n", dQuick, dSlow);
+  EXPECT_LT(dQuick, 2e-2);
+  EXPECT_GT(dSlow, 1.0);
+  // Closed form at 0.01 deg/s: each 300 s period turns the panel by 3 deg towards the command,
+  // which then reverses: the pitch stays in [0, 3] deg and lags the 15 deg commands by >= 12 deg.
+  double lag = 0.0, highest = 0.0;
+  for (const Sample& s : slow.samples) {
+    lag = std::max(lag, std::abs(s.alphaActual - s.alpha));
+    highest = std::max(highest, s.alphaActual);
+  }
+  EXPECT_LE(highest, 3.0 * kDegToRad + 1e-9);
+  EXPECT_GE(lag, 12.0 * kDegToRad - 1e-9);
 }

@@ -15,6 +15,7 @@ struct Sample {
   orbit::OrbitalElements elementsRef{};
   Status elementsRefStatus = Status::kOk;
   double alpha = 0.0, beta = 0.0;          //!< [rad] command in force
+  double alphaActual = 0.0, betaActual = 0.0;  //!< [rad] the panel's attitude (differs while slewing)
   Vec3 chi_ACH = Vec3::Zero();             //!< chi the command in force was computed from
   double V = 0.0;                          //!< Lyapunov function at the row's state (0 when singular)
   double vDotControl = 0.0;                //!< [V/s] control part of dV/dt at the row's state, command in force

@@ -48,6 +48,9 @@ struct TruthModel {
   bool solarTide = true;                      //!< differential solar gravity
   bool srp = true;                            //!< optical SRP of the commanded attitude
   srp::OpticalSrpParams srpParams{};          //!< truth optical properties and sigma
+  //! [rad/s] the panel normal turns from its attitude to a new command along the great circle
+  //! at this rate (and the SRP force follows it); 0: at once (the paper's zero-order hold).
+  double maxSlewRate = 0.0;
 };
 
 struct EventConfig {

@@ -25,11 +25,13 @@ class TruthDynamics {
   //! Configure every model of `config.truth` and `config.body`; throws ConfigError naming the field.
   explicit TruthDynamics(const SimConfig& config);
 
-  //! The attitude the SRP force follows (zero-order hold).
-  void hold(double alpha, double beta) noexcept {
-    alpha_ = alpha;
-    beta_ = beta;
-  }
+  //! The attitude the SRP force follows from t on (zero-order hold of the command): reached at
+  //! once, or with truth.maxSlewRate > 0 along the great circle from the attitude at t at that
+  //! rate (the first hold sets it at once: the run starts in its first attitude).
+  void hold(double t, double alpha, double beta) noexcept;
+
+  //! (alpha, beta) [rad] of the panel normal the SRP force follows at t (>= the last hold's t).
+  void attitudeAt(double t, double& alpha, double& beta) const noexcept;
 
   //! dy/dt = (v, a) at (t, y) in N. Returns 0 (CVODE: success).
   int rhs(double t, const State6& y, State6& dy) const noexcept;
@@ -62,7 +64,15 @@ class TruthDynamics {
   frames::BodyFixedFrame spin_;
   srp::OpticalSrp srp_;
   gravity::ShGravity<kMaxGravityDegree> sh_;
-  double alpha_ = 0.0, beta_ = 0.0;
+  double alpha_ = 0.0, beta_ = 0.0;  //!< the command held (the end of a slew)
+  struct Slew {
+    bool started = false;     //!< a first attitude has been held
+    double t0 = 0.0;          //!< [s] start of the slew
+    double duration = 0.0;    //!< [s] angle / rate (0: no slew under way)
+    Vec3 from = Vec3::Zero();  //!< panel normal at t0 (ACH)
+    Vec3 across = Vec3::Zero();  //!< unit vector normal to `from` towards the target, in their plane
+    double rate = 0.0;        //!< [rad/s]
+  } slew_;
   mutable TimeTerms cache_;
   struct Segment {
     double t0 = 0.0, t1 = -1.0;  //!< [s] empty until beginSegment()
