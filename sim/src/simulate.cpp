@@ -120,9 +120,12 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
     for (long tick = 1; !stopped; ++tick) {
       const double tTick = std::min(static_cast<double>(tick) * config.controlPeriod, config.duration);
       dynamics.beginSegment(t, tTick);
+      const double tSlewEnd = dynamics.slewEnd();  // a kink of the force inside the period: stop there
       while (!stopped) {  // outputs up to the tick
         const double tOut = recorder.nextOutputTime();
-        const bool root = integrator->advance(std::min(tOut, tTick), tTick, t, y) == Integrator::Outcome::kRoot;
+        const bool slewing = tSlewEnd > t && tSlewEnd < tTick && !sameTime(t, tSlewEnd);
+        const double tStop = slewing ? tSlewEnd : tTick;
+        const bool root = integrator->advance(std::min(tOut, tStop), tStop, t, y) == Integrator::Outcome::kRoot;
         if (root) {
           for (int k = 0; k < events.count(); ++k) {
             if (integrator->rootsFound()[static_cast<std::size_t>(k)] != 0) {
@@ -135,6 +138,7 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
           stopped = !recorder.record(t, y, true);
         }
         if (root || sameTime(t, tTick)) break;
+        if (slewing && sameTime(t, tSlewEnd)) integrator->reset(t, y);  // the slew ended: restart past the kink
       }
       if (stopped || t >= config.duration || sameTime(t, config.duration)) break;
       hold.update(t, y);

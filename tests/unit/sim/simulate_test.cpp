@@ -223,7 +223,7 @@ TEST(TruthDynamics, SlewFollowsTheGreatCircleAtTheRateLimit) {
 TEST(Simulate, AFastSlewIsTheZeroOrderHold) {
   // Limiting case: an open-loop schedule that alternates the pitch between 0 and 15 deg at every
   // update. At 1000 deg/s the panel gets there in 15 ms and the run matches the instantaneous
-  // hold to the integrator's tolerance (measured 9e-6 m after two days); at 0.01 deg/s a 15 deg
+  // hold to the integrator's tolerance (measured 6e-4 m after two days); at 0.01 deg/s a 15 deg
   // slew takes 1500 s, longer than the 300 s period, and the orbit differs by hundreds of metres.
   SimConfig c = s2PointMass();
   auto schedule = std::make_shared<std::vector<std::array<double, 2>>>();

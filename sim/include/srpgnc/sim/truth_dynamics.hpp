@@ -30,6 +30,10 @@ class TruthDynamics {
   //! rate (the first hold sets it at once: the run starts in its first attitude).
   void hold(double t, double alpha, double beta) noexcept;
 
+  //! [s] when the slew under way ends (<= the last hold's t when none is): the force has a kink
+  //! there, where simulate() restarts the integrator.
+  [[nodiscard]] double slewEnd() const noexcept { return slew_.t0 + slew_.duration; }
+
   //! (alpha, beta) [rad] of the panel normal the SRP force follows at t (>= the last hold's t).
   void attitudeAt(double t, double& alpha, double& beta) const noexcept;
 
