@@ -86,7 +86,8 @@ srpgnc_add_test_exe(test_control LABEL unit SOURCES
     unit/control/qlaw_gain_test.cpp
     unit/control/constant_gain_test.cpp
     unit/control/frozen_terminator_orbit_test.cpp
-    unit/control/orbit_controller_test.cpp)
+    unit/control/orbit_controller_test.cpp
+    unit/control/deadband_test.cpp)
 # Allocation counting replaces the global operator new: its own executable.
 srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
 

@@ -175,6 +175,9 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
       r.control.updates > 0 ? static_cast<double>(r.control.alphaAtLimit) / static_cast<double>(r.control.updates) : 0.0;
   j["escape_guard_fraction"] =
       r.control.updates > 0 ? static_cast<double>(r.control.escapeGuardUpdates) / static_cast<double>(r.control.updates) : 0.0;
+  j["deadband_fraction"] =
+      r.control.updates > 0 ? static_cast<double>(r.control.deadbandUpdates) / static_cast<double>(r.control.updates) : 0.0;
+  j["attitude_activity_deg_per_day"] = r.tEnd > 0.0 ? radToDeg(r.control.slewAngle) / secondsToDays(r.tEnd) : 0.0;
   j["controller_status_counts"] = statusCountsJson(r.control);
   j["solver"] = {{"method", nameOf(sim::kIntegratorMethodNames, cfg.integrator.method)},
                  {"rtol", cfg.integrator.rtol},
@@ -199,7 +202,9 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                  {"sigma_m2_per_kg", cfg.truth.srpParams.sigma},
                  {"alpha_max_deg", radToDeg(cp.alphaMax)},
                  {"escape_guard_apoapsis_km", mToKm(cp.escapeGuardApoapsis)},
-                 {"max_slew_rate_deg_s", radToDeg(cfg.truth.maxSlewRate)}};
+                 {"max_slew_rate_deg_s", radToDeg(cfg.truth.maxSlewRate)},
+                 {"deadband_a_m", cp.deadband.bandA},
+                 {"deadband_e", cp.deadband.bandE}};
   j["numerical_error"] = r.failed() ? Json(r.failureMessage()) : Json(nullptr);
   j["wall_s"] = r.wallSeconds;
   return dumpJson(j);

@@ -305,6 +305,11 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     }
     // 0: off (the paper's law); checked against the reference apoapsis by configure().
     p.escapeGuardApoapsis = kmToM(m.optionalDouble("escape_guard_apoapsis_km", 0.0, Range::closed(0.0, 1e4)));
+    if (auto band = m.optionalMap("deadband")) {
+      p.deadband.bandA = band->requireDouble("a_m", Range::positive());
+      p.deadband.bandE = band->requireDouble("e", Range::positive());
+      band->finish();
+    }
     m.finish();
   }
   cfg.controlPeriod = root.requireDouble("control_period_s", Range{1.0, 86400.0, false, false});

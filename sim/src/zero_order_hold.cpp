@@ -11,6 +11,12 @@ ZeroOrderHold::ZeroOrderHold(const SimConfig& config, TruthDynamics& dynamics)
   if (const ParamStatus st = controller_.configure(config.controller); !st.ok()) {
     throw ConfigError(std::string("controller.") + st.field + " " + st.rule);
   }
+  const control::ControllerParams& p = config.controller;
+  const double period = kTwoPi * std::sqrt(p.reference.a * p.reference.a * p.reference.a / p.mu);
+  const auto perOrbit = static_cast<std::size_t>(std::max(1.0, std::round(period / config.controlPeriod)));
+  if (const ParamStatus st = deadband_.configure(p.deadband, perOrbit); !st.ok()) {
+    throw ConfigError(std::string("controller.") + st.field + " " + st.rule);
+  }
 }
 
 control::ControllerInput ZeroOrderHold::input(double t, const State6& y) const noexcept {
@@ -55,6 +61,21 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   } else {
     held_ = evaluate(t, y, st);
   }
+  const control::ControllerParams& params = controller_.params();
+  if (deadband_.enabled()) {
+    // The one-orbit mean errors about the reference origin of what the controller sees: inside
+    // the band, the Lyapunov command gives way to the Sun-facing attitude.
+    orbit::OrbitalElements el;
+    const bool known = orbit::elementsFromCartesian(held_.r_SA_ACH - control::referenceOrigin_ACH(params), held_.v_SA_ACH,
+                                                    params.mu, el) == Status::kOk;
+    const bool inside = known && deadband_.update(el.a - params.reference.a, el.e - params.reference.e);
+    if (inside && held_.mode == control::ControlMode::kLyapunov) {
+      control::OrbitController::attitudeFrames(0.0, 0.0, held_);
+      held_.alpha = held_.beta = 0.0;
+      held_.a_srp_ACH = controller_.srp().accelerationACH(0.0, 0.0, dynamics_.at(t).sun.d);
+      held_.mode = control::ControlMode::kDeadband;
+    }
+  }
   if (config_.commandSchedule != nullptr && !config_.commandSchedule->empty()) {
     // Open-loop replay: the k-th scheduled command (the last one beyond the schedule's end).
     const std::size_t k = std::min(static_cast<std::size_t>(stats_.updates), config_.commandSchedule->size() - 1);
@@ -70,6 +91,10 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   constexpr double kAtLimitFraction = 1.0 - 1e-12;
   if (p.controlEnabled && held_.alpha >= p.alphaMax * kAtLimitFraction) ++stats_.alphaAtLimit;
   if (held_.mode == control::ControlMode::kEscapeGuard) ++stats_.escapeGuardUpdates;
+  if (held_.mode == control::ControlMode::kDeadband) ++stats_.deadbandUpdates;
+  if (anyHeld_) stats_.slewAngle += std::atan2(lastNormal_.cross(held_.n_ACH).norm(), lastNormal_.dot(held_.n_ACH));
+  anyHeld_ = true;
+  lastNormal_ = held_.n_ACH;
   executedAlpha_ = held_.alpha;
   executedBeta_ = held_.beta;
   if (err.pointingSigma > 0.0 || !err.pointingBias_ACH.isZero()) {

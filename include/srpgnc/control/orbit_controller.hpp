@@ -6,6 +6,7 @@
 
 #include "srpgnc/control/attitude_law.hpp"
 #include "srpgnc/control/constant_gain.hpp"
+#include "srpgnc/control/deadband.hpp"
 #include "srpgnc/control/frozen_terminator_orbit.hpp"
 #include "srpgnc/control/qlaw_gain.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
@@ -33,9 +34,11 @@ inline constexpr std::array<EnumName<ElementOrigin>, 2> kElementOriginNames{{{El
 enum class ControlMode {
   kLyapunov,     //!< the Lyapunov / Q-law command (Eq. 9 with the gain's chi)
   kEscapeGuard,  //!< escape guard: the attitude that removes orbital energy fastest (chi = -v)
+  kDeadband,     //!< deadband: Sun-facing while the orbit-mean errors are inside the band (DeadbandMonitor)
 };
-inline constexpr std::array<EnumName<ControlMode>, 2> kControlModeNames{{{ControlMode::kLyapunov, "lyapunov"},
-                                                                         {ControlMode::kEscapeGuard, "escape_guard"}}};
+inline constexpr std::array<EnumName<ControlMode>, 3> kControlModeNames{{{ControlMode::kLyapunov, "lyapunov"},
+                                                                         {ControlMode::kEscapeGuard, "escape_guard"},
+                                                                         {ControlMode::kDeadband, "deadband"}}};
 
 struct ControllerParams {
   double mu = 0.0;                      //!< [m^3/s^2] gravitational parameter of the body, > 0
@@ -52,6 +55,9 @@ struct ControllerParams {
   //! unbound or its apoapsis radius exceeds this, the command is the attitude that makes
   //! dE/dt = v . a_srp smallest (the attitude law with chi = -v); 0 (the paper): off.
   double escapeGuardApoapsis = 0.0;
+  //! Deadband on the one-orbit mean a and e errors about the reference origin (deadband.hpp);
+  //! both 0 (the paper): off. Applied by the caller that keeps the history (sim::ZeroOrderHold).
+  DeadbandParams deadband{};
 };
 
 struct ControllerInput {

@@ -251,3 +251,31 @@ TEST(Simulate, AFastSlewIsTheZeroOrderHold) {
   EXPECT_LE(highest, 3.0 * kDegToRad + 1e-9);
   EXPECT_GE(lag, 12.0 * kDegToRad - 1e-9);
 }
+
+TEST(Simulate, DeadbandFliesSunFacingInsideTheBandOnly) {
+  // Oracle: the deadband's definition checked from outside on every sample (Sun-facing exactly
+  // when its mode says so, never before one orbit of updates; the mean itself is
+  // Deadband.InsideExactlyWhenTheLastOrbitsMeansAreInTheBand's), against the same run without it.
+  SimConfig c = s2PointMass(30.0);
+  c.controller.qlaw.angleDerivative = control::AngleDistanceDerivative::kExact;  // the YAML default
+  const SimResult plain = simulate(c);
+  ASSERT_TRUE(plain.convergence.converged);
+  c.controller.deadband = {50.0, 0.01};
+  const SimResult band = simulate(c);
+  const double period = kTwoPi * std::sqrt(std::pow(c.controller.reference.a, 3) / c.controller.mu);
+  long deadbandSamples = 0;
+  for (const Sample& s : band.samples) {
+    if (s.mode != control::ControlMode::kDeadband) continue;
+    ++deadbandSamples;
+    EXPECT_EQ(s.alpha, 0.0);
+    EXPECT_EQ(s.beta, 0.0);
+    EXPECT_GE(s.t, period - c.controlPeriod) << "the band needs one orbit of updates";
+  }
+  EXPECT_GT(deadbandSamples, 0);
+  EXPECT_GT(band.control.deadbandUpdates, 0);
+  EXPECT_LT(band.control.slewAngle, plain.control.slewAngle) << "Sun-facing stretches cut attitude activity";
+  for (const Sample& s : plain.samples) EXPECT_NE(s.mode, control::ControlMode::kDeadband);
+  std::printf("deadband 50 m / 0.01: %.0f %% of updates Sun-facing, activity %.0f -> %.0f deg/day\n",
+              100.0 * static_cast<double>(band.control.deadbandUpdates) / static_cast<double>(band.control.updates),
+              radToDeg(plain.control.slewAngle) / 30.0, radToDeg(band.control.slewAngle) / 30.0);
+}

@@ -16,6 +16,8 @@ struct ControlStats {
   long updates = 0;
   long alphaAtLimit = 0;                     //!< updates with alpha = alpha_max (control on)
   long escapeGuardUpdates = 0;               //!< updates commanded by the escape guard
+  long deadbandUpdates = 0;                  //!< updates flown Sun-facing by the deadband
+  double slewAngle = 0.0;                    //!< [rad] sum of the angles between successive commanded normals
   std::array<long, kStatusCount> statusCounts{};  //!< updates per controller Status (cause kept)
   [[nodiscard]] long count(Status s) const noexcept { return statusCounts[static_cast<std::size_t>(s)]; }
 };
@@ -46,10 +48,13 @@ class ZeroOrderHold {
   const SimConfig& config_;
   TruthDynamics& dynamics_;
   control::OrbitController controller_;
+  control::DeadbandMonitor deadband_;
   control::ControllerOutput held_{};
   ControlStats stats_{};
   std::mt19937_64 rng_;
   double executedAlpha_ = 0.0, executedBeta_ = 0.0;
+  bool anyHeld_ = false;
+  Vec3 lastNormal_ = Vec3::Zero();  //!< the previous update's commanded normal (attitude activity)
   [[nodiscard]] double gauss(double sigma) noexcept;
   // The last evaluation.
   bool cached_ = false;
