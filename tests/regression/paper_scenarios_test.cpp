@@ -162,8 +162,8 @@ TEST(PaperScenarios, S3TransferOsirisRexCompletesInAboutTenDays) {
   ASSERT_TRUE(r.c().converged);
   EXPECT_NEAR(r.confirmedDay(), 10.0, 1.5);
   EXPECT_TRUE(r.c().strictConverged);  // measured: strict window start 8.9 d
-  // Completed, then held loosely by the same law (holding a transfer's target is issue 13): at
-  // 35 d da 6.3 m, de 0.017, angles <= 0.06 rad.
+  // Completed, then held loosely by the literal-derivative law: at 35 d da 6.3 m, de 0.017,
+  // angles <= 0.06 rad (the exact derivative holds it: TransfersHoldTheTargetAfterwards...).
   expectFinalErrorsWithin(r, 2.0, 0.1);
 }
 
@@ -177,6 +177,41 @@ TEST(PaperScenarios, S4TransferHayabusaCompletesInAboutFiveDays) {
   expectFinalErrorsWithin(r, 1.0, 0.3);
   const ScenarioRun s3 = run("s3_transfer_osirisrex.yaml");
   EXPECT_LT(r.c().tConverged, s3.c().tConverged);  // the larger sigma transfers faster
+}
+
+TEST(PaperScenarios, TransfersHoldTheTargetAfterwardsWithTheExactDerivative) {
+  // Issue 13, option 6: the same law keeps a completed transfer on its target, no new scenario.
+  // Oracle: every one-orbit mean of the samples' elements about the reference origin after the
+  // confirmed convergence, recomputed here, is inside the criterion (50 m, 0.01) to the end of
+  // the 35 days. With the literal derivative (the paper scenario) S3's e wanders to 0.09.
+  for (const char* file : {"s3_transfer_osirisrex.yaml", "s4_transfer_hayabusa.yaml"}) {
+    const ScenarioRun paper = run(file);
+    const ScenarioRun exact = run(file, [](Scenario& sc) {
+      sc.config.controller.qlaw.angleDerivative = control::AngleDistanceDerivative::kExact;
+      sc.config.duration = daysToSeconds(35.0);
+    });
+    ASSERT_TRUE(exact.c().converged) << file;
+    EXPECT_NEAR(exact.c().tConverged, paper.c().tConverged, daysToSeconds(0.1)) << file;
+    const auto& ref = exact.sc.config.controller.reference;
+    const double period = exact.c().period;
+    const std::vector<Sample>& samples = exact.r.samples;
+    double worstA = 0.0, worstE = 0.0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (samples[i].t < exact.c().tConfirmed) continue;
+      double sa = 0.0, se = 0.0;
+      std::size_t n = 0, j = i;
+      for (; j < samples.size() && samples[j].t < samples[i].t + period; ++j, ++n) {
+        sa += samples[j].elementsRef.a - ref.a;
+        se += samples[j].elementsRef.e - ref.e;
+      }
+      if (j == samples.size()) break;  // the last full orbit has been seen
+      worstA = std::max(worstA, std::abs(sa / static_cast<double>(n)));
+      worstE = std::max(worstE, std::abs(se / static_cast<double>(n)));
+    }
+    std::printf("%s, exact derivative: after confirmation, worst one-orbit mean |da| %.1f m, |de| %.4f\n", file, worstA, worstE);
+    EXPECT_LT(worstA, kConvergedDa) << file;
+    EXPECT_LT(worstE, kConvergedDe) << file;
+  }
 }
 
 TEST(PaperScenarios, S2WithCvodeConvergesToo) {
