@@ -35,4 +35,30 @@ static void BM_ControllerStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ControllerStep)->Arg(0)->Arg(1);
 
+//! step() with each option of issue 13: 0 the paper's Q-law, 1 SRP-aware rates, 2 the escape
+//! guard in force (8 mm/s: apoapsis above 4 km). The deadband lives in the caller (ZeroOrderHold).
+static void BM_ControllerStepOptions(benchmark::State& state) {
+  control::ControllerParams p = test::stationkeepingParams();
+  control::ControllerInput in = test::stationkeepingInput();
+  const char* label = "paper q-law";
+  if (state.range(0) == 1) {
+    p.qlaw.bestRates = control::BestCaseRates::kSrpAware;
+    label = "srp-aware rates";
+  } else if (state.range(0) == 2) {
+    p.escapeGuardApoapsis = 4000.0;
+    in = test::stationkeepingInput(0.008);
+    label = "escape guard active";
+  }
+  control::OrbitController ctrl;
+  (void)ctrl.configure(p);
+  control::ControllerOutput out;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(in);
+    benchmark::DoNotOptimize(ctrl.step(in, out));
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetLabel(label);
+}
+BENCHMARK(BM_ControllerStepOptions)->Arg(0)->Arg(1)->Arg(2);
+
 BENCHMARK_MAIN();

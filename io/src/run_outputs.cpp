@@ -203,6 +203,7 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                  {"alpha_max_deg", radToDeg(cp.alphaMax)},
                  {"escape_guard_apoapsis_km", mToKm(cp.escapeGuardApoapsis)},
                  {"max_slew_rate_deg_s", radToDeg(cfg.truth.maxSlewRate)},
+                 {"best_rates", nameOf(control::kBestCaseRatesNames, cp.qlaw.bestRates)},
                  {"deadband_a_m", cp.deadband.bandA},
                  {"deadband_e", cp.deadband.bandE}};
   j["numerical_error"] = r.failed() ? Json(r.failureMessage()) : Json(nullptr);

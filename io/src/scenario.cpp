@@ -302,6 +302,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
       q.rpMin = kmToM(m.optionalDouble("rp_min_km", mToKm(q.rpMin), bounds::kOrbitA_km));
       q.k = m.optionalDouble("penalty_k", q.k, bounds::kShape0);
       q.angleDerivative = m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
+      q.bestRates = m.optionalEnum("best_rates", control::BestCaseRates::kPetropoulos, control::kBestCaseRatesNames);
     }
     // 0: off (the paper's law); checked against the reference apoapsis by configure().
     p.escapeGuardApoapsis = kmToM(m.optionalDouble("escape_guard_apoapsis_km", 0.0, Range::closed(0.0, 1e4)));

@@ -22,6 +22,7 @@ ParamStatus OrbitController::configure(const ControllerParams& p) noexcept {
     if (const ParamStatus st = constantGain_.configure(p.constantGain); !st.ok()) return st;
   } else {
     if (const ParamStatus st = qlawGain_.configure(p.qlaw); !st.ok()) return st;
+    if (const ParamStatus st = qlawGain_.configureSrp(srp_.coefficients(), p.alphaMax); !st.ok()) return st;
   }
   const OrbitalElements& r = p.reference;
   const double refValues[] = {r.a, r.e, r.i, r.omega, r.raan, p.xOffset};

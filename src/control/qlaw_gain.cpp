@@ -27,6 +27,9 @@ ParamStatus QlawGain::configure(const QlawParams& p) noexcept {
   if (p.b < 0.0) return {Status::kInvalidParameter, "b", "must be >= 0"};
   if (!(p.rpMin > 0.0)) return {Status::kInvalidParameter, "rp_min", "must be > 0"};
   if (p.k < 0.0) return {Status::kInvalidParameter, "k", "must be >= 0"};
+  if (p.bestRates != BestCaseRates::kPetropoulos && p.bestRates != BestCaseRates::kSrpAware) {
+    return {Status::kInvalidParameter, "best_rates", "must be kPetropoulos or kSrpAware"};
+  }
   if (p.angleDerivative != AngleDistanceDerivative::kExact && p.angleDerivative != AngleDistanceDerivative::kPaper) {
     return {Status::kInvalidParameter, "angle_derivative", "must be set: kPaper or kExact (no default; docs/control.md)"};
   }
@@ -73,15 +76,106 @@ Status QlawGain::rates(const Vec5& x, double g0, double mu, double b, QlawRates&
   return Status::kOk;
 }
 
+namespace {
+OrbitalElements elementsAt(const Vec5& x, double f) noexcept {
+  OrbitalElements el;
+  el.a = x(kA);
+  el.e = x(kE);
+  el.i = x(kI);
+  el.omega = x(kOmega);
+  el.raan = x(kRaan);
+  el.f = f;
+  el.p = el.a * (1.0 - el.e * el.e);
+  return el;
+}
+}  // namespace
+
+double QlawGain::srpRatePerG0(int j, const Vec5& x, double direction, double mu, Vec3* best3) const noexcept {
+  const auto rateAt = [&](double f) {
+    Mat53 B;
+    if (gaussMatrixAch(elementsAt(x, f), mu, B) != Status::kOk) return -1e300;
+    const Vec3 chi = direction * B.row(j).transpose();
+    AttitudeCommand cmd;
+    if (law_.solve(chi, cmd) == Status::kNonFinite) return -1e300;
+    return -cmd.jPerG0;  // J/g0 = -chi . ghat: the law's maximum of chi . ghat
+  };
+  double best = -1e300, fb = 0.0;
+  constexpr double step = 2.0 * kPi / kSrpRateAnomalies;
+  for (int k = 0; k < kSrpRateAnomalies; ++k) {
+    const double f = -kPi + step * k;
+    if (const double r = rateAt(f); r > best) {
+      best = r;
+      fb = f;
+    }
+  }
+  // Refine: golden-section search on [fb - step, fb + step] (the rate is smooth in f).
+  constexpr double kGolden = 0.6180339887498949;
+  double lo = fb - step, hi = fb + step;
+  double f1 = hi - kGolden * (hi - lo), f2 = lo + kGolden * (hi - lo);
+  double r1 = rateAt(f1), r2 = rateAt(f2);
+  for (int it = 0; it < 12; ++it) {
+    if (r1 < r2) {
+      lo = f1;
+      f1 = f2;
+      r1 = r2;
+      f2 = lo + kGolden * (hi - lo);
+      r2 = rateAt(f2);
+    } else {
+      hi = f2;
+      f2 = f1;
+      r2 = r1;
+      f1 = hi - kGolden * (hi - lo);
+      r1 = rateAt(f1);
+    }
+  }
+  if (std::max(r1, r2) > best) {
+    best = std::max(r1, r2);
+    fb = r1 > r2 ? f1 : f2;
+  }
+  if (best3 != nullptr) {
+    Mat53 B;
+    AttitudeCommand cmd;
+    if (gaussMatrixAch(elementsAt(x, fb), mu, B) == Status::kOk) (void)law_.solve(direction * B.row(j).transpose(), cmd);
+    *best3 = Vec3(fb, cmd.alpha, cmd.beta);
+  }
+  return best;
+}
+
+Status QlawGain::srpRates(const Vec5& x, const Vec5& d, double g0, double mu, QlawRates& out) const noexcept {
+  QlawRates paper;
+  if (const Status st = rates(x, g0, mu, params_.b, paper); st != Status::kOk) return st;
+  out = QlawRates{};
+  for (int j = 0; j < 5; ++j) {
+    const double direction = d(j) > 0.0 ? -1.0 : 1.0;  // towards the target (either way at d = 0)
+    const double floor = kSrpRateFloor * paper.xdotMax(j);
+    Vec3 arg;  // (f, alpha, beta) of the maximum
+    const double rate = g0 * srpRatePerG0(j, x, direction, mu, &arg);
+    out.xdotMax(j) = std::max(rate, floor);
+    if (j != kA && j != kE) continue;  // Eq. 20 keeps the a and e partials only
+    if (rate <= floor) {
+      out.dXdotMaxDx(j) = kSrpRateFloor * paper.dXdotMaxDx(j);
+      continue;
+    }
+    // Danskin: the partial of the maximum is the partial at the maximiser, attitude and f held.
+    const double h = j == kA ? 1e-6 * x(kA) : 1e-6;
+    const auto held = [&](double dx) {
+      Vec5 xs = x;
+      xs(j) += dx;
+      Mat53 B;
+      if (gaussMatrixAch(elementsAt(xs, arg(0)), mu, B) != Status::kOk) return 0.0;
+      return -g0 * law_.costPerG0(direction * B.row(j).transpose(), arg(1), arg(2));
+    };
+    out.dXdotMaxDx(j) = (held(h) - held(-h)) / (2.0 * h);
+  }
+  return Status::kOk;
+}
+
 Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
   out = GainOutput{};
   if (!in.x.allFinite() || !in.xRef.allFinite() || !in.B_ACH.allFinite() || !std::isfinite(in.g0)) {
     return Status::kNonFinite;
   }
-  QlawRates rt;
-  if (const Status st = rates(in.x, in.g0, in.mu, params_.b, rt); st != Status::kOk) return st;
   const QlawParams& q = params_;
-
   // Distances (Eq. 11) and their derivatives.
   Vec5 d, dd;
   for (int j = 0; j < 5; ++j) {
@@ -96,6 +190,10 @@ Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
     }
   }
   out.error = wrappedElementErrors(in.x, in.xRef);
+  QlawRates rt;
+  const Status rateStatus = q.bestRates == BestCaseRates::kSrpAware ? srpRates(in.x, d, in.g0, in.mu, rt)
+                                                                     : rates(in.x, in.g0, in.mu, q.b, rt);
+  if (rateStatus != Status::kOk) return rateStatus;
 
   // Scaled distances x^_j = d_j / xdot~_j and Eq. 15's first line (DESIGN.md §4 correction).
   Vec5 xh, dxh;

@@ -2,6 +2,7 @@
 //! State-dependent Q-law gain (paper Eqs. 10-20 with the corrections of DESIGN.md §4).
 #include <array>
 
+#include "srpgnc/control/attitude_law.hpp"
 #include "srpgnc/control/gain.hpp"
 #include "srpgnc/core/enum_table.hpp"
 
@@ -20,6 +21,14 @@ enum class AngleDistanceDerivative {
 inline constexpr std::array<EnumName<AngleDistanceDerivative>, 2> kAngleDistanceDerivativeNames{{
     {AngleDistanceDerivative::kPaper, "paper"}, {AngleDistanceDerivative::kExact, "exact"}}};
 
+//! The best-case rates xdot~_i that scale the element distances (docs/control.md).
+enum class BestCaseRates {
+  kPetropoulos,  //!< Eq. 19: any thrust direction of magnitude g0 (the paper)
+  kSrpAware,     //!< max over f of the best rate the SRP cone gives towards the target (the paper's future work)
+};
+inline constexpr std::array<EnumName<BestCaseRates>, 2> kBestCaseRatesNames{{{BestCaseRates::kPetropoulos, "petropoulos"},
+                                                                             {BestCaseRates::kSrpAware, "srp_aware"}}};
+
 struct QlawParams {
   double wp = 0.0;                                      //!< [-] penalty weight W_p (Table 3: 0)
   std::array<double, 5> w = {1.0, 1.0, 1.0, 1.0, 1.0};  //!< [-] W_1..W_5 (Table 3), >= 0
@@ -30,7 +39,14 @@ struct QlawParams {
   double rpMin = 283.0;                                 //!< [m] minimum periapsis radius r_p,min (Table 3)
   double k = 100.0;                                     //!< [-] penalty steepness (Petropoulos 2005; unused at W_p = 0)
   AngleDistanceDerivative angleDerivative = AngleDistanceDerivative::kUnset;  //!< must be chosen
+  BestCaseRates bestRates = BestCaseRates::kPetropoulos;  //!< the paper's Eq. 19 unless chosen
 };
+
+//! Samples of the true anomaly in the SRP-aware maximum (then refined around the best one).
+inline constexpr int kSrpRateAnomalies = 24;
+//! [-] floor of an SRP-aware rate, as a fraction of Eq. 19's: where SRP cannot move an element
+//! towards its target anywhere on the orbit, its distance is scaled as if it moved that slowly.
+inline constexpr double kSrpRateFloor = 0.05;
 
 //! Best-case element rates (Eq. 19, Petropoulos 2005) and their partials (Eq. 20).
 struct QlawRates {
@@ -41,6 +57,19 @@ struct QlawRates {
 class QlawGain final : public Gain {
  public:
   [[nodiscard]] ParamStatus configure(const QlawParams& params) noexcept;
+  //! The SRP cone the SRP-aware rates maximise over (OrbitController::configure calls it).
+  [[nodiscard]] ParamStatus configureSrp(const srp::OpticalCoefficients& coefficients, double alphaMax) noexcept {
+    return law_.configure(coefficients, alphaMax);
+  }
+
+  //! The SRP-aware best-case rate of element j towards its target (direction -sign(d_j)), per
+  //! unit g0: max over f of chi_j(f) . ghat(alpha*, beta*) with chi_j = -sign(d_j) B_j(x, f)^T,
+  //! the attitude law's maximum; 0 or less where no attitude moves it that way. `best` (when
+  //! given) gets the maximiser (f, alpha, beta).
+  [[nodiscard]] double srpRatePerG0(int j, const Vec5& x, double direction, double mu, Vec3* best = nullptr) const noexcept;
+  //! xdot~ and the a, e partials of the SRP-aware rates (floor: kSrpRateFloor of Eq. 19); the
+  //! partials by Danskin's theorem: central differences of the rate at the maximiser held fixed.
+  [[nodiscard]] Status srpRates(const Vec5& x, const Vec5& d, double g0, double mu, QlawRates& out) const noexcept;
   [[nodiscard]] Status evaluate(const GainInput& in, GainOutput& out) const noexcept override;
 
   //! Eq. 19 and Eq. 20 for elements x with maximum acceleration g0. kSingularElements for
@@ -54,6 +83,7 @@ class QlawGain final : public Gain {
 
  private:
   QlawParams params_{};
+  SrpAttitudeLaw law_{};
 };
 
 }  // namespace srpgnc::control

@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "srpgnc/control/qlaw_gain.hpp"
+#include "srpgnc/srp/optical_srp.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/orbit/gauss_equations.hpp"
 #include "test_support.hpp"
@@ -237,5 +239,82 @@ TEST(QlawGain, OmegaMaxAnomalyMatchesAnIndependentCubicRootWithoutCancellation) 
     }
     const double oracle = static_cast<double>(0.5L * (lo + hi));
     EXPECT_NEAR(QlawGain::cosTrueAnomalyOmegaMax(e), oracle, 1e-13 * std::abs(oracle)) << "e = " << e;  // measured <= 4e-16 rel
+  }
+}
+
+namespace {
+//! A Q-law gain with the SRP-aware rates over the paper's spacecraft (Table 2) and 15 deg cone.
+struct SrpAwareFixture {
+  srp::OpticalSrp srp;
+  control::QlawGain gain;
+  SrpAwareFixture() {
+    EXPECT_TRUE(srp.configure({1.0 / 74.0, 0.5, 2.0 / 3.0, 0.5, 0.5, kLambertianCoefficient}).ok());
+    control::QlawParams q;
+    q.angleDerivative = control::AngleDistanceDerivative::kExact;
+    q.bestRates = control::BestCaseRates::kSrpAware;
+    EXPECT_TRUE(gain.configure(q).ok());
+    EXPECT_TRUE(gain.configureSrp(srp.coefficients(), 15.0 * kDegToRad).ok());
+  }
+  //! direction * B_j(x, f) . ghat(alpha, beta) per g0.
+  double rate(int j, const Vec5& x, double direction, double f, double alpha, double beta) const {
+    orbit::OrbitalElements el{x(0), x(1), x(2), x(3), x(4), f, x(0) * (1.0 - x(1) * x(1))};
+    Mat53 B;
+    EXPECT_EQ(orbit::gaussMatrixAch(el, 4.0, B), Status::kOk);
+    return direction * B.row(j).dot(srp.unitAccelerationACH(alpha, beta));
+  }
+};
+}  // namespace
+
+TEST(QlawGain, SrpAwareRatesAreTheBruteForceMaximaOverAnomalyAndCone) {
+  // Oracle: a 120 x 16 x 36 grid over (f, alpha, beta) of the rate SRP gives each element towards
+  // its target; the method (24 anomalies, golden-section refinement, the attitude law inside)
+  // must reach at least the grid's best and exceed it by no more than the grid's resolution.
+  SrpAwareFixture fx;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worstGap = 0.0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const Vec5 x(1500.0 + 1500.0 * u(rng), 0.02 + 0.4 * u(rng), 0.3 + 2.5 * u(rng), -3.0 + 6.0 * u(rng), -3.0 + 6.0 * u(rng));
+    for (int j = 0; j < 5; ++j) {
+      for (const double direction : {1.0, -1.0}) {
+        double grid = -1e300;
+        for (int k = 0; k < 120; ++k) {
+          for (int ia = 0; ia <= 15; ++ia) {
+            for (int ib = 0; ib < 36; ++ib) {
+              grid = std::max(grid, fx.rate(j, x, direction, -kPi + kTwoPi * k / 120.0, 15.0 * kDegToRad * ia / 15.0,
+                                            -kPi + kTwoPi * ib / 36.0));
+            }
+          }
+        }
+        const double method = fx.gain.srpRatePerG0(j, x, direction, 4.0);
+        const double scale = std::abs(grid) + 1e-30;
+        EXPECT_GE(method, grid - 1e-9 * scale) << "trial " << trial << " element " << j << " direction " << direction;
+        EXPECT_LE(method, grid + 0.04 * scale) << "trial " << trial << " element " << j << " direction " << direction;
+        worstGap = std::max(worstGap, (method - grid) / scale);
+      }
+    }
+  }
+  std::printf("SRP-aware rates: at most %.2e above the grid's best (relative)\n", worstGap);
+}
+
+TEST(QlawGain, SrpAwarePartialsFollowDanskinsTheorem) {
+  // Oracle: central differences of the whole maximum (re-maximised at x +- h); by Danskin's
+  // theorem they equal the method's partial at the maximiser held fixed.
+  SrpAwareFixture fx;
+  const Vec5 x(2400.0, 0.25, 1.4, -1.2, 1.5);
+  const Vec5 d(300.0, 0.1, 0.0, 0.0, 0.0);  // a and e above the target: rates for decreasing them
+  const double g0 = 7.65e-8;
+  control::QlawRates rt;
+  ASSERT_EQ(fx.gain.srpRates(x, d, g0, 4.0, rt), Status::kOk);
+  for (const int j : {0, 1}) {
+    const double best = fx.gain.srpRatePerG0(j, x, -1.0, 4.0);
+    ASSERT_GT(best, 0.0);
+    EXPECT_NEAR(rt.xdotMax(j), g0 * best, 1e-12 * g0 * best);
+    const double h = j == 0 ? 1e-2 : 1e-6;
+    Vec5 xp = x, xm = x;
+    xp(j) += h;
+    xm(j) -= h;
+    const double danskin = g0 * (fx.gain.srpRatePerG0(j, xp, -1.0, 4.0) - fx.gain.srpRatePerG0(j, xm, -1.0, 4.0)) / (2.0 * h);
+    EXPECT_NEAR(rt.dXdotMaxDx(j), danskin, 1e-3 * std::abs(danskin) + 1e-20) << "element " << j;
   }
 }
