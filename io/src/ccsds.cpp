@@ -41,6 +41,9 @@ std::string ccsdsTime(time::Epoch e) {
   return s.substr(0, s.size() - 4);  // " TDB"
 }
 
+//! " (FILE)" for a scenario read from a file; the embedded default's name is already in parentheses.
+std::string fileNote(const std::string& file) { return file.empty() || file.front() == '(' ? " " + file : " (" + file + ")"; }
+
 std::string creationDateUtc() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -116,7 +119,7 @@ void CcsdsWriter::close() {
       "COMMENT 84381.448 arcsec; the ICRF-EME2000 frame bias (< 0.1 arcsec) is neglected\n";
   if (oem_) {
     std::string t = "CCSDS_OEM_VERS = 2.0\n";
-    t += "COMMENT srpgnc run '" + scenario_.name + "' (" + scenario_.file + "): spacecraft relative to " + scenario_.body.name +
+    t += "COMMENT srpgnc run '" + scenario_.name + "'" + fileNote(scenario_.file) + ": spacecraft relative to " + scenario_.body.name +
          "'s centre of mass\n";
     t += header + "\nMETA_START\n";
     t += "OBJECT_NAME = " + object + "\nOBJECT_ID = " + object + "\nCENTER_NAME = " + centre + "\n";
@@ -127,8 +130,8 @@ void CcsdsWriter::close() {
   }
   if (aem_) {
     std::string t = "CCSDS_AEM_VERS = 2.0\n";
-    t += "COMMENT srpgnc run '" + scenario_.name + "' (" + scenario_.file +
-         "): attitude of the SRP panel frame P (z_P = panel normal n, x_P = dn/dalpha, y_P = z_P x x_P)\n";
+    t += "COMMENT srpgnc run '" + scenario_.name + "'" + fileNote(scenario_.file) +
+         ": attitude of the SRP panel frame P (z_P = panel normal n, x_P = dn/dalpha, y_P = z_P x x_P)\n";
     t += header + "\nMETA_START\n";
     t += "OBJECT_NAME = " + object + "\nOBJECT_ID = " + object + "\nCENTER_NAME = " + centre + "\n";
     t += "REF_FRAME_A = ICRF\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = A2B\nTIME_SYSTEM = TDB\n";
