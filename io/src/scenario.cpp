@@ -162,6 +162,16 @@ std::shared_ptr<const ground::PolyhedronModel> ScenarioFiles::polyhedron(const s
   return model;
 }
 
+std::string requireOutputName(YamlMap& root) {
+  std::string name = root.requireString("name");
+  // The name becomes a folder (runs/<name>): a plain file name, never a path.
+  if (name.empty() || name.size() > 100 || name[0] == '.' || name[0] == '-' ||
+      name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos) {
+    root.fail("name", "must be 1-100 characters of A-Z a-z 0-9 . _ - not starting with . or - (it names the output folder)");
+  }
+  return name;
+}
+
 Scenario parseScenario(const std::string& text, const std::string& name, const std::string& baseDir) {
   return buildScenario(YamlMap::loadString(text, name), baseDir);
 }
@@ -172,12 +182,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   const std::string name = root.file();
   Scenario sc;
   sc.file = name;
-  sc.name = root.requireString("name");
-  // The name becomes a folder (runs/<name>): a plain file name, never a path.
-  if (sc.name.empty() || sc.name.size() > 100 || sc.name[0] == '.' || sc.name[0] == '-' ||
-      sc.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos) {
-    root.fail("name", "must be 1-100 characters of A-Z a-z 0-9 . _ - not starting with . or - (it names the output folder)");
-  }
+  sc.name = requireOutputName(root);
   sc.description = root.optionalString("description", "");
   sc.body = files.body(requireExistingFile(root, "body", baseDir));
   sim::SimConfig& cfg = sc.config;
@@ -304,8 +309,13 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
       q.angleDerivative = m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
       q.bestRates = m.optionalEnum("best_rates", control::BestCaseRates::kPetropoulos, control::kBestCaseRatesNames);
     }
-    // 0: off (the paper's law); checked against the reference apoapsis by configure().
+    // 0: off (the paper's law); above the reference apoapsis, or it would fight stationkeeping.
     p.escapeGuardApoapsis = kmToM(m.optionalDouble("escape_guard_apoapsis_km", 0.0, Range::closed(0.0, 1e4)));
+    const double referenceApoapsis = p.reference.a * (1.0 + p.reference.e);
+    if (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= referenceApoapsis) {
+      m.fail("escape_guard_apoapsis_km", "must be 0 (off) or above the reference apoapsis " +
+                                             std::to_string(mToKm(referenceApoapsis)) + " km");
+    }
     if (auto band = m.optionalMap("deadband")) {
       p.deadband.bandA = band->requireDouble("a_m", Range::positive());
       p.deadband.bandE = band->requireDouble("e", Range::positive());
@@ -415,11 +425,6 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   {
     control::OrbitController probe;
     if (const ParamStatus st = probe.configure(cfg.controller); !st.ok()) {
-      if (std::string(st.field) == "escapeGuardApoapsis") {
-        throw InputError(sc.file + ": controller.escape_guard_apoapsis_km: value " + std::to_string(mToKm(cfg.controller.escapeGuardApoapsis)) +
-                         " km must be 0 (off) or above the reference apoapsis " +
-                         std::to_string(mToKm(cfg.controller.reference.a * (1.0 + cfg.controller.reference.e))) + " km");
-      }
       throw InputError(sc.file + ": controller: " + st.field + " " + st.rule);
     }
   }

@@ -173,3 +173,13 @@ TEST(Scenario, ValuesOutsideTheirPhysicalBoundsNameTheirOwnKey) {
     EXPECT_NE(msg.find(c.key), std::string::npos) << c.to << " -> " << msg;
   }
 }
+
+TEST(Scenario, EscapeGuardBelowTheReferenceApoapsisIsRejectedWhereItIsWritten) {
+  // Oracle: the reference apoapsis a_r (1 + e_r) = 2.0 km x 1.0707 = 2.1414 km of S2's block.
+  std::string msg = errorOf(edited("  element_origin: centre", "  element_origin: centre\n  escape_guard_apoapsis_km: 2.1"));
+  EXPECT_NE(msg.find("s2.yaml:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'controller.escape_guard_apoapsis_km': value '2.1' must be 0 (off) or above the reference apoapsis 2.1414"),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(errorOf(edited("  element_origin: centre", "  element_origin: centre\n  escape_guard_apoapsis_km: 2.2")), "(no error)");
+}

@@ -74,6 +74,9 @@ class ScenarioFiles {
 //! paths resolve against `baseDir`; `files` caches what it reads (a fresh one when null).
 [[nodiscard]] Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* files = nullptr);
 
+//! The `name` key of a scenario or campaign: it names the output folder, so a plain file name.
+[[nodiscard]] std::string requireOutputName(YamlMap& root);
+
 //! Read and validate a scenario file (relative paths resolve against its folder).
 [[nodiscard]] Scenario loadScenario(const std::string& file);
 //! Parse scenario text; relative paths resolve against `baseDir`; `name` stands for the file.
