@@ -122,11 +122,7 @@ CampaignSpec loadCampaign(const std::string& file) {
   const std::string dir = fs::path(file).parent_path().string();
   CampaignSpec c;
   c.file = file;
-  c.name = root.requireString("name");
-  if (c.name.empty() || c.name.size() > 100 || c.name[0] == '.' || c.name[0] == '-' ||
-      c.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos) {
-    root.fail("name", "must be 1-100 characters of A-Z a-z 0-9 . _ - not starting with . or - (it names the output folder)");
-  }
+  c.name = requireOutputName(root);
   // The base scenario: a file (relative to the campaign file) or an inline map.
   std::string baseDir = dir;
   if (root.has("base") && root.node()["base"].IsMap()) {
@@ -265,7 +261,7 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
   }
   doc["name"] = c.name + "_case_" + std::to_string(k);
   doc["description"] = "case " + std::to_string(k) + " of campaign " + c.name + " (" + c.file + ")";
-  const auto put = [&](const char* name, double v) { out.values.emplace_back(name, v); };
+  const auto put = [&](const std::string& name, double v) { out.values.emplace_back(name, v); };
   const srp::OpticalSrpParams& nominal = c.nominal.config.truth.srpParams;
   // Always draw in the same order, each dispersion from its own calls, so that adding one
   // dispersion to a campaign does not change the others' draws (each uses a sub-stream).
@@ -287,13 +283,16 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
     put("dv_azimuth_deg", radToDeg(std::atan2(dv.y(), dv.x())));
     put("dv_elevation_deg", dv.norm() > 0.0 ? radToDeg(std::asin(std::clamp(dv.z() / dv.norm(), -1.0, 1.0))) : 0.0);
   }
-  if (c.positionSigma_m > 0.0) {
-    const Vec3 dr = c.positionSigma_m * Vec3(insertion.normal(), insertion.normal(), insertion.normal());
-    doc["initial_state"]["dr_ach_m"] = vec(dr);
-    put("dr_x_m", dr.x());
-    put("dr_y_m", dr.y());
-    put("dr_z_m", dr.z());
-  }
+  // A per-axis normal vector of the case: written into `node`, and as three columns
+  // PREFIX{x,y,z}SUFFIX.
+  const auto vectorValue = [&](CaseRng& rng, double sigma, YAML::Node node, const std::string& prefix, const std::string& suffix) {
+    const Vec3 v = sigma * Vec3(rng.normal(), rng.normal(), rng.normal());
+    node = vec(v);
+    put(prefix + "x" + suffix, v.x());
+    put(prefix + "y" + suffix, v.y());
+    put(prefix + "z" + suffix, v.z());
+  };
+  if (c.positionSigma_m > 0.0) vectorValue(insertion, c.positionSigma_m, doc["initial_state"]["dr_ach_m"], "dr_", "_m");
   YAML::Node t = doc["truth"];
   const auto truthValue = [&](const std::optional<Distribution>& d, const char* key, const char* column, double scale,
                               bool fraction) {
@@ -319,28 +318,12 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
     e["seed"] = std::to_string(nav.next() >> 11);  // < 2^53: exact as a YAML number
     if (c.navPositionSigma_m > 0.0) e["navigation_position_sigma_m"] = num(c.navPositionSigma_m);
     if (c.navVelocitySigma_mps > 0.0) e["navigation_velocity_sigma_mps"] = num(c.navVelocitySigma_mps);
-    if (c.navPositionBiasSigma_m > 0.0) {
-      const Vec3 b = c.navPositionBiasSigma_m * Vec3(nav.normal(), nav.normal(), nav.normal());
-      e["navigation_position_bias_m"] = vec(b);
-      put("nav_bias_x_m", b.x());
-      put("nav_bias_y_m", b.y());
-      put("nav_bias_z_m", b.z());
-    }
+    if (c.navPositionBiasSigma_m > 0.0) vectorValue(nav, c.navPositionBiasSigma_m, e["navigation_position_bias_m"], "nav_bias_", "_m");
     if (c.navVelocityBiasSigma_mps > 0.0) {
-      const Vec3 b = c.navVelocityBiasSigma_mps * Vec3(nav.normal(), nav.normal(), nav.normal());
-      e["navigation_velocity_bias_mps"] = vec(b);
-      put("nav_bias_vx_mps", b.x());
-      put("nav_bias_vy_mps", b.y());
-      put("nav_bias_vz_mps", b.z());
+      vectorValue(nav, c.navVelocityBiasSigma_mps, e["navigation_velocity_bias_mps"], "nav_bias_v", "_mps");
     }
     if (c.pointingSigma_deg > 0.0) e["pointing_sigma_deg"] = num(c.pointingSigma_deg);
-    if (c.pointingBiasSigma_deg > 0.0) {
-      const Vec3 b = c.pointingBiasSigma_deg * Vec3(nav.normal(), nav.normal(), nav.normal());
-      e["pointing_bias_deg"] = vec(b);
-      put("pointing_bias_x_deg", b.x());
-      put("pointing_bias_y_deg", b.y());
-      put("pointing_bias_z_deg", b.z());
-    }
+    if (c.pointingBiasSigma_deg > 0.0) vectorValue(nav, c.pointingBiasSigma_deg, e["pointing_bias_deg"], "pointing_bias_", "_deg");
   }
   if (c.epochOffset_day) {
     const double offset = std::round(daysToSeconds(c.epochOffset_day->draw(timing)));  // whole seconds: exact in text
@@ -402,7 +385,7 @@ CaseResult runCase(const CampaignSpec& c, long k, ScenarioFiles& files, const st
     if (res.convergence.finalMeanAvailable) r.finalMeanErrors = res.convergence.finalMeanErrors;
     r.rMin = res.rMin;
     r.rMax = res.rMax;
-    r.alphaAtLimit = res.control.updates > 0 ? static_cast<double>(res.control.alphaAtLimit) / static_cast<double>(res.control.updates) : 0.0;
+    r.alphaAtLimit = res.control.fraction(res.control.alphaAtLimit);
   } catch (const std::exception& ex) {  // a case never stops the campaign
     r.outcome = CaseOutcome::kNumericalFailure;
     r.message = ex.what();

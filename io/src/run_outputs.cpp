@@ -171,12 +171,9 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
   j["impact_radius_m"] = cfg.events.impactRadius;
   j["inside_reference_sphere_evaluations"] = r.insideReferenceSphereEvaluations;
   j["control_updates"] = r.control.updates;
-  j["alpha_at_limit_fraction"] =
-      r.control.updates > 0 ? static_cast<double>(r.control.alphaAtLimit) / static_cast<double>(r.control.updates) : 0.0;
-  j["escape_guard_fraction"] =
-      r.control.updates > 0 ? static_cast<double>(r.control.escapeGuardUpdates) / static_cast<double>(r.control.updates) : 0.0;
-  j["deadband_fraction"] =
-      r.control.updates > 0 ? static_cast<double>(r.control.deadbandUpdates) / static_cast<double>(r.control.updates) : 0.0;
+  j["alpha_at_limit_fraction"] = r.control.fraction(r.control.alphaAtLimit);
+  j["escape_guard_fraction"] = r.control.fraction(r.control.escapeGuardUpdates);
+  j["deadband_fraction"] = r.control.fraction(r.control.deadbandUpdates);
   j["attitude_activity_deg_per_day"] = r.tEnd > 0.0 ? radToDeg(r.control.slewAngle) / secondsToDays(r.tEnd) : 0.0;
   j["controller_status_counts"] = statusCountsJson(r.control);
   j["solver"] = {{"method", nameOf(sim::kIntegratorMethodNames, cfg.integrator.method)},

@@ -118,8 +118,8 @@ Vec3 TruthDynamics::acceleration(double t, const Vec3& r_N) const noexcept {
   }
   if (truth.solarTide) a_N += gravity::solarTidalAcceleration(config_->body.orbit.muSun, r_N, c.sun.r_AO_N);
   if (truth.srp) {
-    double alpha = alpha_, beta = beta_;
-    if (t < slew_.t0 + slew_.duration) attitudeAt(t, alpha, beta);
+    double alpha = 0.0, beta = 0.0;
+    attitudeAt(t, alpha, beta);  // the held command, or the slewing normal's attitude
     a_N += c.dcm_ACH_N.transpose() * srp_.accelerationACH(alpha, beta, c.sun.d);
   }
   return a_N;

@@ -61,14 +61,14 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   } else {
     held_ = evaluate(t, y, st);
   }
-  const control::ControllerParams& params = controller_.params();
+  const control::ControllerParams& p = controller_.params();
   if (deadband_.enabled()) {
     // The one-orbit mean errors about the reference origin of what the controller sees: inside
     // the band, the Lyapunov command gives way to the Sun-facing attitude.
     orbit::OrbitalElements el;
-    const bool known = orbit::elementsFromCartesian(held_.r_SA_ACH - control::referenceOrigin_ACH(params), held_.v_SA_ACH,
-                                                    params.mu, el) == Status::kOk;
-    const bool inside = known && deadband_.update(el.a - params.reference.a, el.e - params.reference.e);
+    const bool known = orbit::elementsFromCartesian(held_.r_SA_ACH - control::referenceOrigin_ACH(p), held_.v_SA_ACH, p.mu,
+                                                    el) == Status::kOk;
+    const bool inside = known && deadband_.update(el.a - p.reference.a, el.e - p.reference.e);
     if (inside && held_.mode == control::ControlMode::kLyapunov) {
       control::OrbitController::attitudeFrames(0.0, 0.0, held_);
       held_.alpha = held_.beta = 0.0;
@@ -86,7 +86,6 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   }
   ++stats_.updates;
   ++stats_.statusCounts[static_cast<std::size_t>(st)];
-  const control::ControllerParams& p = controller_.params();
   // [-] alpha within this fraction of alpha_max counts as at the limit (the law returns it exactly).
   constexpr double kAtLimitFraction = 1.0 - 1e-12;
   if (p.controlEnabled && held_.alpha >= p.alphaMax * kAtLimitFraction) ++stats_.alphaAtLimit;

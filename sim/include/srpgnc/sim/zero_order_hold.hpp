@@ -20,6 +20,10 @@ struct ControlStats {
   double slewAngle = 0.0;                    //!< [rad] sum of the angles between successive commanded normals
   std::array<long, kStatusCount> statusCounts{};  //!< updates per controller Status (cause kept)
   [[nodiscard]] long count(Status s) const noexcept { return statusCounts[static_cast<std::size_t>(s)]; }
+  //! [-] n of the updates as a fraction of them (0 before any update).
+  [[nodiscard]] double fraction(long n) const noexcept {
+    return updates > 0 ? static_cast<double>(n) / static_cast<double>(updates) : 0.0;
+  }
 };
 
 class ZeroOrderHold {
