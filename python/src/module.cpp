@@ -74,25 +74,31 @@ py::array_t<double> vec3(const Vec3& v) {
   return out;
 }
 
-//! f(k, point) for every row of r (N, 3), without the GIL; ValueError naming the first row
-//! whose status f returns is not kOk.
-template <class F>
-void forEachPoint(const Array& r, F f) {
-  const std::size_t n = rowsOf(r, 3, "r");
-  const double* in = r.data();
+//! f(k, row) for every row of an (N, W) array named `name`, without the GIL; ValueError naming
+//! the first row whose status f returns is not kOk (with `hint` after it).
+template <py::ssize_t W, class F>
+void forEachRow(const Array& a, const char* name, const char* hint, F f) {
+  const std::size_t n = rowsOf(a, W, name);
+  const double* in = a.data();
   Status bad = Status::kOk;
   std::size_t badRow = 0;
   {
     py::gil_scoped_release release;
     for (std::size_t k = 0; k < n; ++k) {
-      const Status st = f(k, Vec3(in[3 * k], in[3 * k + 1], in[3 * k + 2]));
+      const Status st = f(k, in + static_cast<std::size_t>(W) * k);
       if (st != Status::kOk && bad == Status::kOk) {
         bad = st;
         badRow = k;
       }
     }
   }
-  if (bad != Status::kOk) throw py::value_error(rowError("r", badRow, bad));
+  if (bad != Status::kOk) throw py::value_error(rowError(name, badRow, bad) + hint);
+}
+
+//! f(k, point) for every row of r (N, 3).
+template <class F>
+void forEachPoint(const Array& r, F f) {
+  forEachRow<3>(r, "r", "", [&](std::size_t k, const double* p) { return f(k, Vec3(p[0], p[1], p[2])); });
 }
 
 //! --- run ---------------------------------------------------------------------------------
@@ -236,61 +242,39 @@ class PyPolyhedronGravity {
 //! --- elements ----------------------------------------------------------------------------
 Array elementsFromCartesian(const Array& states, double mu) {
   if (!(mu > 0.0) || !std::isfinite(mu)) throw py::value_error("mu: must be finite and > 0 (m^3/s^2)");
-  const std::size_t n = rowsOf(states, 6, "states");
-  Array out = newArray(n, 6);
-  const double* in = states.data();
+  Array out = newArray(rowsOf(states, 6, "states"), 6);
   double* o = out.mutable_data();
-  std::size_t badRow = n;
-  {
-    py::gil_scoped_release release;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double* s = in + 6 * k;
-      orbit::OrbitalElements el;
-      if (orbit::elementsFromCartesian(Vec3(s[0], s[1], s[2]), Vec3(s[3], s[4], s[5]), mu, el) == Status::kNonFinite && badRow == n) {
-        badRow = k;
-      }
-      const double row[6] = {el.a, el.e, el.i, el.omega, el.raan, el.f};
-      std::copy(row, row + 6, o + 6 * k);
-    }
-  }
-  if (badRow < n) throw py::value_error(rowError("states", badRow, Status::kNonFinite) + " (non-finite, or r x v = 0)");
+  forEachRow<6>(states, "states", " (non-finite, or r x v = 0)", [&](std::size_t k, const double* s) {
+    orbit::OrbitalElements el;
+    const Status st = orbit::elementsFromCartesian(Vec3(s[0], s[1], s[2]), Vec3(s[3], s[4], s[5]), mu, el);
+    const double row[6] = {el.a, el.e, el.i, el.omega, el.raan, el.f};
+    std::copy(row, row + 6, o + 6 * k);
+    return st == Status::kNonFinite ? st : Status::kOk;  // circular, equatorial: the documented conventions
+  });
   return out;
 }
 
 Array cartesianFromElements(const Array& elements, double mu) {
   if (!(mu > 0.0) || !std::isfinite(mu)) throw py::value_error("mu: must be finite and > 0 (m^3/s^2)");
-  const std::size_t n = rowsOf(elements, 6, "elements");
-  Array out = newArray(n, 6);
-  const double* in = elements.data();
+  Array out = newArray(rowsOf(elements, 6, "elements"), 6);
   double* o = out.mutable_data();
-  std::size_t badRow = n;
-  Status bad = Status::kOk;
-  {
-    py::gil_scoped_release release;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double* x = in + 6 * k;
-      orbit::OrbitalElements el;
-      el.a = x[0];
-      el.e = x[1];
-      el.i = x[2];
-      el.omega = x[3];
-      el.raan = x[4];
-      el.f = x[5];
-      el.p = orbit::semiLatusRectum(el.a, el.e);
-      Vec3 r, v;
-      const Status st = std::isfinite(el.p) && std::isfinite(el.i) && std::isfinite(el.omega) && std::isfinite(el.raan) &&
-                                std::isfinite(el.f)
-                            ? orbit::cartesianFromElements(el, mu, r, v)
-                            : Status::kNonFinite;
-      if (st != Status::kOk && badRow == n) {
-        badRow = k;
-        bad = st;
-      }
-      const double row[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
-      std::copy(row, row + 6, o + 6 * k);
-    }
-  }
-  if (badRow < n) throw py::value_error(rowError("elements", badRow, bad) + " (needs a(1 - e^2) > 0, e >= 0, 1 + e cos f > 0)");
+  forEachRow<6>(elements, "elements", " (needs a(1 - e^2) > 0, e >= 0, 1 + e cos f > 0)", [&](std::size_t k, const double* x) {
+    orbit::OrbitalElements el;
+    el.a = x[0];
+    el.e = x[1];
+    el.i = x[2];
+    el.omega = x[3];
+    el.raan = x[4];
+    el.f = x[5];
+    el.p = orbit::semiLatusRectum(el.a, el.e);
+    Vec3 r = Vec3::Zero(), v = Vec3::Zero();
+    const bool finite = std::isfinite(el.p) && std::isfinite(el.i) && std::isfinite(el.omega) && std::isfinite(el.raan) &&
+                        std::isfinite(el.f);
+    const Status st = finite ? orbit::cartesianFromElements(el, mu, r, v) : Status::kNonFinite;
+    const double row[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+    std::copy(row, row + 6, o + 6 * k);
+    return st;
+  });
   return out;
 }
 
