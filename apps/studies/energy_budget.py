@@ -18,14 +18,13 @@ import numpy as np
 import yaml
 
 import srpgnc
+from srp_authority import cone_accelerations, orbit_velocities
 
 cases_csv = sys.argv[1]
 alpha_maxes = [float(a) for a in sys.argv[2:]] or [15.0]
 s2 = srpgnc.data_dir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml"
 doc = yaml.safe_load(s2.read_text())
 sc = doc["spacecraft"]
-params = dict(sigma_m2_per_kg=sc["sigma_m2_per_kg"], rho=sc["rho"], s=sc["s"], eps_front=sc["eps_front"],
-              eps_back=sc["eps_back"])
 controller = srpgnc.OrbitController(s2)
 mu = controller.mu
 d = controller.sun_state(0.0)["d_m"]
@@ -39,35 +38,27 @@ with open(cases_csv) as f:
     rows = list(csv.DictReader(f))
 
 
-def removal_per_orbit(r, v, alpha_max):
+def removal_per_orbit(r, v, acc):
+    """Orbit-average best dE/dt over the attitudes `acc` (K, 3) times the period, and the period."""
     el = srpgnc.elements_from_cartesian(np.concatenate([r, v]), mu)
     a, e = el[0], el[1]
     if a <= 0 or e >= 1:
         return np.nan, np.nan
     period = 2 * np.pi * np.sqrt(a ** 3 / mu)
-    M = np.linspace(0, 2 * np.pi, 360, endpoint=False)
-    E = M.copy()
-    for _ in range(30):  # Kepler's equation
-        E = E - (E - e * np.sin(E) - M) / (1 - e * np.cos(E))
-    f = 2 * np.arctan2(np.sqrt(1 + e) * np.sin(E / 2), np.sqrt(1 - e) * np.cos(E / 2))
-    states = srpgnc.cartesian_from_elements(np.column_stack([np.full_like(f, a), np.full_like(f, e),
-                                                             np.full_like(f, el[2]), np.full_like(f, el[3]),
-                                                             np.full_like(f, el[4]), f]), mu)
-    alpha, beta = np.meshgrid(np.linspace(0, np.radians(alpha_max), 25), np.linspace(-np.pi, np.pi, 72, endpoint=False))
-    acc = srpgnc.optical_srp_acceleration(alpha.ravel(), beta.ravel(), d, params)  # (K, 3) ACH
-    rates = states[:, 3:] @ acc.T  # (360, K): dE/dt for every attitude at every point
-    return rates.min(axis=1).mean() * period, period  # equal time steps in mean anomaly
+    rates = orbit_velocities(a, e, el[2], el[3], el[4], mu) @ acc.T  # (360, K): dE/dt for every attitude
+    return rates.min(axis=1).mean() * period, period
 
 
 print(f"{'alpha_max':>9} {'outcome':>20} {'cases':>6} {'median dE':>10} {'median W/orbit':>15} {'median dE/|W|':>14} "
       f"{'period [d]':>10}")
 for alpha_max in alpha_maxes:
+    acc = cone_accelerations(sc, d, alpha_max, 25, 72)
     groups = {}
     for row in rows:
         dv = np.array([float(row[k]) for k in ("dv_x_mmps", "dv_y_mmps", "dv_z_mmps")]) * 1e-3
         v = v0_nominal + dv
         e0 = 0.5 * v @ v - mu / np.linalg.norm(r0)
-        w, period = removal_per_orbit(r0, v, alpha_max)
+        w, period = removal_per_orbit(r0, v, acc)
         groups.setdefault(row["outcome"], []).append((e0 - e_ref, w, period))
     for outcome, values in sorted(groups.items()):
         de, w, period = np.array(values).T

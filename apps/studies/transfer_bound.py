@@ -16,18 +16,16 @@ import numpy as np
 import yaml
 
 import srpgnc
+from srp_authority import cone_accelerations, orbit_velocities
 
 path, a_start, e_start = sys.argv[1], float(sys.argv[2]) * 1e3, float(sys.argv[3])
 doc = yaml.safe_load(open(path))
 sc = doc["spacecraft"]
-params = dict(sigma_m2_per_kg=sc["sigma_m2_per_kg"], rho=sc["rho"], s=sc["s"], eps_front=sc["eps_front"],
-              eps_back=sc["eps_back"])
 controller = srpgnc.OrbitController(path)
 mu, d = controller.mu, controller.sun_state(0.0)["d_m"]
 ref = controller.reference
 a_end, e_end = ref["a_m"], ref["e"]
-alpha, beta = np.meshgrid(np.linspace(0, np.radians(sc["alpha_max_deg"]), 31), np.linspace(-np.pi, np.pi, 96, endpoint=False))
-acc = srpgnc.optical_srp_acceleration(alpha.ravel(), beta.ravel(), d, params)
+acc = cone_accelerations(sc, d, sc["alpha_max_deg"], 31, 96)
 sign = 1.0 if a_end > a_start else -1.0  # raise or lower the energy
 # To within the convergence criterion's 50 m of the target (the window can open there).
 a_stop = a_end - sign * 50.0
@@ -36,14 +34,7 @@ a_grid = np.linspace(a_start, a_stop, n + 1)
 for k in range(n):
     a = 0.5 * (a_grid[k] + a_grid[k + 1])
     e = e_start + (e_end - e_start) * (a - a_start) / (a_end - a_start)
-    M = np.linspace(0, 2 * np.pi, 360, endpoint=False)
-    E = M.copy()
-    for _ in range(30):
-        E = E - (E - e * np.sin(E) - M) / (1 - e * np.cos(E))
-    f = 2 * np.arctan2(np.sqrt(1 + e) * np.sin(E / 2), np.sqrt(1 - e) * np.cos(E / 2))
-    el = np.column_stack([np.full_like(f, a), np.full_like(f, e), np.full_like(f, np.pi / 2),
-                          np.full_like(f, -np.pi / 2), np.full_like(f, np.pi / 2), f])
-    v = srpgnc.cartesian_from_elements(el, mu)[:, 3:]
+    v = orbit_velocities(a, e, np.pi / 2, -np.pi / 2, np.pi / 2, mu)  # the frozen terminator orientation
     rate = (sign * (v @ acc.T)).max(axis=1).mean()  # the best orbit-average dE/dt in the wanted direction
     dE = abs(-mu / (2 * a_grid[k + 1]) + mu / (2 * a_grid[k]))
     time += dE / rate
