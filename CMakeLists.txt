@@ -35,7 +35,15 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
-find_package(pybind11 2.10 CONFIG QUIET)
+# A pip build (scikit-build-core) takes pybind11 2.12 or newer from PyPI (pyproject.toml), the
+# first built for numpy 2; the CMake build Debian's 2.10, whose arrays the module makes with
+# explicit strides (python/src/module.cpp, newVector) so that numpy 2 reads them right.
+if(DEFINED SKBUILD)
+  set(SRPGNC_PYBIND11_MIN 2.12)
+else()
+  set(SRPGNC_PYBIND11_MIN 2.10)
+endif()
+find_package(pybind11 ${SRPGNC_PYBIND11_MIN} CONFIG QUIET)
 option(SRPGNC_PYTHON "Build the Python package srpgnc (pybind11)" ${pybind11_FOUND})
 option(SRPGNC_FUZZERS "Build the libFuzzer entry points (needs clang)" OFF)
 if(SRPGNC_FUZZERS)
@@ -144,8 +152,13 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-if(SRPGNC_PYTHON)  # the module in /usr/lib/python3/dist-packages needs the interpreter and numpy
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), python3-numpy")
+# `srpgnc plot` runs the installed plot tools: python3 with numpy and matplotlib.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, python3-matplotlib")
+if(SRPGNC_PYTHON)  # the module in /usr/lib/python3/dist-packages needs this interpreter's minor version
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), python3-numpy, python3-matplotlib")
 endif()
+# The headers and the CMake package (find_package(srpgnc COMPONENTS sim io)) compile against
+# these: declared for a developer's install, not needed to run the tools.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libeigen3-dev, libsundials-dev, libyaml-cpp-dev")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)

@@ -1,7 +1,7 @@
 # The Python package `srpgnc` (pybind11 + numpy): python/srpgnc/*.py and the extension _core,
 # assembled in <build>/python/srpgnc so that PYTHONPATH=<build>/python imports it.
 find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)  # Python_EXECUTABLE: CMakeLists.txt
-find_package(pybind11 2.10 CONFIG REQUIRED)
+find_package(pybind11 ${SRPGNC_PYBIND11_MIN} CONFIG REQUIRED)  # CMakeLists.txt: 2.12 for pip, 2.10 for Debian
 pybind11_add_module(srpgnc_python MODULE src/module.cpp)
 set_target_properties(srpgnc_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/srpgnc)
@@ -42,5 +42,8 @@ if(SRPGNC_BUILD_TESTS)
   set_tests_properties(python.pytest example.python.fig8 example.python.own_propagator example.python.own_propagator_rk4
                        PROPERTIES ENVIRONMENT "${SRPGNC_PY_ENV}" LABELS python)
   set_tests_properties(example.python.fig8 PROPERTIES PASS_REGULAR_EXPRESSION "converged=True")
-  set_tests_properties(python.pytest PROPERTIES RUN_SERIAL TRUE)  # the GIL test times two threads on two cores
+  # The same suite and examples under numpy 2 from PyPI (skipped when PyPI is out of reach).
+  add_test(NAME python.numpy2 COMMAND bash ${PROJECT_SOURCE_DIR}/tests/python/numpy2.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.numpy2 PROPERTIES ENVIRONMENT "${SRPGNC_PY_ENV}" LABELS python SKIP_RETURN_CODE 77
+                       PASS_REGULAR_EXPRESSION "numpy2: the suite and both examples passed under numpy 2")
 endif()

@@ -15,11 +15,45 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 COLOURS = {"converged": "tab:green", "bound_not_converged": "tab:orange", "escape": "tab:red",
            "impact": "tab:purple", "numerical_failure": "black"}
 FIXED = {"case", "outcome", "t_converged_day", "final_da_m", "final_de", "final_di_rad", "final_domega_rad",
          "final_draan_rad", "r_min_m", "r_max_m", "alpha_at_limit_fraction", "wall_s", "message"}
+
+
+def save(fig, out):
+    """Write the figure under a temporary name and rename it: a failed write leaves nothing
+    half-written."""
+    partial = out + ".partial.png"
+    try:
+        fig.savefig(partial, dpi=110)
+        os.replace(partial, out)
+    except OSError:
+        if os.path.exists(partial):
+            os.remove(partial)
+        raise
+    finally:
+        plt.close(fig)
+
+
+def number(text):
+    """A cases.csv value as a float (NaN when empty or not a number)."""
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def varies(values):
+    """True when the numbers differ by more than rounding (cases.csv writes the shortest form that
+    reads back, so one fixed value can appear as 8 and 7.9999999999999991)."""
+    finite = [v for v in values if math.isfinite(v)]
+    if len(finite) < 2:
+        return False
+    lo, hi = min(finite), max(finite)
+    return hi - lo > 1e-9 * max(1.0, abs(lo), abs(hi))
 
 
 def main() -> int:
@@ -46,8 +80,7 @@ def main() -> int:
         ax.set_ylim(-90, 90)
         ax.legend(fontsize=8, loc="lower left")
         ax.set_title(f"{os.path.basename(os.path.normpath(folder))}: outcome by insertion direction")
-        fig.savefig(os.path.join(folder, "capture_map.png"), dpi=110)
-        plt.close(fig)
+        save(fig, os.path.join(folder, "capture_map.png"))
     # 2. Convergence time.
     times = sorted(float(r["t_converged_day"]) for r in rows if r["t_converged_day"])
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
@@ -60,27 +93,29 @@ def main() -> int:
     axes[1].set_ylabel("fraction of all cases converged")
     axes[1].set_ylim(0, 1)
     axes[1].grid(alpha=0.3)
-    fig.savefig(os.path.join(folder, "convergence_time.png"), dpi=110)
-    plt.close(fig)
+    fig.suptitle(f"{os.path.basename(os.path.normpath(folder))}: convergence time of the {len(times)} converged of {len(rows)} cases")
+    save(fig, os.path.join(folder, "convergence_time.png"))
     # 3. Outcome against each dispersed parameter.
     params = [k for k in rows[0].keys() if k not in FIXED and not k.startswith("dv_") or k == "dv_mmps"]
-    params = [p for p in params if len({r[p] for r in rows}) > 1]
+    params = [p for p in params if varies([number(r[p]) for r in rows])]
     if params:
         cols = min(3, len(params))
         nrow = math.ceil(len(params) / cols)
         fig, axes = plt.subplots(nrow, cols, figsize=(4 * cols, 2.8 * nrow), constrained_layout=True, squeeze=False)
         for ax, p in zip(axes.flat, params):
             for name, colour in COLOURS.items():
-                xs = [float(r[p]) for r in rows if r["outcome"] == name and r[p]]
+                xs = [number(r[p]) for r in rows if r["outcome"] == name and math.isfinite(number(r[p]))]
                 if xs:
                     ax.scatter(xs, [list(COLOURS).index(name)] * len(xs), s=6, c=colour)
             ax.set_yticks(range(len(COLOURS)))
             ax.set_yticklabels(list(COLOURS), fontsize=7)
             ax.set_xlabel(p, fontsize=8)
+            ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
+            ax.tick_params(axis="x", labelsize=7)
         for ax in list(axes.flat)[len(params):]:
             ax.axis("off")
-        fig.savefig(os.path.join(folder, "outcome_vs_parameters.png"), dpi=110)
-        plt.close(fig)
+        fig.suptitle(f"{os.path.basename(os.path.normpath(folder))}: outcome against each dispersed parameter")
+        save(fig, os.path.join(folder, "outcome_vs_parameters.png"))
     print(f"wrote the plots of {len(rows)} cases ({outcomes.count('converged')} converged) to {folder}")
     return 0
 

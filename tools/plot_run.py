@@ -6,12 +6,11 @@ usage: /usr/bin/python3 tools/plot_run.py RUN_DIR
 Reads RUN_DIR/trajectory.csv and RUN_DIR/summary.json (written by `srpgnc run`) and writes
   trajectory_ach.png   trajectory in ACH: three projections and 3-D, the body to scale (Figs. 5-7, 10-11)
   elements.png         osculating a, e, i, omega, raan with the reference values (Fig. 8)
-  attitude.png         pitch alpha and clock beta (Fig. 9)
+  attitude.png         pitch alpha and clock beta in degrees (Fig. 9)
   a_e_contours.png     the a-e path over contours of V (Fig. 12)
 Uses only Debian's python3-matplotlib and python3-numpy.
 """
 import json
-import math
 import os
 import sys
 
@@ -21,6 +20,21 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
+
+
+def save(fig, out):
+    """Write the figure under a temporary name and rename it: a failed write (a full disk, a
+    file-size limit) leaves no half-written picture."""
+    partial = out + ".partial.png"
+    try:
+        fig.savefig(partial, dpi=110)
+        os.replace(partial, out)
+    except OSError:
+        if os.path.exists(partial):
+            os.remove(partial)
+        raise
+    finally:
+        plt.close(fig)
 
 
 def load(run_dir):
@@ -70,8 +84,7 @@ def plot_trajectory(data, summary, out):
     ax.set_zlabel("z_ACH [km]", labelpad=6)
     fig.suptitle(f"{summary['scenario']}: trajectory in ACH (Sun along -x), body sphere r = {radius:.3f} km")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save(fig, out)
 
 
 def plot_elements(data, summary, out):
@@ -86,35 +99,34 @@ def plot_elements(data, summary, out):
         ax.axhline(refval, color="r", ls="--", lw=1, label="reference")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("time [day]")
     conv = summary.get("t_converged_day")
     if conv is not None:
         for ax in axes:
-            ax.axvline(conv, color="g", ls=":", lw=1)
+            ax.axvline(conv, color="g", ls=":", lw=1, label=f"convergence window start ({conv:.2f} d)")
+    axes[0].legend(loc="best", fontsize=8)
     fig.suptitle(f"{summary['scenario']}: osculating elements about the controller origin (Fig. 8 style)")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save(fig, out)
 
 
 def plot_attitude(data, summary, out):
     t = data["t_day"]
     fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
-    axes[0].plot(t, np.degrees(data["alpha_rad"]), lw=0.6)
+    axes[0].plot(t, np.degrees(data["alpha_rad"]), lw=0.6, label="alpha (command in force at the row)")
     axes[0].axhline(summary["config"]["alpha_max_deg"], color="r", ls="--", lw=1, label="alpha_max")
     axes[0].set_ylabel("alpha [deg]")
     axes[0].legend(loc="best", fontsize=8)
-    axes[1].plot(t, data["beta_rad"], ".", ms=1.5)
-    axes[1].set_ylabel("beta [rad]")
-    axes[1].set_ylim(-math.pi, math.pi)
+    axes[1].plot(t, np.degrees(data["beta_rad"]), ".", ms=1.5, label="beta")
+    axes[1].set_ylabel("beta [deg]")
+    axes[1].set_ylim(-180, 180)
+    axes[1].set_yticks([-180, -90, 0, 90, 180])
     axes[1].set_xlabel("time [day]")
     for ax in axes:
         ax.grid(alpha=0.3)
     fig.suptitle(f"{summary['scenario']}: attitude command (Fig. 9 style)")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save(fig, out)
 
 
 def qlaw_v_ae(a, e, summary, mu):
@@ -140,10 +152,10 @@ def plot_ae(data, summary, out):
     fig, ax = plt.subplots(figsize=(9, 7))
     if summary["config"]["controller"] == "constant":
         V = 0.5 * (((A - ref["a_m"]) / 1e3) ** 2 + (E - ref["e"]) ** 2)
-        label = "V (K = I5, a in km; i, omega, raan at reference)"
+        label = "log10 V [-] (K = I5, a in km; i, omega, raan at reference)"
     else:
         V = qlaw_v_ae(A, E, summary, mu)
-        label = "log10 V (Q-law, Table 3; i, omega, raan at reference)"
+        label = "log10 V, V in s^2 (Q-law, Table 3; i, omega, raan at reference)"
     cs = ax.contourf(A / 1e3, E, np.log10(np.maximum(V, 1e-30)), levels=30, cmap="viridis")
     fig.colorbar(cs, ax=ax, label=label)
     ax.plot(a / 1e3, e, "w-", lw=0.5)
@@ -154,8 +166,7 @@ def plot_ae(data, summary, out):
     ax.legend(loc="best")
     ax.set_title(f"{summary['scenario']}: a-e path over contours of V (Fig. 12 style)")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save(fig, out)
 
 
 def main(argv):

@@ -126,6 +126,7 @@ int commandCampaign(const CampaignOptions& o) {
   // Under MPI each rank is one process on one core: rank 0 runs one worker thread beside
   // handing out cases, unless --jobs says otherwise.
   const int jobs = o.jobs ? *o.jobs : (ranks > 1 ? 1 : static_cast<int>(hw));
+  const int workers = ranks > 1 ? ranks - 1 + jobs : jobs;  // every worker rank and rank 0's threads
   const bool quiet = o.quiet;
   const bool bar = !quiet && isatty(STDERR_FILENO) != 0;
   const std::size_t nDraws = drawColumns(spec).size();
@@ -160,7 +161,7 @@ int commandCampaign(const CampaignOptions& o) {
   if (spec.keep != KeepTrajectories::kNone) fs::create_directories(fs::path(outDir) / "trajectories", ec);
   if (!quiet) {
     std::printf("srpgnc campaign: %s (%ld cases, %zu to run, %d workers) -> %s\n", spec.name.c_str(), spec.cases,
-                pending.size(), jobs, outDir.c_str());
+                pending.size(), workers, outDir.c_str());
   }
 
   gCampaignStop = 0;
@@ -244,7 +245,7 @@ int commandCampaign(const CampaignOptions& o) {
     results.push_back(resultOfRow(line, nDraws));
   }
   writeFileAtomically(casesCsv.string(), text);
-  writeFileAtomically(summary.string(), campaignJson(spec, results, wall, ranks > 1 ? ranks - 1 + jobs : jobs));
+  writeFileAtomically(summary.string(), campaignJson(spec, results, wall, workers));
   fs::remove(journal, ec);
 #ifdef SRPGNC_HAVE_MPI
   if (ranks > 1 || launchedByMpi()) MPI_Finalize();

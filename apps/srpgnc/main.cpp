@@ -1,6 +1,7 @@
 //! srpgnc command-line tool: one executable, one subcommand per job, parsed with CLI11.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -43,6 +44,10 @@ CLI::Option* addOptionalInt(CLI::App* app, const std::string& name, std::optiona
 
 int main(int argc, char** argv) {
   using namespace srpgnc::app;
+  // A file-size limit (ulimit -f) makes write() fail with EFBIG, reported as an output error
+  // (exit 5, partial files removed), instead of killing the process (SIGXFSZ); inherited by the
+  // plot tools srpgnc starts.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"srpgnc: SRP-based orbit control at small bodies (run, campaign, validate, plot, tools)", "srpgnc"};
   app.require_subcommand(1);
   app.footer(kExitCodes);

@@ -15,7 +15,7 @@
 
 namespace srpgnc::io {
 
-Mat3 dcmIcrfFromEclipticJ2000() noexcept {
+Mat3 dcmEme2000FromEclipticJ2000() noexcept {
   const double c = std::cos(kObliquityJ2000), s = std::sin(kObliquityJ2000);
   Mat3 m;
   m << 1.0, 0.0, 0.0,  //
@@ -74,73 +74,116 @@ void appendNumbers(std::string& line, const double* v, int n) {
 }  // namespace
 
 CcsdsWriter::CcsdsWriter(const Scenario& scenario, const std::string& dir, bool oem, bool aem)
-    : scenario_(scenario), dir_(dir), oem_(oem), aem_(aem), dcmIcrfN_(dcmIcrfFromEclipticJ2000()) {
+    : scenario_(scenario), dir_(dir), oem_(oem), aem_(aem), dcmEmeN_(dcmEme2000FromEclipticJ2000()) {
   if (const ParamStatus st = orbit_.configure(scenario.config.body.orbit); !st.ok()) {
     throw InputError(scenario.body.file + ": heliocentric_orbit." + st.field + " " + st.rule);
   }
 }
 
 void CcsdsWriter::onSample(const sim::Sample& s) {
+  if (!oem_) return;
   const time::Epoch epoch = scenario_.config.epoch.plusSeconds(s.t);
   ephemeris::HeliocentricState sun;
   orbit_.evaluate(epoch, sun);
   const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(sun);
-  const Mat3 dcm_Icrf_Ach = dcmIcrfN_ * ach.dcm_ACH_N.transpose();
+  const Mat3 dcm_Eme_Ach = dcmEmeN_ * ach.dcm_ACH_N.transpose();
   if (samples_ == 0) tFirst_ = s.t;
   tLast_ = s.t;
   ++samples_;
-  const std::string time = ccsdsTime(epoch);
-  if (oem_) {
-    const Vec3 r = dcm_Icrf_Ach * s.r_SA_ACH / 1000.0, v = dcm_Icrf_Ach * s.v_SA_ACH / 1000.0;  // km, km/s
-    const double values[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
-    oemData_ += time;
-    appendNumbers(oemData_, values, 6);
-    oemData_ += '\n';
+  const Vec3 r = dcm_Eme_Ach * s.r_SA_ACH / 1000.0, v = dcm_Eme_Ach * s.v_SA_ACH / 1000.0;  // km, km/s
+  const double values[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+  oemData_ += ccsdsTime(epoch);
+  appendNumbers(oemData_, values, 6);
+  oemData_ += '\n';
+}
+
+Eigen::Vector4d CcsdsWriter::attitudeQuaternion(double t, double alpha, double beta) const {
+  ephemeris::HeliocentricState sun;
+  orbit_.evaluate(scenario_.config.epoch.plusSeconds(t), sun);
+  const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(sun);
+  control::ControllerOutput frames;
+  control::OrbitController::attitudeFrames(alpha, beta, frames);
+  return ccsdsQuaternion(frames.dcm_P_ACH * ach.dcm_ACH_N * dcmEmeN_.transpose());
+}
+
+void CcsdsWriter::aemRow(double t, const Eigen::Vector4d& q) {
+  // q and -q are one attitude; the sign nearest the last row's keeps linear interpolation on
+  // the short way.
+  const Eigen::Vector4d row = aemRows_ > 0 && q.dot(qLast_) < 0.0 ? Eigen::Vector4d(-q) : q;
+  if (aemRows_ == 0) tAemFirst_ = t;
+  tAemLast_ = t;
+  ++aemRows_;
+  qLast_ = row;
+  aemData_ += ccsdsTime(scenario_.config.epoch.plusSeconds(t));
+  appendNumbers(aemData_, row.data(), 4);
+  aemData_ += '\n';
+}
+
+void CcsdsWriter::onAttitude(double t, double alpha, double beta, bool beforeUpdate) {
+  if (!aem_) return;
+  const Eigen::Vector4d q = attitudeQuaternion(t, alpha, beta);
+  if (pending_) {
+    pending_ = false;
+    // [-] quaternion difference below which the attitude does not jump at the update (a slew
+    // that goes on, or the same command again): one row.
+    constexpr double kSameAttitude = 1e-12;
+    const bool jump = std::min((q - qPending_).norm(), (q + qPending_).norm()) > kSameAttitude;
+    if (!jump) {
+      aemRow(t, q);
+      return;
+    }
+    aemRow(tPending_ - kSwitchInterval, qPending_);
   }
-  if (aem_) {
-    control::ControllerOutput frames;
-    control::OrbitController::attitudeFrames(s.alpha, s.beta, frames);
-    const Mat3 dcm_P_Icrf = frames.dcm_P_ACH * dcm_Icrf_Ach.transpose();
-    const Eigen::Vector4d q = ccsdsQuaternion(dcm_P_Icrf);
-    aemData_ += time;
-    appendNumbers(aemData_, q.data(), 4);
-    aemData_ += '\n';
+  if (beforeUpdate) {
+    pending_ = true;
+    tPending_ = t;
+    qPending_ = q;
+    return;
   }
+  if (aemRows_ > 0 && !(t > tAemLast_)) return;  // a knot at the time of the last row: nothing new
+  aemRow(t, q);
 }
 
 void CcsdsWriter::close() {
-  if (samples_ == 0) throw OutputError(dir_ + ": no sample to write to the CCSDS files");
+  if (pending_) {  // the run ended at a tick before its update
+    pending_ = false;
+    aemRow(tPending_, qPending_);
+  }
+  if ((oem_ && samples_ == 0) || (aem_ && aemRows_ == 0)) throw OutputError(dir_ + ": no sample to write to the CCSDS files");
   const time::Epoch& epoch0 = scenario_.config.epoch;
-  const std::string start = ccsdsTime(epoch0.plusSeconds(tFirst_)), stop = ccsdsTime(epoch0.plusSeconds(tLast_));
   const std::string object = kvnName(scenario_.name), centre = kvnName(scenario_.body.name);
   const std::string header = "CREATION_DATE = " + creationDateUtc() + "\nORIGINATOR = SRPGNC " + kVersionString + "\n";
   const std::string frameNote =
-      "COMMENT REF_FRAME ICRF: the ecliptic J2000 axes of srpgnc turned about x by the IAU 1976 obliquity\n"
-      "COMMENT 84381.448 arcsec; the ICRF-EME2000 frame bias (< 0.1 arcsec) is neglected\n";
+      "COMMENT EME2000: the ecliptic J2000 axes of srpgnc turned about x by the IAU 1976 obliquity\n"
+      "COMMENT of J2000, 84381.448 arcsec (the mean equator and equinox of J2000)\n";
   if (oem_) {
+    const std::string start = ccsdsTime(epoch0.plusSeconds(tFirst_)), stop = ccsdsTime(epoch0.plusSeconds(tLast_));
     std::string t = "CCSDS_OEM_VERS = 2.0\n";
     t += "COMMENT srpgnc run '" + scenario_.name + "'" + fileNote(scenario_.file) + ": spacecraft relative to " + scenario_.body.name +
          "'s centre of mass\n";
     t += header + "\nMETA_START\n";
     t += "OBJECT_NAME = " + object + "\nOBJECT_ID = " + object + "\nCENTER_NAME = " + centre + "\n";
-    t += "REF_FRAME = ICRF\nTIME_SYSTEM = TDB\nSTART_TIME = " + start + "\nSTOP_TIME = " + stop + "\n";
+    t += "REF_FRAME = EME2000\nTIME_SYSTEM = TDB\nSTART_TIME = " + start + "\nSTOP_TIME = " + stop + "\n";
     t += "INTERPOLATION = HERMITE\nINTERPOLATION_DEGREE = 5\nMETA_STOP\n\n";
     t += frameNote + "COMMENT epoch (TDB), position X Y Z [km], velocity X_DOT Y_DOT Z_DOT [km/s]\n";
     writeFileAtomically(dir_ + "/trajectory.oem", t + oemData_);
   }
   if (aem_) {
-    std::string t = "CCSDS_AEM_VERS = 2.0\n";
+    const std::string start = ccsdsTime(epoch0.plusSeconds(tAemFirst_)), stop = ccsdsTime(epoch0.plusSeconds(tAemLast_));
+    std::string t = "CCSDS_AEM_VERS = 1.0\n";
     t += "COMMENT srpgnc run '" + scenario_.name + "'" + fileNote(scenario_.file) +
          ": attitude of the SRP panel frame P (z_P = panel normal n, x_P = dn/dalpha, y_P = z_P x x_P)\n";
     t += header + "\nMETA_START\n";
     t += "OBJECT_NAME = " + object + "\nOBJECT_ID = " + object + "\nCENTER_NAME = " + centre + "\n";
-    t += "REF_FRAME_A = ICRF\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = A2B\nTIME_SYSTEM = TDB\n";
+    t += "REF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = A2B\nTIME_SYSTEM = TDB\n";
     t += "START_TIME = " + start + "\nSTOP_TIME = " + stop + "\n";
     t += "ATTITUDE_TYPE = QUATERNION\nQUATERNION_TYPE = LAST\nINTERPOLATION_METHOD = LINEAR\nINTERPOLATION_DEGREE = 1\nMETA_STOP\n\n";
     t += "DATA_START\n" + frameNote +
-         "COMMENT SC_BODY_1 is the panel frame P; each command is held (zero-order hold) until the next update\n"
-         "COMMENT epoch (TDB), Q1 Q2 Q3 QC: scalar last, QC >= 0; the attitude matrix\n"
-         "COMMENT (QC^2 - |q|^2) I + 2 q q^T - 2 QC [q x] maps ICRF components to SC_BODY_1 components\n";
+         "COMMENT SC_BODY_1 is the panel frame P. The rows are the flown attitude: each command from its\n"
+         "COMMENT update (a row at the update time) to the next (a row 1 ms before it), and a slew as rows\n"
+         "COMMENT at most 1 deg apart; linear interpolation between rows reproduces the panel normal\n"
+         "COMMENT epoch (TDB), Q1 Q2 Q3 QC: scalar last, the sign continuous from row to row; the attitude\n"
+         "COMMENT matrix (QC^2 - |q|^2) I + 2 q q^T - 2 QC [q x] maps EME2000 components to SC_BODY_1 components\n";
     writeFileAtomically(dir_ + "/attitude.aem", t + aemData_ + "DATA_STOP\n");
   }
 }

@@ -1,5 +1,9 @@
 #include "srpgnc/io/run_outputs.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -87,7 +91,8 @@ void closeAndRename(std::ofstream& out, const std::string& partial, const std::s
   out.close();
   if (!flushed || !out) {
     std::remove(partial.c_str());
-    throw OutputError(path + ": write failed (disk full or file too large?)");
+    const int err = errno;
+    throw OutputError(path + ": write failed (" + (err != 0 ? std::string(std::strerror(err)) : "disk full or file too large?") + ")");
   }
   if (std::rename(partial.c_str(), path.c_str()) != 0) {
     throw OutputError(path + ": cannot rename " + partial + " (" + std::strerror(errno) + ")");
@@ -98,6 +103,27 @@ void closeAndRename(std::ofstream& out, const std::string& partial, const std::s
 void TrajectoryCsvWriter::close() { closeAndRename(out_, partial_, path_); }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (S_ISDIR(st.st_mode)) throw OutputError(path + ": is a directory");
+    // A device or a FIFO (/dev/stdout, /dev/full): written in place, every write checked; a
+    // rename would replace the device node with a file.
+    const int fd = ::open(path.c_str(), O_WRONLY);
+    if (fd < 0) throw OutputError(path + ": cannot write file (" + std::strerror(errno) + ")");
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int err = errno;
+        ::close(fd);
+        throw OutputError(path + ": write failed (" + std::strerror(err) + ")");
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0) throw OutputError(path + ": write failed (" + std::strerror(errno) + ")");
+    return;
+  }
   const std::string partial = path + ".partial";
   std::ofstream out(partial, std::ios::binary | std::ios::trunc);
   if (!out) throw OutputError(partial + ": cannot write file (" + std::strerror(errno) + ")");

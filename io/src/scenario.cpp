@@ -12,6 +12,7 @@
 #include "srpgnc/io/mesh_file.hpp"
 #include "srpgnc/io/sh_file.hpp"
 #include "srpgnc/io/yaml_reader.hpp"
+#include "srpgnc/sim/simulate.hpp"
 
 namespace srpgnc::io {
 
@@ -406,9 +407,10 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
                      std::to_string(secondsToDays(cfg.duration)) + " d gives more than " +
                      std::to_string(static_cast<long>(bounds::kMaxSamples)) + " samples");
   }
-  // What the simulation layer checks, blamed on the keys that set it.
+  // What the simulation layer checks (every component simulate() configures), blamed on the
+  // keys that set it.
   try {
-    sim::checkConfig(cfg);
+    sim::checkRunnable(cfg);
   } catch (const sim::ConfigError& ex) {
     const std::string what = ex.what();
     if (what.rfind("events.impactRadius", 0) == 0 && cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics) {
@@ -421,12 +423,6 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     if (what.rfind("truth.polyhedron", 0) == 0) throw InputError(sc.gravityFile + ": the mesh " + what.substr(17));
     if (what.rfind("events.escapeRadius", 0) == 0) throw InputError(sc.file + ": events.escape_radius_km " + what.substr(20));
     throw InputError(sc.file + ": " + what);
-  }
-  {
-    control::OrbitController probe;
-    if (const ParamStatus st = probe.configure(cfg.controller); !st.ok()) {
-      throw InputError(sc.file + ": controller: " + st.field + " " + st.rule);
-    }
   }
   return sc;
 }

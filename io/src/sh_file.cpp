@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_outputs.hpp"
 
 namespace srpgnc::io {
 
@@ -32,26 +33,25 @@ double headerNumber(const ShFile& f, const std::string& key, const std::string& 
 }  // namespace
 
 void writeShFile(const std::string& path, const ShCoefficients16& c, const std::map<std::string, std::string>& header) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write file");
+  std::string out;
   char buf[160];
-  out << "# srpgnc spherical-harmonic gravity field (see docs/gravity_file_format.md)\n";
-  out << "# format = " << kFormat << "\n";
+  out += "# srpgnc spherical-harmonic gravity field (see docs/gravity_file_format.md)\n";
+  out += std::string("# format = ") + kFormat + "\n";
   std::snprintf(buf, sizeof buf, "%.17g", c.mu);
-  out << "# mu_m3_per_s2 = " << buf << "\n";
+  out += std::string("# mu_m3_per_s2 = ") + buf + "\n";
   std::snprintf(buf, sizeof buf, "%.17g", c.radius);
-  out << "# reference_radius_m = " << buf << "\n";
-  out << "# normalization = " << kNormalization << "\n";
-  out << "# degree = " << c.degree << "\n";
-  for (const auto& [k, v] : header) out << "# " << k << " = " << v << "\n";
-  out << "n,m,C,S\n";
+  out += std::string("# reference_radius_m = ") + buf + "\n";
+  out += std::string("# normalization = ") + kNormalization + "\n";
+  out += "# degree = " + std::to_string(c.degree) + "\n";
+  for (const auto& [k, v] : header) out += "# " + k + " = " + v + "\n";
+  out += "n,m,C,S\n";
   for (int n = 0; n <= c.degree; ++n) {
     for (int m = 0; m <= n; ++m) {
       std::snprintf(buf, sizeof buf, "%d,%d,%.17e,%.17e\n", n, m, c.c(n, m), c.s(n, m));
-      out << buf;
+      out += buf;
     }
   }
-  if (!out) throw InputError(path + ": write failed");
+  writeFileAtomically(path, out);  // OutputError (exit 5) on a failed write, nothing half-written
 }
 
 ShFile readShFile(const std::string& path, int degree) {

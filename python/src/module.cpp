@@ -53,6 +53,15 @@ Array newArray(std::size_t n, py::ssize_t width) {
   return Array({static_cast<py::ssize_t>(n), width});
 }
 
+//! A new 1-D array of n elements. Always through the shape constructor, whose strides come from
+//! sizeof(T): pybind11 before 2.12 computes the strides of its count constructor from the
+//! dtype's item size, read at numpy 1's offset of PyArray_Descr, which is 0 under numpy 2
+//! (every element then aliases the first).
+template <class T = double>
+py::array_t<T> newVector(std::size_t n) {
+  return py::array_t<T>(std::vector<py::ssize_t>{static_cast<py::ssize_t>(n)});
+}
+
 std::string rowError(const char* what, std::size_t k, Status st) {
   return std::string(what) + ": row " + std::to_string(k) + ": " + toString(st);
 }
@@ -69,7 +78,7 @@ py::dict elementsDict(const orbit::OrbitalElements& el) {
 }
 
 py::array_t<double> vec3(const Vec3& v) {
-  py::array_t<double> out(3);
+  py::array_t<double> out = newVector(3);
   for (int k = 0; k < 3; ++k) out.mutable_at(k) = v(k);
   return out;
 }
@@ -159,7 +168,7 @@ py::tuple runCampaign(const std::string& file, long cases, int jobs) {
   const std::vector<std::string> drawNames = io::drawColumns(spec);
   const std::size_t n = results.size();
   py::dict out;
-  py::array_t<long> k(static_cast<py::ssize_t>(n));
+  py::array_t<long> k = newVector<long>(n);
   Array draws = newArray(n, static_cast<py::ssize_t>(drawNames.size()));
   Array numbers = newArray(n, 10);  // t_converged_day, da..draan, r_min, r_max, alpha_at_limit, wall
   std::vector<std::string> outcome, message;
@@ -196,8 +205,8 @@ class PyShGravity {
     });
     return out;
   }
-  Array potential(const Array& r) const {
-    Array out(static_cast<py::ssize_t>(rowsOf(r, 3, "r")));
+  py::array_t<double> potential(const Array& r) const {
+    py::array_t<double> out = newVector(rowsOf(r, 3, "r"));
     double* o = out.mutable_data();
     forEachPoint(r, [&](std::size_t k, const Vec3& p) {
       const Status st = field_.potential(p, o[k]);
@@ -393,7 +402,7 @@ class PyController {
     d["alpha_rad"] = out.alpha;
     d["beta_rad"] = out.beta;
     d["n_ACH"] = vec3(out.n_ACH);
-    py::array_t<double> q(4);
+    py::array_t<double> q = newVector(4);
     q.mutable_at(0) = out.quat_ACH_P.w();
     q.mutable_at(1) = out.quat_ACH_P.x();
     q.mutable_at(2) = out.quat_ACH_P.y();
@@ -405,7 +414,7 @@ class PyController {
     d["g0_mps2"] = out.g0;
     d["elements"] = elementsDict(out.elements);
     d["elements_status"] = toString(out.elementsStatus);
-    py::array_t<double> err(5);
+    py::array_t<double> err = newVector(5);
     for (int k = 0; k < 5; ++k) err.mutable_at(k) = out.elementErrors(k);
     d["element_errors"] = err;
     d["r_ACH_m"] = vec3(out.r_SA_ACH);

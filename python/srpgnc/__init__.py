@@ -195,12 +195,12 @@ class PolyhedronGravity:
     def acceleration(self, r) -> np.ndarray:
         """[m/s^2] acceleration at r [m] (centre-of-mass frame of the mesh), (N, 3) -> (N, 3)."""
         r = np.asarray(r, dtype=float)
-        return self._model.evaluate(r)[:, 1:].reshape(r.shape)
+        return np.ascontiguousarray(self._model.evaluate(r)[:, 1:]).reshape(r.shape)
 
     def potential(self, r) -> np.ndarray:
         """[m^2/s^2] potential (a = -grad U, negative outside) at r [m], (N, 3) -> (N,)."""
         r = np.asarray(r, dtype=float)
-        out = self._model.evaluate(r)[:, 0]
+        out = np.ascontiguousarray(self._model.evaluate(r)[:, 0])
         return out if r.ndim == 2 else out[0]
 
 

@@ -2,9 +2,7 @@
 alpha = 0), finite differences of the potential, the polyhedron of the same shape (an independent
 method), a loop of one-point calls (vectorised against a loop), round trips, and the run's own
 summary (frozen orbit) and trajectory (controller)."""
-import os
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -128,30 +126,15 @@ def test_frozen_orbit_and_controller_agree_with_the_run():
 
 def test_the_gil_is_released_during_a_multi_point_evaluation():
     """While one thread evaluates 200k points in C++, a pure-Python loop on the main thread keeps
-    running (with the GIL held by the call it could not run at all); and two threads evaluating
-    in parallel take less wall time than the same two evaluations one after the other."""
+    running: with the GIL held by the call it could not run at all (only the switch-interval
+    slices would be left). The observable is a count, not a wall time, so a loaded machine
+    cannot fail it."""
     g = srpgnc.ShGravity.from_file(FIELD, 16)
     r = points(200_000)
-    g.acceleration(r[:1000])  # warm up
-    start = time.perf_counter()
-    g.acceleration(r)
-    serial_one = time.perf_counter() - start
-
     worker = threading.Thread(target=g.acceleration, args=(r,))
     spins = 0
     worker.start()
     while worker.is_alive():
         spins += 1
     worker.join()
-    assert spins > 10_000, spins  # about a million on two cores; a held GIL leaves the switch-interval slices only
-
-    if (os.cpu_count() or 1) < 2:
-        pytest.skip("one core: no parallel speed-up to measure")
-    threads = [threading.Thread(target=g.acceleration, args=(r,)) for _ in range(2)]
-    start = time.perf_counter()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    parallel_two = time.perf_counter() - start
-    assert parallel_two < 1.8 * serial_one, (parallel_two, serial_one)  # 2.0 when serialised by the GIL
+    assert spins > 10_000, spins  # about a million on two cores

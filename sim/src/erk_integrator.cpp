@@ -2,6 +2,8 @@
 
 #include <arkode/arkode_erkstep.h>
 
+#include <vector>
+
 #include "srpgnc/sim/cvode_integrator.hpp"
 #include "sundials_support.hpp"
 
@@ -10,6 +12,35 @@ namespace srpgnc::sim {
 namespace {
 void check(int flag, const char* call, const std::string& detail = "") {
   detail::check(flag, call, &ERKStepGetReturnFlagName, detail);
+}
+
+//! The table itself when it is genuinely first-same-as-last or its last node is not c = 1;
+//! otherwise the table with one stage appended, c = 1 and a row equal to b (the new solution,
+//! b and d zero for it): a genuine FSAL table of the same method, at the same cost per step.
+//! Why: ARKODE 6.4's ERKStep takes f at the end of a step from the last stage of every table
+//! whose last node is c = 1, FSAL or not (fixed in SUNDIALS 6.5): RK4, Verner 6(5) and
+//! Fehlberg 7(8) then lose their order (RK4 to about 1.6; integrator_test's order test).
+//! Takes ownership of `table`.
+ARKodeButcherTable genuinelyFsal(ARKodeButcherTable table) {
+  const int s = table->stages;
+  bool fsal = true;
+  for (int j = 0; j < s; ++j) fsal = fsal && table->A[s - 1][j] == table->b[j];
+  if (table->c[s - 1] != 1.0 || fsal) return table;
+  std::vector<realtype> c(static_cast<std::size_t>(s + 1), 0.0), a(static_cast<std::size_t>((s + 1) * (s + 1)), 0.0),
+      b(static_cast<std::size_t>(s + 1), 0.0), d(static_cast<std::size_t>(s + 1), 0.0);
+  for (int i = 0; i < s; ++i) {
+    c[static_cast<std::size_t>(i)] = table->c[i];
+    b[static_cast<std::size_t>(i)] = table->b[i];
+    if (table->d != nullptr) d[static_cast<std::size_t>(i)] = table->d[i];
+    for (int j = 0; j < s; ++j) a[static_cast<std::size_t>(i * (s + 1) + j)] = table->A[i][j];
+    a[static_cast<std::size_t>(s * (s + 1) + i)] = table->b[i];
+  }
+  c[static_cast<std::size_t>(s)] = 1.0;
+  ARKodeButcherTable padded = detail::checkPtr(
+      ARKodeButcherTable_Create(s + 1, table->q, table->p, c.data(), a.data(), b.data(), table->d != nullptr ? d.data() : nullptr),
+      "ARKodeButcherTable_Create");
+  ARKodeButcherTable_Free(table);
+  return padded;
 }
 
 //! The classical RK4 tableau (no embedding: fixed steps only).
@@ -44,21 +75,24 @@ struct ErkIntegrator::Impl {
     check(ERKStepSetUserData(mem, &problem), "ERKStepSetUserData");
     check(ERKStepSetErrHandlerFn(mem, &detail::Problem::errorHandler, &problem), "ERKStepSetErrHandlerFn");
     check(ERKStepSetMaxNumSteps(mem, options.maxSteps), "ERKStepSetMaxNumSteps");
-    // The Lagrange interpolant needs no f at the end of each step (Hermite's costs one more
-    // right-hand-side evaluation per step); the loop reads the solution only at stop times.
+    // The Lagrange interpolant needs no f at the end of each step (Hermite's of degree 5 costs
+    // one more right-hand-side evaluation per step); the loop reads the solution only at stop
+    // times, and the interpolant only locates the roots (events).
     check(ERKStepSetInterpolantType(mem, ARK_INTERP_LAGRANGE), "ERKStepSetInterpolantType");
+    ARKodeButcherTable table = nullptr;
     if (options.method == M::kRk4) {
-      ARKodeButcherTable table = classicalRk4();
-      const int flag = ERKStepSetTable(mem, table);
-      ARKodeButcherTable_Free(table);  // ERKStep keeps its own copy
-      check(flag, "ERKStepSetTable");
+      table = classicalRk4();
     } else {
       const ARKODE_ERKTableID id = options.method == M::kErkDp54       ? ARKODE_DORMAND_PRINCE_7_4_5
                                    : options.method == M::kErkVerner65 ? ARKODE_VERNER_8_5_6
                                                                        : ARKODE_FEHLBERG_13_7_8;
-      check(ERKStepSetTableNum(mem, id), "ERKStepSetTableNum");
-      check(ERKStepSVtolerances(mem, options.rtol, v.atol), "ERKStepSVtolerances");
+      table = detail::checkPtr(ARKodeButcherTable_LoadERK(id), "ARKodeButcherTable_LoadERK");
     }
+    table = genuinelyFsal(table);
+    const int flag = ERKStepSetTable(mem, table);
+    ARKodeButcherTable_Free(table);  // ERKStep keeps its own copy
+    check(flag, "ERKStepSetTable");
+    if (options.method != M::kRk4) check(ERKStepSVtolerances(mem, options.rtol, v.atol), "ERKStepSVtolerances");
     if (options.fixedStep > 0.0) check(ERKStepSetFixedStep(mem, options.fixedStep), "ERKStepSetFixedStep");
     if (problem.nRoots > 0) check(ERKStepRootInit(mem, problem.nRoots, &detail::Problem::rootCallback), "ERKStepRootInit");
   }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "srpgnc/core/constants.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 
 namespace srpgnc::sim {
@@ -65,6 +66,27 @@ class SampleRecorder {
   long next_ = 0;
 };
 
+//! [rad] largest turn of the panel normal between two attitude knots along a slew: linear
+//! interpolation of the quaternions of two knots phi apart leaves the great circle by about
+//! phi^2 / 8 (1.9e-3 deg at 1 deg).
+constexpr double kSlewKnotAngle = 1.0 * kPi / 180.0;
+
+//! The flown attitude on [t0, t1] (a segment without a control update) to the observer: the
+//! knots along a slew under way and at its end.
+void emitSlewKnots(const TruthDynamics& dynamics, double t0, double t1, SimObserver& observer) {
+  const double tEnd = std::min(dynamics.slewEnd(), t1);
+  if (!(tEnd > t0)) return;
+  const double rate = dynamics.slewRate();
+  const double dt = rate > 0.0 ? kSlewKnotAngle / rate : tEnd - t0;
+  const long n = std::max(1L, static_cast<long>(std::ceil((tEnd - t0) / dt)));
+  for (long k = 1; k <= n; ++k) {
+    const double t = k == n ? tEnd : t0 + static_cast<double>(k) * (tEnd - t0) / static_cast<double>(n);
+    double alpha = 0.0, beta = 0.0;
+    dynamics.attitudeAt(t, alpha, beta);
+    observer.onAttitude(t, alpha, beta, false);
+  }
+}
+
 State6 initialState(const SimConfig& c, const TruthDynamics& dynamics, SimResult& res) {
   const TimeTerms& t0 = dynamics.at(0.0);
   res.dEpoch = t0.sun.d;
@@ -94,6 +116,14 @@ std::string SimResult::failureMessage() const {
   return "";
 }
 
+void checkRunnable(const SimConfig& config) {
+  TruthDynamics dynamics(config);
+  const ZeroOrderHold hold(config, dynamics);
+  const EventFunctions events(config.events, config.body.mu);
+  (void)makeIntegrator(
+      config.integrator, [](double, const State6&, State6&) { return 0; }, events.count(), [](double, const State6&, double*) {});
+}
+
 SimResult simulate(const SimConfig& config) {
   SimObserver none;
   return simulate(config, none);
@@ -109,23 +139,52 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
   const std::unique_ptr<Integrator> integrator = makeIntegrator(
       config.integrator, [&dynamics](double t, const State6& y, State6& dy) { return dynamics.rhs(t, y, dy); },
       events.count(), [&events](double, const State6& y, double* g) { events.evaluate(y, g); });
+  // Samples between control ticks come from a second integration (same method and
+  // tolerances) started at the last stop of the main one: the main integration stops only at
+  // ticks, slew ends and roots, so its solution does not depend on the output cadence.
+  const std::unique_ptr<Integrator> sampler = makeIntegrator(
+      config.integrator, [&dynamics](double t, const State6& y, State6& dy) { return dynamics.rhs(t, y, dy); }, 0,
+      [](double, const State6&, double*) {});
   State6 y = initialState(config, dynamics, res);
   double t = 0.0;
   bool stopped = false;
+  const auto attitudeKnot = [&](double tk, bool beforeUpdate) {
+    double alpha = 0.0, beta = 0.0;
+    dynamics.attitudeAt(tk, alpha, beta);
+    observer.onAttitude(tk, alpha, beta, beforeUpdate);
+  };
+  // The samples on the cadence strictly inside (t0, t1), from (t0, y0); false: stop the run.
+  const auto recordInterior = [&](double t0, const State6& y0, double t1) {
+    bool started = false;
+    for (double tOut = recorder.nextOutputTime(); tOut < t1 && !sameTime(tOut, t1); tOut = recorder.nextOutputTime()) {
+      if (!started) sampler->reset(t0, y0);
+      started = true;
+      double ts = t0;
+      State6 ys = y0;
+      (void)sampler->advance(tOut, tOut, ts, ys);
+      if (!recorder.record(ts, ys, true)) return false;
+    }
+    return true;
+  };
   try {
     integrator->reset(t, y);
     hold.update(t, y);
     observer.onControlUpdate(t, hold.held());
+    attitudeKnot(t, false);
     stopped = !recorder.record(t, y, true);
     for (long tick = 1; !stopped; ++tick) {
       const double tTick = std::min(static_cast<double>(tick) * config.controlPeriod, config.duration);
       dynamics.beginSegment(t, tTick);
+      const double tSegment = t;
       const double tSlewEnd = dynamics.slewEnd();  // a kink of the force inside the period: stop there
-      while (!stopped) {  // outputs up to the tick
-        const double tOut = recorder.nextOutputTime();
+      while (!stopped) {  // up to the tick
         const bool slewing = tSlewEnd > t && tSlewEnd < tTick && !sameTime(t, tSlewEnd);
         const double tStop = slewing ? tSlewEnd : tTick;
-        const bool root = integrator->advance(std::min(tOut, tStop), tStop, t, y) == Integrator::Outcome::kRoot;
+        const double tFrom = t;
+        const State6 yFrom = y;
+        const bool root = integrator->advance(tStop, tStop, t, y) == Integrator::Outcome::kRoot;
+        stopped = !recordInterior(tFrom, yFrom, t);
+        if (stopped) break;
         if (root) {
           for (int k = 0; k < events.count(); ++k) {
             if (integrator->rootsFound()[static_cast<std::size_t>(k)] != 0) {
@@ -134,15 +193,18 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
           }
           (void)recorder.record(t, y, false);
           stopped = true;
-        } else if (sameTime(t, tOut)) {
+        } else if (sameTime(t, recorder.nextOutputTime())) {
           stopped = !recorder.record(t, y, true);
         }
         if (root || sameTime(t, tTick)) break;
         if (slewing && sameTime(t, tSlewEnd)) integrator->reset(t, y);  // the slew ended: restart past the kink
       }
+      emitSlewKnots(dynamics, tSegment, t, observer);
+      attitudeKnot(t, !stopped && t < config.duration && !sameTime(t, config.duration));
       if (stopped || t >= config.duration || sameTime(t, config.duration)) break;
       hold.update(t, y);
       observer.onControlUpdate(t, hold.held());
+      attitudeKnot(t, false);
       integrator->reset(t, y);  // the right-hand side jumps: restart the multistep history
       observer.onProgress(t, config.duration);
       if (observer.stopRequested()) {

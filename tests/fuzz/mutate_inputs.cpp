@@ -4,7 +4,8 @@
 // typos, second documents, deep nesting). Every mutant is run through the real executable and
 // must end in one of: exit 0 with finite outputs and a complete summary; exit 2 with one line
 // "srpgnc: error: ..." naming one of the case's files; exit 3 with a recorded numerical event.
-// Never a signal, a timeout, an internal error or a sanitizer report.
+// Never a signal, a timeout, an internal error or a sanitizer report. `validate` of each run
+// mutant must agree with the run: exit 2 when the run exits 2, exit 0 otherwise.
 // usage: srpgnc_fuzz_inputs --cli PATH --source DIR [--mutants N] [--first K] [--seed S] [--jobs J] [--keep DIR]
 #include <fcntl.h>
 #include <signal.h>
@@ -286,7 +287,19 @@ int main(int argc, char** argv) {
       }
       bool timedOut = false;
       const int status = runProcess(args, dir / "stderr.txt", 30.0, timedOut);
-      const Outcome o = classify(status, timedOut, readFile(dir / "stderr.txt"), dir, dir / "out", isRun);
+      Outcome o = classify(status, timedOut, readFile(dir / "stderr.txt"), dir, dir / "out", isRun);
+      if (isRun && o.kind != Outcome::kFailure) {
+        // `validate` makes every check `run` makes: it refuses (exit 2) exactly what run refuses.
+        bool validateTimedOut = false;
+        const int v = runProcess({cli, "validate", (dir / "case.yaml").string()}, dir / "validate.txt", 30.0, validateTimedOut);
+        const bool validateRefused = !validateTimedOut && WIFEXITED(v) && WEXITSTATUS(v) == 2;
+        const bool validateAccepted = !validateTimedOut && WIFEXITED(v) && WEXITSTATUS(v) == 0;
+        const bool runRefused = o.kind == Outcome::kInputError;
+        if (!(runRefused ? validateRefused : validateAccepted)) {
+          o = {Outcome::kFailure, std::string("validate ") + (validateAccepted ? "accepts" : "refuses") + " what run " +
+                                      (runRefused ? "refuses" : "accepts") + ": " + readFile(dir / "validate.txt")};
+        }
+      }
       const char* names[] = {"exit 0, finite outputs", "exit 2, named input error", "exit 3, numerical event", "FAILURE"};
       {
         std::lock_guard<std::mutex> g(lock);

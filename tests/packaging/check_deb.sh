@@ -8,7 +8,17 @@ trap 'rm -rf "$work"' EXIT
 (cd "$build_dir" && cpack -G DEB -B "$work/pkg" > "$work/cpack.log" 2>&1) || { cat "$work/cpack.log"; exit 1; }
 deb=$(ls "$work"/pkg/srpgnc_*_amd64.deb)
 echo "package: $(basename "$deb")"
-dpkg-deb --field "$deb" Depends
+depends=$(dpkg-deb --field "$deb" Depends)
+recommends=$(dpkg-deb --field "$deb" Recommends)
+echo "Depends: $depends"
+echo "Recommends: $recommends"
+# srpgnc plot needs matplotlib; the headers and the CMake package need the -dev packages.
+for p in python3-matplotlib python3-numpy; do
+  case ", $depends," in *", $p"[,\ ]*) ;; *) echo "deb: Depends lacks $p"; exit 1 ;; esac
+done
+for p in libeigen3-dev libsundials-dev libyaml-cpp-dev; do
+  case ", $recommends," in *", $p"[,\ ]*) ;; *) echo "deb: Recommends lacks $p"; exit 1 ;; esac
+done
 dpkg -x "$deb" "$work/root"
 cd "$work"
 "$work/root/usr/bin/srpgnc" run --out "$work/s2" --quiet

@@ -2,6 +2,7 @@
 //! Deadband (docs/control.md): fly the Sun-facing attitude, the frozen orbit's natural one, while
 //! the one-orbit mean errors of a and e about the reference origin are inside a band. A ring of
 //! the last orbit's errors at the control updates, fixed capacity: no allocation, no exceptions.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -17,29 +18,38 @@ struct DeadbandParams {
 
 class DeadbandMonitor {
  public:
-  static constexpr std::size_t kCapacity = 4096;  //!< updates per orbit at most (3 d at 64 s)
+  //! Errors kept per orbit at most (3 d at 64 s). An orbit of more control updates keeps every
+  //! stride-th one (stride = ceil(updates / kCapacity)): the one-orbit mean is then taken over
+  //! evenly spaced updates and decided at those, the others keep the last decision.
+  static constexpr std::size_t kCapacity = 4096;
 
-  //! bands > 0 (or both 0: off); updatesPerOrbit in [1, kCapacity].
+  //! bands > 0 (or both 0: off, which imposes nothing); updatesPerOrbit >= 1.
   [[nodiscard]] ParamStatus configure(const DeadbandParams& p, std::size_t updatesPerOrbit) noexcept {
     if (!(std::isfinite(p.bandA) && std::isfinite(p.bandE)) || p.bandA < 0.0 || p.bandE < 0.0 ||
         ((p.bandA > 0.0) != (p.bandE > 0.0))) {
       return {Status::kInvalidParameter, "deadband", "bands must both be > 0 (or both 0: off)"};
     }
-    if (updatesPerOrbit < 1 || updatesPerOrbit > kCapacity) {
-      return {Status::kInvalidParameter, "deadband", "needs 1 to 4096 control updates per orbit"};
-    }
+    const std::size_t updates = std::max<std::size_t>(1, updatesPerOrbit);
     params_ = p;
-    window_ = updatesPerOrbit;
-    next_ = filled_ = 0;
+    stride_ = (updates + kCapacity - 1) / kCapacity;
+    window_ = std::max<std::size_t>(1, (updates + stride_ / 2) / stride_);
+    next_ = filled_ = count_ = 0;
     sumA_ = sumE_ = 0.0;
+    inside_ = false;
     return {};
   }
+
+  //! Updates between two kept errors (1 for orbits of at most kCapacity updates).
+  [[nodiscard]] std::size_t stride() const noexcept { return stride_; }
+  //! Kept errors the one-orbit mean is taken over.
+  [[nodiscard]] std::size_t window() const noexcept { return window_; }
 
   [[nodiscard]] bool enabled() const noexcept { return params_.bandA > 0.0; }
 
   //! Add the errors (da [m], de) of an update; true when the last orbit's means are both inside.
   [[nodiscard]] bool update(double da, double de) noexcept {
     if (!enabled() || !std::isfinite(da) || !std::isfinite(de)) return false;
+    if (count_++ % stride_ != 0) return inside_;
     if (filled_ == window_) {
       sumA_ -= ringA_[next_];
       sumE_ -= ringE_[next_];
@@ -51,14 +61,16 @@ class DeadbandMonitor {
     sumA_ += da;
     sumE_ += de;
     next_ = (next_ + 1) % window_;
-    if (filled_ < window_) return false;
+    if (filled_ < window_) return inside_ = false;
     const double n = static_cast<double>(window_);
-    return std::abs(sumA_ / n) < params_.bandA && std::abs(sumE_ / n) < params_.bandE;
+    inside_ = std::abs(sumA_ / n) < params_.bandA && std::abs(sumE_ / n) < params_.bandE;
+    return inside_;
   }
 
  private:
   DeadbandParams params_{};
-  std::size_t window_ = 1, next_ = 0, filled_ = 0;
+  std::size_t stride_ = 1, window_ = 1, next_ = 0, filled_ = 0, count_ = 0;
+  bool inside_ = false;
   double sumA_ = 0.0, sumE_ = 0.0;
   std::array<double, kCapacity> ringA_{}, ringE_{};
 };

@@ -4,7 +4,10 @@
 // forms and, through the file, against the panel normal written from (alpha, beta) by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -87,7 +90,7 @@ Mat3 attitudeMatrix(double q1, double q2, double q3, double qc) {
 }  // namespace
 
 TEST(Ccsds, IcrfRotationAgainstIndependentObliquities) {
-  const Mat3 m = io::dcmIcrfFromEclipticJ2000();
+  const Mat3 m = io::dcmEme2000FromEclipticJ2000();
   // The ecliptic pole is at RA 270 deg, Dec 90 deg - obliquity in ICRF.
   const Vec3 pole = m * Vec3::UnitZ();
   EXPECT_NEAR(pole.x(), 0.0, 1e-16);
@@ -128,28 +131,26 @@ TEST(Ccsds, S2FilesRoundTripToThePrintedPrecision) {
   const Kvn oem = readKvn(dir / "trajectory.oem");
   EXPECT_EQ(oem.order.front(), "CCSDS_OEM_VERS");
   EXPECT_EQ(oem.keys.at("CCSDS_OEM_VERS"), "2.0");
-  EXPECT_EQ(oem.keys.at("REF_FRAME"), "ICRF");
+  EXPECT_EQ(oem.keys.at("REF_FRAME"), "EME2000");
   EXPECT_EQ(oem.keys.at("TIME_SYSTEM"), "TDB");
   EXPECT_EQ(oem.keys.at("CENTER_NAME"), "BENNU");
   EXPECT_EQ(oem.keys.at("INTERPOLATION"), "HERMITE");
   EXPECT_EQ(oem.keys.at("START_TIME"), "2025-01-01T00:00:00.000");
   EXPECT_EQ(oem.keys.at("STOP_TIME"), "2025-01-03T00:00:00.000");
   const Kvn aem = readKvn(dir / "attitude.aem");
-  EXPECT_EQ(aem.keys.at("CCSDS_AEM_VERS"), "2.0");
-  EXPECT_EQ(aem.keys.at("REF_FRAME_A"), "ICRF");
+  EXPECT_EQ(aem.keys.at("CCSDS_AEM_VERS"), "1.0");  // 504.0-B-1: ATTITUDE_DIR and QUATERNION_TYPE are its keywords
+  EXPECT_EQ(aem.keys.at("REF_FRAME_A"), "EME2000");
   EXPECT_EQ(aem.keys.at("ATTITUDE_DIR"), "A2B");
   EXPECT_EQ(aem.keys.at("QUATERNION_TYPE"), "LAST");
   EXPECT_EQ(aem.order.back(), "DATA_STOP");
   ASSERT_EQ(oem.rows.size(), result.samples.size());
-  ASSERT_EQ(aem.rows.size(), result.samples.size());
 
   ephemeris::HeliocentricOrbit orbit;
   ASSERT_TRUE(orbit.configure(sc.config.body.orbit).ok());
-  double worstPos = 0.0, worstNormal = 0.0;
+  double worstPos = 0.0;
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
     const sim::Sample& s = result.samples[k];
     EXPECT_NEAR(secondsAfter(oem.rows[k].first, sc.config.epoch), s.t, 5e-4) << oem.rows[k].first;
-    EXPECT_EQ(aem.rows[k].first, oem.rows[k].first);
     ephemeris::HeliocentricState sun;
     orbit.evaluate(sc.config.epoch.plusSeconds(s.t), sun);
     const Mat3 dcm_N_ACH = frames::AchFrame::fromHeliocentricState(sun).dcm_ACH_N.transpose();
@@ -163,17 +164,96 @@ TEST(Ccsds, S2FilesRoundTripToThePrintedPrecision) {
       EXPECT_NEAR(row[static_cast<std::size_t>(j) + 3], v(j), halfDigit(v(j)) + 4.0 * kUlp * v.norm());
       worstPos = std::max(worstPos, std::abs(row[static_cast<std::size_t>(j)] - r(j)) / r.norm());
     }
-    // Attitude: z of SC_BODY_1 in ICRF from the quaternion is the panel normal of (alpha, beta).
-    const std::vector<double>& q = aem.rows[k].second;
-    ASSERT_EQ(q.size(), 4u);
-    EXPECT_GE(q[3], 0.0);
-    EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 4e-15);
-    const Mat3 a = attitudeMatrix(q[0], q[1], q[2], q[3]);
-    const Vec3 n_ACH(-std::cos(s.alpha), std::sin(s.alpha) * std::sin(s.beta), std::sin(s.alpha) * std::cos(s.beta));
-    const Vec3 n_Icrf = eclipticToIcrf(dcm_N_ACH * n_ACH);
-    worstNormal = std::max(worstNormal, (a.transpose() * Vec3::UnitZ() - n_Icrf).norm());
   }
-  EXPECT_LT(worstNormal, 1e-14);
   RecordProperty("worst_position_relative", std::to_string(worstPos));
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+//! The control updates of a run: (t, alpha, beta) of each new command.
+struct UpdateLog final : sim::SimObserver {
+  std::vector<std::array<double, 3>> updates;
+  io::CcsdsWriter* writer = nullptr;
+  void onControlUpdate(double t, const control::ControllerOutput& out) override { updates.push_back({t, out.alpha, out.beta}); }
+  void onAttitude(double t, double alpha, double beta, bool beforeUpdate) override { writer->onAttitude(t, alpha, beta, beforeUpdate); }
+};
+
+//! The panel normal in EME2000 at t [s] from the AEM's rows with the file's own LINEAR
+//! interpolation (of the quaternion components, then normalised), as a reader of the file would.
+Vec3 aemNormal(const Kvn& aem, const std::vector<double>& times, double t) {
+  const auto it = std::upper_bound(times.begin(), times.end(), t);
+  const std::size_t j = it == times.end() ? times.size() - 1 : static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - times.begin()));
+  const double t0 = times[j - 1], t1 = times[j], w = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
+  const std::vector<double>& a = aem.rows[j - 1].second;
+  const std::vector<double>& b = aem.rows[j].second;
+  Eigen::Vector4d q;
+  for (int k = 0; k < 4; ++k) q(k) = (1.0 - w) * a[static_cast<std::size_t>(k)] + w * b[static_cast<std::size_t>(k)];
+  q.normalize();
+  return attitudeMatrix(q(0), q(1), q(2), q(3)).transpose() * Vec3::UnitZ();
+}
+
+//! Run S2 for 2 days with 60 s samples (five per control period), write the AEM, and return the
+//! largest angle [rad] between the file's interpolated panel normal and the flown one (the
+//! samples' actual attitude), outside the 1 ms before each update; and the largest angle at the
+//! update instants between the file and the new command.
+std::pair<double, double> aemAgainstTheFlownAttitude(double maxSlewRate) {
+  io::Scenario sc = io::loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
+  sc.config.duration = daysToSeconds(2.0);
+  sc.config.outputCadence = 60.0;
+  sc.config.truth.maxSlewRate = maxSlewRate;
+  sc.config.keepSamples = true;
+  const auto dir = std::filesystem::temp_directory_path() / "srpgnc_aem_test";
+  std::filesystem::create_directories(dir);
+  io::CcsdsWriter writer(sc, dir.string(), false, true);
+  UpdateLog log;
+  log.writer = &writer;
+  const sim::SimResult result = sim::simulate(sc.config, log);
+  writer.close();
+  const Kvn aem = readKvn(dir / "attitude.aem");
+  EXPECT_EQ(aem.keys.at("INTERPOLATION_METHOD"), "LINEAR");
+  std::vector<double> times;
+  for (const auto& row : aem.rows) times.push_back(secondsAfter(row.first, sc.config.epoch));
+  EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
+  EXPECT_EQ(std::adjacent_find(times.begin(), times.end()), times.end()) << "two rows at one epoch";
+  ephemeris::HeliocentricOrbit orbit;
+  EXPECT_TRUE(orbit.configure(sc.config.body.orbit).ok());
+  const auto normalAt = [&](double t, double alpha, double beta) {
+    ephemeris::HeliocentricState sun;
+    orbit.evaluate(sc.config.epoch.plusSeconds(t), sun);
+    const Mat3 dcm_N_ACH = frames::AchFrame::fromHeliocentricState(sun).dcm_ACH_N.transpose();
+    const Vec3 n_ACH(-std::cos(alpha), std::sin(alpha) * std::sin(beta), std::sin(alpha) * std::cos(beta));
+    return eclipticToIcrf(dcm_N_ACH * n_ACH);
+  };
+  const auto angle = [](const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); };
+  double worstFlown = 0.0, worstCommand = 0.0;
+  for (const sim::Sample& s : result.samples) {
+    // A sample at an update shows the attitude up to it: the file's just before its switch.
+    const bool atUpdate = std::fmod(s.t, sc.config.controlPeriod) == 0.0 && s.t > 0.0 && s.t < sc.config.duration;
+    const double tFile = atUpdate ? s.t - 1.5 * io::CcsdsWriter::kSwitchInterval : s.t;
+    worstFlown = std::max(worstFlown, angle(aemNormal(aem, times, tFile), normalAt(s.t, s.alphaActual, s.betaActual)));
+  }
+  if (maxSlewRate == 0.0) {
+    for (const auto& [t, alpha, beta] : log.updates) worstCommand = std::max(worstCommand, angle(aemNormal(aem, times, t), normalAt(t, alpha, beta)));
+  }
+  std::filesystem::remove_all(dir);
+  std::printf("slew rate %g rad/s: %zu rows for %zu updates; worst angle to the flown normal %.3e deg, to the command %.3e deg\n",
+              maxSlewRate, aem.rows.size(), log.updates.size(), worstFlown / kDegToRad, worstCommand / kDegToRad);
+  return {worstFlown, worstCommand};
+}
+}  // namespace
+
+// Oracle: the flown attitude of the run itself (each sample's actual panel normal) and the
+// commands of every control update, against the AEM read back with its own LINEAR
+// interpolation. With 300 s updates and samples on the cadence, a file written from the samples
+// (the former writer) showed half the commands and was > 45 deg off 10 % of the time.
+TEST(Ccsds, AemReproducesEveryCommandAndTheFlownAttitude) {
+  constexpr double kTolerance = 0.1 * kDegToRad;  // [rad] the file's promise (docs/outputs.md)
+  const auto [flown, command] = aemAgainstTheFlownAttitude(0.0);
+  EXPECT_LT(flown, kTolerance);
+  EXPECT_LT(command, 1e-9) << "every command is a row at its update time";
+}
+
+TEST(Ccsds, AemFollowsASlewAtTheRateLimit) {
+  constexpr double kTolerance = 0.1 * kDegToRad;
+  EXPECT_LT(aemAgainstTheFlownAttitude(0.01 * kDegToRad).first, kTolerance);
 }

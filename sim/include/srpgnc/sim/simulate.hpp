@@ -1,7 +1,7 @@
 #pragma once
-//! The closed loop: truth dynamics integrated by CVODE in N, the controller's step() at every
-//! control tick with a zero-order hold, samples at the output cadence, events for impact,
-//! escape, numerical failure and non-finite states. No files, no YAML: a SimConfig in, a
+//! The closed loop: truth dynamics integrated in N (CVODE or ARKODE, IntegratorOptions), the
+//! controller's step() at every control tick with a zero-order hold, samples at the output
+//! cadence, events for impact, escape, numerical failure and non-finite states. No files, no YAML: a SimConfig in, a
 //! SimResult out, samples streamed to an observer.
 #include <vector>
 
@@ -21,6 +21,12 @@ class SimObserver {
   virtual void onEvent(const Event& /*event*/) {}
   //! After each control update at t [s]: the controller's output (the command now held).
   virtual void onControlUpdate(double /*t*/, const control::ControllerOutput& /*output*/) {}
+  //! The flown panel attitude [rad] at t [s], as knots of a piecewise-linear history: at t = 0,
+  //! at each control update once before the new command (its flag `beforeUpdate`) and once
+  //! after it, and along a slew every kSlewKnotAngle and at its end. Linear interpolation
+  //! between consecutive knots reproduces the flown attitude (a jump at an update lies between
+  //! its two knots, which share t).
+  virtual void onAttitude(double /*t*/, double /*alpha*/, double /*beta*/, bool /*beforeUpdate*/) {}
   //! After each control tick: simulated time so far and the run length [s].
   virtual void onProgress(double /*t*/, double /*duration*/) {}
   //! Polled after each tick: true stops the run (an event kStopped; the result is incomplete).
@@ -55,5 +61,10 @@ struct SimResult {
 //! a numerical failure is an event in the result, never an exception.
 [[nodiscard]] SimResult simulate(const SimConfig& config, SimObserver& observer);
 [[nodiscard]] SimResult simulate(const SimConfig& config);
+
+//! Configure every component simulate() configures (checkConfig, the truth models, the
+//! controller and its hold, the events, the integrator) and integrate nothing: throws the
+//! ConfigError simulate() would throw. What `srpgnc validate` and the scenario reader check.
+void checkRunnable(const SimConfig& config);
 
 }  // namespace srpgnc::sim

@@ -33,6 +33,8 @@ class TruthDynamics {
   //! [s] when the slew under way ends (<= the last hold's t when none is): the force has a kink
   //! there, where simulate() restarts the integrator.
   [[nodiscard]] double slewEnd() const noexcept { return slew_.t0 + slew_.duration; }
+  //! [rad/s] the turn rate of the slew under way (0 when none was started)
+  [[nodiscard]] double slewRate() const noexcept { return slew_.rate; }
 
   //! (alpha, beta) [rad] of the panel normal the SRP force follows at t (>= the last hold's t).
   void attitudeAt(double t, double& alpha, double& beta) const noexcept;
