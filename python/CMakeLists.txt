@@ -42,8 +42,15 @@ if(SRPGNC_BUILD_TESTS)
   set_tests_properties(python.pytest example.python.fig8 example.python.own_propagator example.python.own_propagator_rk4
                        PROPERTIES ENVIRONMENT "${SRPGNC_PY_ENV}" LABELS python)
   set_tests_properties(example.python.fig8 PROPERTIES PASS_REGULAR_EXPRESSION "converged=True")
-  # The same suite and examples under numpy 2 from PyPI (skipped when PyPI is out of reach).
-  add_test(NAME python.numpy2 COMMAND bash ${PROJECT_SOURCE_DIR}/tests/python/numpy2.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.numpy2 PROPERTIES ENVIRONMENT "${SRPGNC_PY_ENV}" LABELS python SKIP_RETURN_CODE 77
-                       PASS_REGULAR_EXPRESSION "numpy2: the suite and both examples passed under numpy 2")
+  # The same suite and examples under numpy 2, and the CCSDS files through independent readers,
+  # in one virtual environment from PyPI (tests/python/venv.sh; skipped when PyPI is out of reach).
+  set(SRPGNC_VENV bash ${PROJECT_SOURCE_DIR}/tests/python/venv.sh ${PROJECT_BINARY_DIR})
+  add_test(NAME python.numpy2 COMMAND ${SRPGNC_VENV} bash ${PROJECT_SOURCE_DIR}/tests/python/numpy2.sh ${PROJECT_BINARY_DIR}
+                                      ${PROJECT_SOURCE_DIR})
+  add_test(NAME python.ccsds_readers COMMAND ${SRPGNC_VENV} python ${PROJECT_SOURCE_DIR}/tests/python/ccsds_readers.py
+                                             $<TARGET_FILE:srpgnc_cli> ${PROJECT_BINARY_DIR}/ccsds_readers)
+  set_tests_properties(python.numpy2 python.ccsds_readers PROPERTIES ENVIRONMENT "${SRPGNC_PY_ENV}" LABELS python
+                       SKIP_RETURN_CODE 77 RESOURCE_LOCK venv_pypi)
+  set_tests_properties(python.numpy2 PROPERTIES PASS_REGULAR_EXPRESSION "numpy2: the suite and both examples passed under numpy 2")
+  set_tests_properties(python.ccsds_readers PROPERTIES PASS_REGULAR_EXPRESSION "ccsds readers: .* OEM states")
 endif()

@@ -149,10 +149,10 @@ int commandCampaign(const CampaignOptions& o) {
   }
   for (const fs::path& p : {casesCsv, summary}) fs::remove(p, ec);
   {
-    std::ofstream out(journal, std::ios::trunc);
-    out << casesHeader(spec);
-    for (const auto& [k, line] : rows) out << line << "\n";
-    if (!out) throw OutputError(journal.string() + ": cannot write file");
+    // The journal rewritten with the rows kept, atomically: a failed write leaves the old one.
+    std::string text = casesHeader(spec);
+    for (const auto& [k, line] : rows) text += line + "\n";
+    writeFileAtomically(journal.string(), text);
   }
   std::vector<long> pending;
   for (long k = 0; k < spec.cases; ++k) {

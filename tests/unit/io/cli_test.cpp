@@ -1,6 +1,7 @@
 // Oracle: the CLI prints the same environment numbers as the library (DESIGN.md §3 values), and
 // maps bad input to exit code 2 with a message naming the problem.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <array>
@@ -207,4 +208,105 @@ TEST(Cli, DocsMatchTheHelpText) {
     EXPECT_NE(doc.find(block), std::string::npos) << "docs/cli.md: the help block of '" << command
                                                    << "' differs from the executable's; run tools/regen_cli_doc.py";
   }
+}
+
+// Failed writes. Oracle: the kernel's own refusal, a file-size limit of 0 (every write to a
+// regular file fails with EFBIG; the CLI ignores SIGXFSZ, which would otherwise kill it with
+// exit 153) and /dev/full (ENOSPC). Every subcommand that writes exits 5 naming the file and
+// leaves no output and no NAME.partial behind. Before: gravity-from-shape --out /dev/full
+// printed "wrote /dev/full" with exit 0 (it had renamed a regular file over the device node).
+namespace {
+std::vector<std::string> filesUnder(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  if (!std::filesystem::exists(dir)) return out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) out.push_back(e.path().filename().string());
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Cli, EveryWritingSubcommandReportsAFailedWriteAsExit5) {
+  namespace fs = std::filesystem;
+  const fs::path src = srpgnc::test::sourceDir();
+  const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_write_failure";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string campaign = (src / "scenarios/campaigns/capture_8mmps.yaml").string();
+  const std::string shape = (src / "data/bennu/101955bennu_nolan2013.tab").string();
+  // A run folder to plot, written without the limit.
+  ASSERT_EQ(run("run --out " + (dir / "plotme").string() + " --quiet").code, 0);
+  const std::vector<std::string> before = filesUnder(dir / "plotme");
+  struct Case {
+    const char* name;
+    std::string args;
+    fs::path outDir;
+  };
+  const Case cases[] = {
+      {"run", "run --out " + (dir / "run").string() + " --quiet", dir / "run"},
+      {"campaign", "campaign " + campaign + " --cases 2 --out " + (dir / "camp").string() + " --quiet", dir / "camp"},
+      {"export-case", "campaign " + campaign + " --export-case 1 --out " + (dir / "exp").string(), dir / "exp"},
+      {"gravity-from-shape", "gravity-from-shape " + shape + " --degree 4 --mu 4 --ref-radius-m auto --out " + (dir / "g" / "f.csv").string(),
+       dir / "g"},
+      {"plot", "plot " + (dir / "plotme").string(), dir / "plotme"},
+  };
+  fs::create_directories(dir / "g");
+  for (const Case& c : cases) {
+    const std::string cmd = "bash -c 'ulimit -f 0; exec " + std::string(SRPGNC_CLI) + " " + c.args + "' 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 512> buf{};
+    while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+    const int status = pclose(pipe);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 5) << c.name << ": status " << status << ": " << out;
+    EXPECT_NE(out.find("srpgnc: output error: "), std::string::npos) << c.name << ": " << out;
+    std::vector<std::string> left = filesUnder(c.outDir);
+    if (std::string(c.name) == "plot") {
+      EXPECT_EQ(left, before) << "plot: a picture or a partial file was left";
+    } else if (std::string(c.name) == "campaign") {
+      // The journal (the resumable record, docs/campaigns.md) may stay; nothing else.
+      for (const std::string& f : left) EXPECT_EQ(f, "cases.partial.csv") << c.name;
+    } else {
+      EXPECT_TRUE(left.empty()) << c.name << ": left " << (left.empty() ? "" : left.front());
+    }
+  }
+  const Result full = run("gravity-from-shape " + shape + " --degree 4 --mu 4 --ref-radius-m auto --out /dev/full");
+  EXPECT_EQ(full.code, 5) << full.output;
+  EXPECT_NE(full.output.find("/dev/full: write failed (No space left on device)"), std::string::npos) << full.output;
+  EXPECT_TRUE(fs::is_character_file("/dev/full")) << "the device node must survive";
+  fs::remove_all(dir);
+}
+
+// validate makes every check run makes. Oracle: run itself. S2 at a 60 s control period (the
+// paper's sensitivity setting) was "valid" for validate and refused by run ("controller.deadband
+// needs 1 to 4096 control updates per orbit", with no deadband configured); a deadband that is
+// off now imposes nothing, and one that is on keeps every stride-th update of a long orbit.
+TEST(Cli, ValidateAndRunAgreeOnAShortControlPeriod) {
+  namespace fs = std::filesystem;
+  const fs::path src = srpgnc::test::sourceDir();
+  const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_validate_run";
+  fs::create_directories(dir);
+  std::ifstream in(src / "scenarios/paper/s2_stationkeeping_qlaw.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("body: ../bodies/bennu.yaml", "body: " + (src / "scenarios/bodies/bennu.yaml").string());
+  replace("file: ../../data/bennu/bennu_radar_16x16.csv", "file: " + (src / "data/bennu/bennu_radar_16x16.csv").string());
+  replace("duration_day: 35", "duration_day: 0.5");
+  replace("control_period_s: 300", "control_period_s: 60");
+  for (const bool deadband : {false, true}) {
+    std::string scenario = text;
+    if (deadband) scenario.insert(scenario.find("  element_origin: centre"), "  deadband: {a_m: 50, e: 0.01}\n");
+    std::ofstream(dir / "s2_60s.yaml") << scenario;
+    const Result v = run("validate " + (dir / "s2_60s.yaml").string());
+    const Result r = run("run " + (dir / "s2_60s.yaml").string() + " --out " + (dir / "out").string() + " --quiet");
+    EXPECT_EQ(v.code, 0) << (deadband ? "deadband on: " : "deadband off: ") << v.output;
+    EXPECT_EQ(r.code, 0) << (deadband ? "deadband on: " : "deadband off: ") << r.output;
+  }
+  fs::remove_all(dir);
 }

@@ -52,9 +52,9 @@ const Case kCases[] = {
     {Method::kCvodeAdams, 0.0, 4e-5, 7e-9, 0.12},      // 4.0e-6 m, 6.8e-10, 1.2e-2 m
     {Method::kCvodeBdf, 0.0, 2e-2, 7e-7, 0.4},         // 2.2e-3 m, 7.1e-8, 3.9e-2 m
     {Method::kErkDp54, 0.0, 2e-4, 7e-9, 5e-8},         // 2.0e-5 m, 6.6e-10, 5.1e-9 m
-    {Method::kErkVerner65, 0.0, 0.15, 5e-6, 8e-4},     // 1.3e-2 m, 4.4e-7, 7.8e-5 m (ARKODE 6.4's pair is loose here)
-    {Method::kErkFehlberg78, 0.0, 7e-6, 3e-10, 3e-9},  // 6.8e-7 m, 2.6e-11, 2.5e-10 m
-    {Method::kRk4, 30.0, 2e-4, 6e-9, 7e-5},            // 1.9e-5 m, 5.8e-10, 7.1e-6 m
+    {Method::kErkVerner65, 0.0, 3e-4, 1.2e-8, 8e-10},  // 2.9e-5 m, 1.2e-9, 7.5e-11 m
+    {Method::kErkFehlberg78, 0.0, 5e-5, 1.3e-9, 3e-9}, // 4.3e-6 m, 1.3e-10, 2.5e-10 m
+    {Method::kRk4, 30.0, 7e-9, 1e-14, 5e-9},           // 6.3e-10 m, 8.7e-16, 4.7e-10 m
 };
 
 IntegratorOptions optionsFor(const Case& c) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -21,7 +22,9 @@
 #include "srpgnc/gravity/solar_tide.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
+#include "srpgnc/io/scenario.hpp"
 #include "bennu_fixture.hpp"
+#include "test_support.hpp"
 #include "test_meshes.hpp"
 
 using namespace srpgnc;
@@ -278,4 +281,62 @@ TEST(Simulate, DeadbandFliesSunFacingInsideTheBandOnly) {
   std::printf("deadband 50 m / 0.01: %.0f %% of updates Sun-facing, activity %.0f -> %.0f deg/day\n",
               100.0 * static_cast<double>(band.control.deadbandUpdates) / static_cast<double>(band.control.updates),
               radToDeg(plain.control.slewAngle) / 30.0, radToDeg(band.control.slewAngle) / 30.0);
+}
+
+// Output sampling. Oracles: the same run at other cadences (the samples must not perturb the
+// integration: identical states at common times), and a tight reference of the same closed loop
+// (Fehlberg 7(8) at rtol 1e-12) for every written row at cadences 60 s to 3600 s. Before the
+// samples came from a second integration, a 60 s cadence moved S2 by 0.37 m at day 35 and rows
+// between control updates were 8-12 mm off (a low-order interpolant over one 300 s step).
+namespace {
+std::vector<Sample> s2Samples(double cadence, const IntegratorOptions* integrator = nullptr, double days = 1.0) {
+  io::Scenario sc = io::loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
+  sc.config.duration = daysToSeconds(days);
+  sc.config.outputCadence = cadence;
+  sc.config.keepSamples = true;
+  if (integrator != nullptr) sc.config.integrator = *integrator;
+  SimResult r = simulate(sc.config);
+  EXPECT_FALSE(r.failed()) << r.failureMessage();
+  return r.samples;
+}
+double distanceAt(const std::vector<Sample>& a, const std::vector<Sample>& b, double& worst, long& compared) {
+  std::size_t j = 0;
+  for (const Sample& s : a) {
+    while (j < b.size() && b[j].t < s.t - 1e-6) ++j;
+    if (j < b.size() && std::abs(b[j].t - s.t) <= 1e-6) {
+      worst = std::max(worst, (s.r_SA_ACH - b[j].r_SA_ACH).norm());
+      ++compared;
+    }
+  }
+  return worst;
+}
+}  // namespace
+
+TEST(Simulate, SamplesDoNotDependOnTheOutputCadence) {
+  const std::vector<Sample> s60 = s2Samples(60.0), s300 = s2Samples(300.0), s600 = s2Samples(600.0);
+  double worst = 0.0;
+  long compared = 0;
+  distanceAt(s600, s60, worst, compared);
+  distanceAt(s300, s60, worst, compared);
+  distanceAt(s600, s300, worst, compared);
+  std::printf("cadences 60/300/600 s: %ld common rows, largest position difference %.3e m\n", compared, worst);
+  EXPECT_GT(compared, 144 + 288);
+  EXPECT_LE(worst, 1e-9);
+}
+
+TEST(Simulate, EveryRowMatchesATightReference) {
+  IntegratorOptions tight;
+  tight.method = IntegratorOptions::Method::kErkFehlberg78;
+  tight.rtol = 1e-12;
+  tight.atolPosition = 1e-9;
+  tight.atolVelocity = 1e-14;
+  const std::vector<Sample> reference = s2Samples(60.0, &tight);
+  for (const double cadence : {60.0, 450.0, 600.0, 3600.0}) {
+    double worst = 0.0;
+    long compared = 0;
+    distanceAt(s2Samples(cadence), reference, worst, compared);
+    std::printf("cadence %.0f s: %ld rows, largest distance to the reference %.3e m\n", cadence, compared, worst);
+    EXPECT_GE(compared, static_cast<long>(86400.0 / std::max(cadence, 60.0) / (cadence == 450.0 ? 2.0 : 1.0)));
+    EXPECT_LE(worst, 1e-6) << "cadence " << cadence;
+  }
 }
