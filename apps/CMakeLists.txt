@@ -25,10 +25,13 @@ if(SRPGNC_MPI)
 endif()
 
 # Studies behind the numbers in docs/ (run by hand; not part of ctest).
-add_executable(capture_study studies/capture_study.cpp)
-target_link_libraries(capture_study PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
-add_executable(work_precision studies/work_precision.cpp)
-target_link_libraries(work_precision PRIVATE srpgnc::io srpgnc_warnings)
+option(SRPGNC_BUILD_STUDIES "Build the studies behind docs/ (capture_study, work_precision)" ON)
+if(SRPGNC_BUILD_STUDIES)
+  add_executable(capture_study studies/capture_study.cpp)
+  target_link_libraries(capture_study PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
+  add_executable(work_precision studies/work_precision.cpp)
+  target_link_libraries(work_precision PRIVATE srpgnc::io srpgnc_warnings)
+endif()
 
 # Install: the executable, and under share/srpgnc the shipped scenarios, campaigns, body files,
 # gravity fields and plot tools (found by data_dir.cpp relative to the executable); the docs.

@@ -66,9 +66,12 @@ set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REG
 # summary.json and campaign.json of every shipped scenario and campaign against docs/schema/.
 add_test(NAME schema.outputs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/schema/check_outputs.py
          $<TARGET_FILE:srpgnc_cli> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/schema_outputs)
-set_tests_properties(schema.outputs PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "checked [0-9]+ summaries")
+set_tests_properties(schema.outputs PROPERTIES LABELS physics PASS_REGULAR_EXPRESSION "checked [0-9]+ summaries")
 
-if(SRPGNC_PYTHON)
+# `pip install .` builds the whole project again inside pip (minutes): a packaging check run
+# apart from the default test command, with -DSRPGNC_TEST_PIP=ON (CONTRIBUTING.md).
+option(SRPGNC_TEST_PIP "Add the pip install . packaging test (PyPI, several minutes)" OFF)
+if(SRPGNC_PYTHON AND SRPGNC_TEST_PIP)
   add_test(NAME packaging.pip COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check_pip.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(packaging.pip PROPERTIES LABELS packaging SKIP_RETURN_CODE 77 TIMEOUT 900
                        PASS_REGULAR_EXPRESSION "pip: srpgnc .* converged: True")
@@ -91,10 +94,11 @@ srpgnc_add_test_exe(test_control LABEL unit SOURCES
 # Allocation counting replaces the global operator new: its own executable.
 srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
 
-srpgnc_add_test_exe(test_gravity_regression LABEL regression LIBS srpgnc::io SOURCES regression/gravity_fields_test.cpp)
-srpgnc_add_test_exe(test_paper_scenarios LABEL regression LIBS srpgnc::io SOURCES
-    regression/paper_scenarios_test.cpp
-    regression/golden_test.cpp)
+# Label `physics`: whole-model verdicts (35-day paper scenarios, coefficient files regenerated
+# from the shapes), run by the Release leg only; the golden two-day run stays in every leg.
+srpgnc_add_test_exe(test_gravity_regression LABEL physics LIBS srpgnc::io SOURCES regression/gravity_fields_test.cpp)
+srpgnc_add_test_exe(test_paper_scenarios LABEL physics LIBS srpgnc::io SOURCES regression/paper_scenarios_test.cpp)
+srpgnc_add_test_exe(test_golden LABEL regression LIBS srpgnc::io SOURCES regression/golden_test.cpp)
 
 # Mutation fuzzing of the inputs through the real executable (tests/fuzz/mutate_inputs.cpp):
 # a few hundred mutants here; `build/bin/srpgnc_fuzz_inputs --mutants 10000` for a long run.

@@ -1,24 +1,35 @@
 #!/usr/bin/env bash
 # The README's test command (what CI runs): install dependencies, then two builds, each running
-# the whole ctest suite:
-#   1. build/        Release, warnings as errors (the product as shipped);
-#   2. build-check/  Debug with AddressSanitizer and UndefinedBehaviorSanitizer (asserts live,
-#                    any sanitizer report fails the test that caused it).
+# its part of the ctest suite:
+#   1. build/        Release, warnings as errors (the product as shipped): every test;
+#   2. build-check/  -O1 -g with asserts kept, AddressSanitizer and UndefinedBehaviorSanitizer
+#                    (any sanitizer report fails the test that caused it): everything memory
+#                    errors can affect (unit tests, fuzzing, the golden run, the campaign and
+#                    CLI process tests), not the packaging checks nor the 35-day physics
+#                    verdicts (labels packaging, physics), whose code paths the others cover.
+# Both legs always run; the script fails when either failed, and says which.
 # SRPGNC_TEST_LEGS=release runs the first only (a quick local check).
-set -euo pipefail
+set -uo pipefail
 cd "$(dirname "$0")/.."
-bash tools/install-deps.sh
+bash tools/install-deps.sh || exit 1
+
+release=0
 start=$(date +%s)
-bash tools/build.sh
-ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600
-echo "test.sh: release leg done in $(( $(date +%s) - start )) s"
-if [ "${SRPGNC_TEST_LEGS:-all}" = "release" ]; then exit 0; fi
+bash tools/build.sh && ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600 || release=1
+release_s=$(( $(date +%s) - start ))
+echo "test.sh: release leg $([ $release = 0 ] && echo passed || echo FAILED) in $release_s s"
+if [ "${SRPGNC_TEST_LEGS:-all}" = "release" ]; then exit $release; fi
+
+check=0
 start=$(date +%s)
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSRPGNC_WERROR=ON -DSRPGNC_BUILD_BENCH=OFF -DSRPGNC_PYTHON=OFF \
-      -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize"
-cmake --build build-check --parallel "$(nproc)"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-check --output-on-failure --parallel "$(nproc)" --timeout 900
-echo "test.sh: sanitizer + debug leg done in $(( $(date +%s) - start )) s"
+cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+      -DSRPGNC_WERROR=ON -DSRPGNC_BUILD_BENCH=OFF -DSRPGNC_BUILD_STUDIES=OFF -DSRPGNC_PYTHON=OFF \
+      -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" &&
+  cmake --build build-check --parallel "$(nproc)" &&
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+    ctest --test-dir build-check --output-on-failure --parallel "$(nproc)" --timeout 600 -LE "packaging|physics" || check=1
+check_s=$(( $(date +%s) - start ))
+echo "test.sh: release leg $([ $release = 0 ] && echo passed || echo FAILED) in $release_s s;" \
+     "sanitizer leg $([ $check = 0 ] && echo passed || echo FAILED) in $check_s s"
+[ $release = 0 ] && [ $check = 0 ]

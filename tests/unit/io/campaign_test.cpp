@@ -182,8 +182,20 @@ TEST(Campaign, MpiRanksGiveTheSameFilesAsThreads) {
     const fs::path out = dir / ("ranks" + std::to_string(n));
     // OpenMPI keeps some memory to the end: no leak report from its ranks in the sanitizer leg.
     const std::string mpirun = "ASAN_OPTIONS=detect_leaks=0 " + std::string(SRPGNC_MPIRUN) + " --allow-run-as-root --oversubscribe -n " + std::to_string(n) + " ";
-    ASSERT_EQ(sh(mpirun + SRPGNC_CLI + args + " --out " + out.string() + " > /dev/null 2>&1"), 0) << n << " ranks";
+    const std::string console = (dir / ("console" + std::to_string(n) + ".txt")).string();
+    ASSERT_EQ(sh(mpirun + SRPGNC_CLI + " campaign " + (dir / "campaign.yaml").string() + " --out " + out.string() + " > " + console +
+                 " 2>&1"),
+              0)
+        << n << " ranks";
     EXPECT_EQ(reference, withoutWall(out / "cases.csv")) << n << " ranks";
+    // The console's worker count is campaign.json's: every worker rank and rank 0's thread
+    // (it said "1 workers" under mpirun -n 2 while campaign.json said 2).
+    std::ifstream summary(out / "campaign.json"), text(console);
+    const std::string json((std::istreambuf_iterator<char>(summary)), {}), banner((std::istreambuf_iterator<char>(text)), {});
+    const std::size_t at = json.find("\"workers\": ");
+    ASSERT_NE(at, std::string::npos) << json;
+    const long workers = std::stol(json.substr(at + 11));
+    EXPECT_NE(banner.find(", " + std::to_string(workers) + " workers)"), std::string::npos) << banner;
   }
   fs::remove_all(dir);
 #endif

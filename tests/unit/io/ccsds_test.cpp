@@ -3,6 +3,7 @@
 // degrees, minutes and seconds and against the IAU 2006 value; the quaternion against closed
 // forms and, through the file, against the panel normal written from (alpha, beta) by hand.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -202,7 +203,8 @@ std::pair<double, double> aemAgainstTheFlownAttitude(double maxSlewRate) {
   sc.config.outputCadence = 60.0;
   sc.config.truth.maxSlewRate = maxSlewRate;
   sc.config.keepSamples = true;
-  const auto dir = std::filesystem::temp_directory_path() / "srpgnc_aem_test";
+  // One folder per case and process: ctest runs the gtest cases of this file in parallel.
+  const auto dir = std::filesystem::temp_directory_path() / ("srpgnc_aem_test_" + std::to_string(getpid()) + (maxSlewRate > 0.0 ? "_slew" : ""));
   std::filesystem::create_directories(dir);
   io::CcsdsWriter writer(sc, dir.string(), false, true);
   UpdateLog log;
