@@ -4,6 +4,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)  # Debian nlohmann-json3-dev, header only: summary.json, campaign.json
 srpgnc_add_layer(io SOURCES
     src/yaml_reader.cpp
+    src/input_file.cpp
     src/epoch_parse.cpp
     src/body_file.cpp
     src/sha256.cpp

@@ -42,7 +42,8 @@ srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
     unit/io/sh_file_test.cpp
     unit/io/scenario_test.cpp
     unit/io/campaign_test.cpp
-    unit/io/ccsds_test.cpp)
+    unit/io/ccsds_test.cpp
+    unit/io/input_robustness_test.cpp)
 add_dependencies(test_io srpgnc_cli)
 if(SRPGNC_MPI)
   find_program(SRPGNC_MPIRUN mpirun)

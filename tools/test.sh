@@ -23,9 +23,12 @@ if [ "${SRPGNC_TEST_LEGS:-all}" = "release" ]; then exit $release; fi
 check=0
 start=$(date +%s)
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# GCC 12 at -O1 with the sanitizers warns maybe-uninitialized inside std::function (std::regex):
+# a false positive of the instrumented inlining, not of the code.
+warnings="-Wno-maybe-uninitialized"
 cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
       -DSRPGNC_WERROR=ON -DSRPGNC_BUILD_BENCH=OFF -DSRPGNC_BUILD_STUDIES=OFF -DSRPGNC_PYTHON=OFF \
-      -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" &&
+      -DCMAKE_CXX_FLAGS="$sanitize $warnings" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" &&
   cmake --build build-check --parallel "$(nproc)" &&
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --test-dir build-check --output-on-failure --parallel "$(nproc)" --timeout 600 -LE "packaging|physics" || check=1

@@ -133,25 +133,19 @@ int commandCampaign(const CampaignOptions& o) {
   const fs::path journal = fs::path(outDir) / "cases.partial.csv";
   const fs::path casesCsv = fs::path(outDir) / "cases.csv", summary = fs::path(outDir) / "campaign.json";
 
-  // Resume: the complete rows of the journal are done; anything else starts afresh.
+  // Resume: the intact rows of the journal, written for the same inputs, are done; a damaged
+  // line's case runs again (readJournal).
   std::map<long, std::string> rows;
   if (o.resume) {
-    for (const fs::path& p : {journal, casesCsv}) {
-      std::ifstream in(p);
-      std::string line;
-      std::getline(in, line);  // header
-      while (std::getline(in, line)) {
-        long k = 0;
-        // A row cut short by a kill has no newline: getline then stops at the end of the file.
-        if (!in.eof() && parseCaseRow(line, nDraws, k) && k >= 0 && k < spec.cases) rows[k] = line;
-      }
-    }
+    std::vector<std::string> damaged;
+    rows = readJournal(journal.string(), spec, damaged);
+    for (const std::string& d : damaged) std::fprintf(stderr, "srpgnc: warning: %s\n", d.c_str());
   }
   for (const fs::path& p : {casesCsv, summary}) fs::remove(p, ec);
   {
     // The journal rewritten with the rows kept, atomically: a failed write leaves the old one.
-    std::string text = casesHeader(spec);
-    for (const auto& [k, line] : rows) text += line + "\n";
+    std::string text = journalHeader(spec) + casesHeader(spec);
+    for (const auto& [k, line] : rows) text += journalLine(line);
     writeFileAtomically(journal.string(), text);
   }
   std::vector<long> pending;
@@ -183,7 +177,7 @@ int commandCampaign(const CampaignOptions& o) {
     if (!parseCaseRow(line, nDraws, k)) return;
     const CaseResult r = resultOfRow(line, nDraws);
     const std::lock_guard<std::mutex> g(lock);
-    out << row;
+    out << journalLine(line);
     out.flush();
     if (!out) writeFailed = true;
     rows[k] = line;

@@ -66,10 +66,10 @@ class RunObserver final : public sim::SimObserver {
 int commandRun(const RunOptions& o) {
   const bool quiet = o.quiet;
   // The embedded S2 resolves its files (body, field) in the data folder of this installation.
-  io::Scenario sc = o.scenario.empty()
+  io::Scenario sc = !o.scenario
                         ? io::parseScenario(kDefaultScenarioText, "(embedded default: scenarios/paper/s2_stationkeeping_qlaw.yaml)",
                                             dataDir() + "/scenarios/paper")
-                        : io::loadScenario(o.scenario);
+                        : io::loadScenario(*o.scenario);
   sc.config.keepSamples = false;  // streamed to trajectory.csv
   const std::string outDir = o.outDir.empty() ? "runs/" + sc.name : o.outDir;
   namespace fs = std::filesystem;

@@ -16,11 +16,12 @@
 namespace srpgnc::app {
 
 int commandValidate(const std::string& file) {
-  // A campaign has `cases` and `base`; anything else is read as a scenario. Every check a run
-  // or a campaign makes is made (files read, frozen orbits designed, controller configured,
-  // case 0 of a campaign built); nothing is simulated.
+  // A document with `cases` or `base` is a campaign (loadCampaign names the other key when it
+  // is missing); anything else is read as a scenario. Every check a run or a campaign makes is
+  // made (files read, frozen orbits designed, every component configured, case 0 of a campaign
+  // built); nothing is simulated.
   YamlMap doc = YamlMap::loadFile(file);
-  if (doc.has("cases") && doc.has("base")) {
+  if (doc.has("cases") || doc.has("base")) {
     const CampaignSpec spec = loadCampaign(file);
     std::printf("%s: valid campaign '%s' (%ld cases of %s)\n", file.c_str(), spec.name.c_str(), spec.cases, spec.baseFile.c_str());
   } else {

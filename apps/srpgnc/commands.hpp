@@ -12,7 +12,7 @@ namespace srpgnc::app {
 using namespace srpgnc::io;  // the CLI is the I/O layer's front end
 
 struct RunOptions {
-  std::string scenario;  //!< empty: the embedded paper S2
+  std::optional<std::string> scenario;  //!< none: the embedded paper S2 (an empty path is an error)
   std::string outDir;    //!< empty: runs/<scenario name>
   bool quiet = false;
 };

@@ -13,6 +13,8 @@
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/input_file.hpp"
+#include "srpgnc/io/sha256.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/version.hpp"
 
@@ -118,9 +120,10 @@ double Distribution::draw(CaseRng& rng) const noexcept {
 // --- The campaign file ------------------------------------------------------------------------
 
 CampaignSpec loadCampaign(const std::string& file) {
-  YamlMap root = YamlMap::loadFile(file);
-  const std::string dir = fs::path(file).parent_path().string();
   CampaignSpec c;
+  c.yamlText = readInputFile(file, kMaxYamlBytes);
+  YamlMap root = YamlMap::loadString(c.yamlText, file);
+  const std::string dir = fs::path(file).parent_path().string();
   c.file = file;
   c.name = requireOutputName(root);
   // The base scenario: a file (relative to the campaign file) or an inline map.
@@ -131,7 +134,9 @@ CampaignSpec loadCampaign(const std::string& file) {
     (void)root.optionalMap("base");  // known key
   } else {
     c.baseFile = absolute(dir, root.requireString("base"));
-    if (!fs::is_regular_file(c.baseFile)) root.fail("base", "names a file that does not exist (" + c.baseFile + ")");
+    if (const std::string problem = inputFileProblem(c.baseFile); !problem.empty()) {
+      root.fail("base", "names a file that " + problem + " (" + c.baseFile + ")");
+    }
     c.baseTree = YAML::Clone(YamlMap::loadFile(c.baseFile).node());
     baseDir = fs::path(c.baseFile).parent_path().string();
   }
@@ -154,8 +159,13 @@ CampaignSpec loadCampaign(const std::string& file) {
     merge(c.baseTree, overrides);
   }
   c.nominal = buildScenario(YamlMap::fromNode(YAML::Clone(c.baseTree), c.baseFile), baseDir);
+  c.inputDigests = {{"version", sha256Hex(kVersionString)}, {"campaign", sha256Hex(c.yamlText)}};
+  if (inputFileProblem(c.baseFile).empty()) c.inputDigests.emplace_back("base", sha256OfFile(c.baseFile));
+  c.inputDigests.emplace_back("body", sha256OfFile(c.nominal.body.file));
+  if (!c.nominal.gravityFile.empty()) c.inputDigests.emplace_back("gravity", sha256OfFile(c.nominal.gravityFile));
   c.cases = root.requireInt("cases", 1, 10000000);
-  c.seed = static_cast<std::uint64_t>(root.requireDouble("seed", Range::closed(0.0, 9007199254740992.0)));
+  if (!root.has("seed")) (void)root.requireString("seed");  // names the missing key
+  c.seed = root.optionalUint64("seed", 0);
   c.keep = root.optionalEnum("keep_trajectories", KeepTrajectories::kNone, kKeepTrajectoriesNames);
   const srp::OpticalSrpParams& srpNominal = c.nominal.config.truth.srpParams;
   if (auto d = root.optionalMap("dispersions")) {
@@ -441,6 +451,59 @@ bool parseCaseRow(const std::string& line, std::size_t draws, long& k) {
   }
 }
 
+std::string journalHeader(const CampaignSpec& spec) {
+  std::string h = "# srpgnc campaign journal";
+  for (const auto& [name, digest] : spec.inputDigests) h += " " + name + "=" + digest.substr(0, 16);
+  return h + "\n";
+}
+
+namespace {
+constexpr std::size_t kRowDigestHex = 16;  //!< hex digits of SHA-256 kept per journal row (64 bits)
+}  // namespace
+
+std::string journalLine(const std::string& row) { return row + "|" + sha256Hex(row).substr(0, kRowDigestHex) + "\n"; }
+
+std::map<long, std::string> readJournal(const std::string& path, const CampaignSpec& spec, std::vector<std::string>& damaged) {
+  std::map<long, std::string> rows;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return rows;
+  std::istringstream in(readInputFile(path, kMaxJournalBytes));
+  std::string line;
+  std::getline(in, line);
+  const std::string expected = journalHeader(spec);
+  if (line + "\n" != expected) {
+    // Name each input whose digest differs (or the line when it is no journal header at all).
+    std::string changed;
+    std::istringstream words(line);
+    std::map<std::string, std::string> found;
+    for (std::string w; words >> w;) {
+      if (const std::size_t eq = w.find('='); eq != std::string::npos) found[w.substr(0, eq)] = w.substr(eq + 1);
+    }
+    for (const auto& [name, digest] : spec.inputDigests) {
+      if (found[name] != digest.substr(0, 16)) changed += (changed.empty() ? "" : ", ") + name;
+    }
+    throw InputError(path + ":1: the journal was written for other inputs (changed: " + (changed.empty() ? "the header" : changed) +
+                     "); its cases would not be this campaign's: run without --resume to start afresh");
+  }
+  std::getline(in, line);  // the cases.csv header
+  const std::size_t draws = drawColumns(spec).size();
+  std::size_t lineNo = 2;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const bool complete = !in.eof();  // a line cut by a kill has no newline
+    const std::size_t bar = line.rfind('|');
+    long k = -1;
+    const bool intact = complete && bar != std::string::npos && line.size() - bar - 1 == kRowDigestHex &&
+                        sha256Hex(line.substr(0, bar)).substr(0, kRowDigestHex) == line.substr(bar + 1);
+    if (!intact || !parseCaseRow(line.substr(0, bar), draws, k) || k < 0 || k >= spec.cases) {
+      if (!line.empty()) damaged.push_back(path + ":" + std::to_string(lineNo) + ": damaged or cut journal line: its case runs again");
+      continue;
+    }
+    rows[k] = line.substr(0, bar);
+  }
+  return rows;
+}
+
 void wilsonInterval(long k, long n, double& lo, double& hi) noexcept {
   if (n <= 0) {
     lo = 0.0;
@@ -484,8 +547,6 @@ std::string campaignJson(const CampaignSpec& c, const std::vector<CaseResult>& r
     };
     quantiles = {{"p05", q(0.05)}, {"p25", q(0.25)}, {"median", q(0.5)}, {"p75", q(0.75)}, {"p95", q(0.95)}, {"max", times.back()}};
   }
-  std::ifstream in(c.file);  // the configuration echo: the campaign file as it was read
-  const std::string yaml((std::istreambuf_iterator<char>(in)), {});
   Json j;
   j["campaign"] = c.name;
   j["campaign_file"] = c.file;
@@ -495,7 +556,8 @@ std::string campaignJson(const CampaignSpec& c, const std::vector<CaseResult>& r
   j["seed"] = c.seed;
   j["outcomes"] = outcomes;
   j["t_converged_day_quantiles"] = quantiles;
-  j["campaign_yaml"] = yaml;
+  j["campaign_yaml"] = c.yamlText;  // the bytes the cases were built from, not the file as it is now
+  j["campaign_sha256"] = sha256Hex(c.yamlText);
   j["workers"] = workers;
   j["wall_s"] = wallSeconds;
   j["cases_per_s"] = wallSeconds > 0.0 ? static_cast<double>(n) / wallSeconds : 0.0;

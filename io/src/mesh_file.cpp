@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/input_file.hpp"
 
 namespace srpgnc::io {
 
@@ -56,8 +57,7 @@ struct RawFace {
 }  // namespace
 
 Mesh loadMesh(const std::string& file, double unitMetres) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open file");
+  std::istringstream in(readInputFile(file, kMaxMeshFileBytes));
   return parseMesh(in, file, unitMetres);
 }
 

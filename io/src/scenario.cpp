@@ -6,6 +6,7 @@
 
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/input_file.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/ground/shape_harmonics.hpp"
@@ -27,7 +28,7 @@ std::string resolvePath(const std::string& baseDir, const std::string& path) {
 
 std::string requireExistingFile(YamlMap& map, const std::string& key, const std::string& baseDir) {
   const std::string path = resolvePath(baseDir, map.requireString(key));
-  if (!fs::is_regular_file(path)) map.fail(key, "names a file that does not exist (" + path + ")");
+  if (const std::string problem = inputFileProblem(path); !problem.empty()) map.fail(key, "names a file that " + problem + " (" + path + ")");
   return path;
 }
 
@@ -362,7 +363,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   }
   if (auto m = root.optionalMap("errors")) {
     sim::ErrorModel& e = cfg.errors;
-    e.seed = static_cast<std::uint64_t>(m->optionalDouble("seed", 0.0, Range::closed(0.0, 9007199254740992.0)));
+    e.seed = m->optionalUint64("seed", 0);
     e.navPositionSigma = m->optionalDouble("navigation_position_sigma_m", 0.0, Range::closed(0.0, 1e4));
     e.navVelocitySigma = m->optionalDouble("navigation_velocity_sigma_mps", 0.0, Range::closed(0.0, 10.0));
     if (m->has("navigation_position_bias_m")) e.navPositionBias_ACH = vector3(*m, "navigation_position_bias_m", Range::closed(-1e4, 1e4));
@@ -428,11 +429,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
 }
 
 Scenario loadScenario(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), file, fs::path(file).parent_path().string());
+  return parseScenario(readInputFile(file, kMaxYamlBytes), file, fs::path(file).parent_path().string());
 }
 
 }  // namespace srpgnc::io

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/input_file.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 
 namespace srpgnc::io {
@@ -55,8 +56,7 @@ void writeShFile(const std::string& path, const ShCoefficients16& c, const std::
 }
 
 ShFile readShFile(const std::string& path, int degree) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
+  std::istringstream in(readInputFile(path, kMaxCoefficientFileBytes));
   ShFile f;
   std::string line;
   std::size_t lineNo = 0;

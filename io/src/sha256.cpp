@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/input_file.hpp"
 
 namespace srpgnc::io {
 
@@ -63,11 +64,7 @@ std::string sha256Hex(const std::string& bytes) {
 }
 
 std::string sha256OfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return sha256Hex(buffer.str());
+  return sha256Hex(readInputFile(path, kMaxMeshFileBytes));
 }
 
 }  // namespace srpgnc::io

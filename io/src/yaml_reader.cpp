@@ -1,6 +1,9 @@
 #include "srpgnc/io/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -8,6 +11,7 @@
 #include <sstream>
 
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/input_file.hpp"
 
 namespace srpgnc::io {
 
@@ -163,6 +167,37 @@ void checkKeys(const YAML::Node& node, const std::string& name, int depth) {
   }
 }
 
+//! Refuses the first anchor or alias of a document: an alias repeats a subtree without copying
+//! it, and nine nested anchors of nine aliases are 9^9 nodes to any reader that walks the tree
+//! ("billion laughs"). The event stream sees each alias once, before anything is expanded.
+class RefuseAnchors final : public YAML::EventHandler {
+ public:
+  explicit RefuseAnchors(const std::string& name) : name_(name) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { check(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    throw InputError(name_ + ":" + markText(mark) + " a YAML alias ('*'): anchors and aliases are not accepted; write the value out");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override { check(mark, anchor); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    check(mark, anchor);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    check(mark, anchor);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void check(const YAML::Mark& mark, YAML::anchor_t anchor) const {
+    if (anchor != YAML::NullAnchor) {
+      throw InputError(name_ + ":" + markText(mark) + " a YAML anchor ('&'): anchors and aliases are not accepted; write the value out");
+    }
+  }
+  const std::string& name_;
+};
+
 }  // namespace
 
 YamlMap YamlMap::loadString(const std::string& text, const std::string& name) {
@@ -186,6 +221,11 @@ YamlMap YamlMap::loadString(const std::string& text, const std::string& name) {
   }
   std::vector<YAML::Node> documents;
   try {
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    RefuseAnchors refuse(name);
+    while (parser.HandleNextDocument(refuse)) {
+    }
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& ex) {
     throw InputError(name + ":" + markText(ex.mark) + " YAML syntax error: " + ex.msg);
@@ -198,18 +238,7 @@ YamlMap YamlMap::loadString(const std::string& text, const std::string& name) {
   return YamlMap(documents[0], name, "");
 }
 
-YamlMap YamlMap::loadFile(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file + ": cannot open file");
-  std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxYamlBytes) break;  // loadString names the size
-  }
-  if (in.bad()) throw InputError(file + ": read error");
-  return loadString(text, file);
-}
+YamlMap YamlMap::loadFile(const std::string& file) { return loadString(readInputFile(file, kMaxYamlBytes), file); }
 
 std::string YamlMap::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
@@ -276,6 +305,21 @@ int YamlMap::requireInt(const std::string& key, int lo, int hi) {
   }
   if (v < lo || v > hi) fail(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<int>(v);
+}
+
+std::uint64_t YamlMap::optionalUint64(const std::string& key, std::uint64_t fallback) {
+  if (!has(key)) return fallback;
+  const YAML::Node child = lookup(key, true);
+  if (!child.IsScalar()) fail(key, "is not an integer");
+  // Digits only, read as a 64-bit integer: a fraction (7.9), an exponent, a sign or a value
+  // past 2^64 - 1 is an error, never a truncation.
+  const std::string& text = child.Scalar();
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || text.front() == '+' || ec != std::errc() || end != text.data() + text.size()) {
+    fail(key, "is not an integer in [0, 18446744073709551615]");
+  }
+  return v;
 }
 
 int YamlMap::optionalInt(const std::string& key, int fallback, int lo, int hi) {

@@ -55,6 +55,10 @@ inline constexpr std::array<EnumName<CaseOutcome>, 5> kCaseOutcomeNames{{{CaseOu
 struct CampaignSpec {
   std::string name;
   std::string file;                 //!< the campaign file
+  std::string yamlText;             //!< the campaign file's bytes as they were read (campaign.json echoes them)
+  //! What defines the cases, as (name, SHA-256) pairs: the program version, the campaign file as
+  //! read, the base scenario and every file it reads. The journal's first line records them.
+  std::vector<std::pair<std::string, std::string>> inputDigests;
   std::string baseFile;             //!< the base scenario file
   YAML::Node baseTree;              //!< its document, file paths made absolute
   Scenario nominal;                 //!< the base scenario as loaded (nominal values)
@@ -109,6 +113,18 @@ struct CaseResult {
 [[nodiscard]] std::string caseRow(const CaseResult& r);
 //! Parse a row back (resume): false when the line is not a complete row.
 [[nodiscard]] bool parseCaseRow(const std::string& line, std::size_t draws, long& k);
+
+//! The journal (cases.partial.csv): its first line, "# srpgnc campaign journal" and the
+//! spec's inputDigests; then casesHeader(); then one journalLine per finished case.
+[[nodiscard]] std::string journalHeader(const CampaignSpec& spec);
+//! A row (without its newline) with its checksum: "ROW|<16 hex digits of SHA-256(ROW)>\n".
+[[nodiscard]] std::string journalLine(const std::string& row);
+//! The rows of a journal by case number, for --resume. A line whose checksum does not match
+//! (a flipped byte, a cut line) or that is not a row of this spec is left out, its case run
+//! again, and described in `damaged` with its line number. Throws InputError when the journal
+//! was written for other inputs, naming each that changed (docs/campaigns.md).
+[[nodiscard]] std::map<long, std::string> readJournal(const std::string& path, const CampaignSpec& spec,
+                                                      std::vector<std::string>& damaged);
 
 //! campaign.json from the results (sorted by K), wall time and worker count.
 [[nodiscard]] std::string campaignJson(const CampaignSpec& spec, const std::vector<CaseResult>& results, double wallSeconds,

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <set>
@@ -67,6 +68,8 @@ class YamlMap {
   [[nodiscard]] double optionalDouble(const std::string& key, double fallback, const Range& range);
   [[nodiscard]] int requireInt(const std::string& key, int lo, int hi);
   [[nodiscard]] int optionalInt(const std::string& key, int fallback, int lo, int hi);
+  //! A non-negative 64-bit integer (seeds): digits only, no fraction, no exponent.
+  [[nodiscard]] std::uint64_t optionalUint64(const std::string& key, std::uint64_t fallback);
   [[nodiscard]] bool optionalBool(const std::string& key, bool fallback);
   [[nodiscard]] std::string requireString(const std::string& key);
   [[nodiscard]] std::string optionalString(const std::string& key, const std::string& fallback);

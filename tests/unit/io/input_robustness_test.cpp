@@ -1,0 +1,256 @@
+// Inputs that used to hang, stream for ever or corrupt a campaign, each through the real
+// executable. Oracles: the process's exit code and first error line (docs/reliability.md: 2 for
+// bad input, naming the file), a bound on its wall time enforced by `timeout` (a hang is exit
+// 124, never a wait), and for the journal an uninterrupted run of the same campaign (identical
+// cases.csv but for the wall-time column).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "srpgnc/io/campaign.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int code;
+  std::string output;
+};
+//! The CLI with `args`, killed after 60 s (exit 124: a hang).
+Result cli(const std::string& args) {
+  const std::string cmd = "timeout -s KILL 60 " + std::string(SRPGNC_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+//! A fresh folder per test and process.
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("srpgnc_robust_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+//! S2 with absolute paths and `duration_day` days, its text.
+std::string s2Text(double days) {
+  const fs::path paper = srpgnc::test::sourceDir() / "scenarios/paper";
+  std::string s = readText(paper / "s2_stationkeeping_qlaw.yaml");
+  s.replace(s.find("duration_day: 35"), 16, "duration_day: " + std::to_string(days));
+  for (const std::string rel : {"../bodies/bennu.yaml", "../../data/bennu/bennu_radar_16x16.csv"}) {
+    s.replace(s.find(rel), rel.size(), (paper / rel).lexically_normal().string());
+  }
+  return s;
+}
+void replaceOnce(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+//! Nine nested anchors of nine aliases: 9^9 nodes to a reader that walks the aliases.
+std::string billionLaughs() {
+  std::string y = "  l0: &l0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k < 9; ++k) {
+    y += "  l" + std::to_string(k) + ": &l" + std::to_string(k) + " [";
+    for (int j = 0; j < 9; ++j) y += std::string(j ? ", " : "") + "*l" + std::to_string(k - 1);
+    y += "]\n";
+  }
+  return y;
+}
+}  // namespace
+
+TEST(InputRobustness, AnchorsAndAliasesAreRefusedNamingTheLine) {
+  const fs::path dir = scratch("laughs");
+  // In a body file's free-text provenance block, and in a scenario key.
+  const fs::path bodies = srpgnc::test::sourceDir() / "scenarios/bodies";
+  std::string body = readText(bodies / "bennu.yaml");
+  const std::size_t at = body.find("provenance: >");
+  ASSERT_NE(at, std::string::npos);
+  body = body.substr(0, at) + "provenance:\n" + billionLaughs();  // the free-text block as a map of aliases
+  std::ofstream(dir / "body.yaml") << body;
+  std::string scenario = s2Text(0.1);
+  replaceOnce(scenario, "body: " + (bodies / "bennu.yaml").lexically_normal().string(), "body: " + (dir / "body.yaml").string());
+  std::ofstream(dir / "laughs_body.yaml") << scenario;
+  const Result r = cli("run " + (dir / "laughs_body.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir / "body.yaml").string() + ":"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("anchor"), std::string::npos) << r.output;
+
+  std::string keyed = s2Text(0.1);
+  replaceOnce(keyed, "  rho: 0.5", "  rho: &r 0.5\n  s_probe: *r");
+  std::ofstream(dir / "alias_key.yaml") << keyed;
+  const Result k = cli("validate " + (dir / "alias_key.yaml").string());
+  EXPECT_EQ(k.code, 2) << k.output;
+  EXPECT_NE(k.output.find("alias_key.yaml:"), std::string::npos) << k.output;
+  // validate of a campaign without `cases` (or `base`) names the missing key, not a scenario's.
+  std::ofstream(dir / "base_ok.yaml") << s2Text(0.1);
+  std::ofstream(dir / "no_cases.yaml") << "name: c\nbase: " << (dir / "base_ok.yaml").string() << "\nseed: 1\n";
+  const Result c = cli("validate " + (dir / "no_cases.yaml").string());
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_NE(c.output.find("missing required key 'cases'"), std::string::npos) << c.output;
+  fs::remove_all(dir);
+}
+
+TEST(InputRobustness, SpecialAndHugeFilesAreRefusedBeforeTheyAreRead) {
+  const fs::path dir = scratch("special");
+  ASSERT_EQ(mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);  // no writer: open() would block for ever
+  {
+    std::ofstream sparse(dir / "huge.csv");
+  }
+  fs::resize_file(dir / "huge.csv", std::uintmax_t{8} << 30);  // 8 GiB, sparse: no disk used
+  fs::create_directory_symlink(dir / "loop_b", dir / "loop_a");
+  fs::create_directory_symlink(dir / "loop_a", dir / "loop_b");
+  const std::string loop = (dir / "loop_a" / "x.yaml").string();
+  const std::string longName = (dir / std::string(300, 'n')).string();
+
+  std::string hugeField = s2Text(0.1);
+  const std::string field = (srpgnc::test::sourceDir() / "data/bennu/bennu_radar_16x16.csv").lexically_normal().string();
+  replaceOnce(hugeField, "file: " + field, "file: " + (dir / "huge.csv").string());
+  std::ofstream(dir / "huge_field.yaml") << hugeField;
+  std::string loopBody = s2Text(0.1);
+  replaceOnce(loopBody, "body: " + (srpgnc::test::sourceDir() / "scenarios/bodies/bennu.yaml").lexically_normal().string(),
+              "body: " + loop);
+  std::ofstream(dir / "loop_body.yaml") << loopBody;
+
+  struct Case {
+    std::string args, expected;
+  };
+  const std::string out = " --out " + (dir / "out").string();
+  const Case cases[] = {
+      {"run /dev/zero" + out, "/dev/zero: is a character device"},
+      {"run " + (dir / "fifo.yaml").string() + out, "fifo.yaml: is a FIFO"},
+      {"campaign " + (dir / "fifo.yaml").string() + out, "fifo.yaml: is a FIFO"},
+      {"validate " + (dir / "fifo.yaml").string(), "fifo.yaml: is a FIFO"},
+      {"run " + dir.string() + out, "is a directory"},
+      {"run " + (dir / "huge_field.yaml").string() + out, "huge.csv: 8589934592 bytes, more than"},
+      {"gravity-from-shape /dev/zero --degree 2 --mu 4 --ref-radius-m auto --out " + (dir / "g.csv").string(),
+       "/dev/zero: is a character device"},
+      {"gravity-from-shape " + (dir / "huge.csv").string() + " --degree 2 --mu 4 --ref-radius-m auto --out " + (dir / "g.csv").string(),
+       "8589934592 bytes"},
+      {"run " + loop + out, "Too many levels of symbolic links"},
+      {"run " + (dir / "loop_body.yaml").string() + out, "Too many levels of symbolic links"},
+      {"run " + longName + out, "File name too long"},
+      {"run ''" + out, "the path is empty"},
+  };
+  for (const Case& c : cases) {
+    const Result r = cli(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(InputRobustness, SeedsAreIntegers) {
+  const fs::path dir = scratch("seed");
+  std::ofstream(dir / "base.yaml") << s2Text(0.05);
+  const auto campaign = [&](const std::string& seed) {
+    std::ofstream(dir / "c.yaml") << "name: seeds\nbase: base.yaml\ncases: 1\nseed: " << seed
+                                  << "\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
+    return cli("validate " + (dir / "c.yaml").string());
+  };
+  for (const std::string bad : {"7.9", "-1", "1e3", "18446744073709551616", "x"}) {
+    const Result r = campaign(bad);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("key 'seed'"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(campaign("18446744073709551615").code, 0) << "2^64 - 1 is a seed";
+  EXPECT_EQ(campaign("7").code, 0);
+  std::string withErrors = s2Text(0.05) + "errors:\n  seed: 7.9\n";
+  std::ofstream(dir / "errors_seed.yaml") << withErrors;
+  const Result e = cli("validate " + (dir / "errors_seed.yaml").string());
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("errors.seed"), std::string::npos) << e.output;
+  fs::remove_all(dir);
+}
+
+namespace {
+//! A 30-case, 0.5-day campaign in `dir`; its uninterrupted cases.csv without the wall column.
+std::vector<std::string> withoutWall(const fs::path& csv) {
+  std::vector<std::string> rows;
+  std::istringstream in(readText(csv));
+  for (std::string line; std::getline(in, line);) {
+    // wall_s is the last number before the message: drop the second-to-last field.
+    const std::size_t last = line.rfind(','), before = line.rfind(',', last - 1);
+    rows.push_back(line.substr(0, before) + line.substr(last));
+  }
+  return rows;
+}
+}  // namespace
+
+TEST(InputRobustness, ADamagedJournalIsNeverCopied) {
+  const fs::path dir = scratch("journal");
+  std::ofstream(dir / "base.yaml") << s2Text(0.5);
+  std::ofstream(dir / "c.yaml") << "name: j\nbase: base.yaml\ncases: 30\nseed: 3\ndispersions:\n  insertion:\n"
+                                   "    dv_magnitude_mmps: {distribution: uniform, lo: 2, hi: 9}\n    direction: isotropic\n";
+  const std::string run = "campaign " + (dir / "c.yaml").string() + " --quiet --jobs 2 --out ";
+  ASSERT_EQ(cli(run + (dir / "whole").string()).code, 0);
+  const std::vector<std::string> whole = withoutWall(dir / "whole/cases.csv");
+  // A journal as a kill leaves it: the header lines and the first 20 rows with their checksums.
+  const srpgnc::io::CampaignSpec spec = srpgnc::io::loadCampaign((dir / "c.yaml").string());
+  std::istringstream rows(readText(dir / "whole/cases.csv"));
+  std::string header, line;
+  std::getline(rows, header);
+  std::vector<std::string> lines;
+  while (std::getline(rows, line)) lines.push_back(srpgnc::io::journalLine(line));
+  ASSERT_EQ(lines.size(), 30U);
+  const auto damage = [](std::string l, const std::string& from, const std::string& to) {
+    const std::size_t at = l.find(from);
+    return at == std::string::npos ? l : l.replace(at, from.size(), to);
+  };
+  std::string journal = srpgnc::io::journalHeader(spec) + header + "\n";
+  for (int k = 0; k < 20; ++k) journal += lines[static_cast<std::size_t>(k)];
+  journal = damage(journal, "converged", "convergef");                // a flipped outcome
+  std::string nanRow = lines[5];
+  nanRow.replace(nanRow.find(",", nanRow.find("converged")) + 1, 3, "nan");  // a number turned to nan
+  journal = damage(journal, lines[5], nanRow);
+  journal += lines[7];                                                        // a duplicated line
+  journal += lines[20].substr(0, lines[20].size() / 2);                       // a line cut by the kill
+  fs::create_directories(dir / "resumed");
+  std::ofstream(dir / "resumed/cases.partial.csv") << journal;
+  const Result r = cli(run + (dir / "resumed").string() + " --resume");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("damaged or cut journal line"), std::string::npos) << r.output;
+  EXPECT_EQ(withoutWall(dir / "resumed/cases.csv"), whole) << "a damaged row reached cases.csv";
+  // The campaign changed since the journal was written: refused, naming what changed.
+  std::ofstream(dir / "resumed/cases.partial.csv") << srpgnc::io::journalHeader(spec) << header << "\n" << lines[0];
+  std::ofstream(dir / "c.yaml", std::ios::app) << "keep_trajectories: none\n";
+  const Result changed = cli(run + (dir / "resumed").string() + " --resume");
+  EXPECT_EQ(changed.code, 2) << changed.output;
+  EXPECT_NE(changed.output.find("changed: campaign"), std::string::npos) << changed.output;
+  std::ofstream(dir / "base.yaml", std::ios::app) << "# an edit\n";
+  const Result base = cli(run + (dir / "resumed").string() + " --resume");
+  EXPECT_NE(base.output.find("campaign, base"), std::string::npos) << base.output;
+  fs::remove_all(dir);
+}
+
+TEST(InputRobustness, CampaignJsonEchoesTheBytesTheCasesWereBuiltFrom) {
+  const fs::path dir = scratch("echo");
+  std::ofstream(dir / "base.yaml") << s2Text(0.05);
+  const std::string text = "name: echo\nbase: base.yaml\ncases: 1\nseed: 1\ndispersions:\n  insertion:\n"
+                           "    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
+  std::ofstream(dir / "c.yaml") << text;
+  const srpgnc::io::CampaignSpec spec = srpgnc::io::loadCampaign((dir / "c.yaml").string());
+  std::ofstream(dir / "c.yaml") << "# edited while the campaign ran\n";
+  const std::string json = srpgnc::io::campaignJson(spec, {}, 1.0, 1);
+  std::string escaped = text;
+  for (std::size_t at = 0; (at = escaped.find('\n', at)) != std::string::npos; at += 2) escaped.replace(at, 1, "\\n");
+  EXPECT_NE(json.find(escaped), std::string::npos) << json;
+  EXPECT_EQ(json.find("edited while"), std::string::npos);
+  fs::remove_all(dir);
+}
