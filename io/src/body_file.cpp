@@ -1,5 +1,6 @@
 #include "srpgnc/io/body_file.hpp"
 
+#include "srpgnc/io/bounds.hpp"
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/core/units.hpp"
@@ -13,7 +14,7 @@ BodyDescription loadBodyFile(const std::string& file) {
   BodyDescription body;
   body.file = file;
   body.name = root.requireString("name");
-  body.mu = root.requireDouble("mu_m3_per_s2", Range::closed(1e-9, 1e13));
+  body.mu = root.requireDouble("mu_m3_per_s2", bounds::kMu_m3ps2);
   body.radiusMean = root.requireDouble("radius_mean_m", Range::closed(0.1, 1e7));
   body.radiusCircumscribing = root.requireDouble("radius_circumscribing_m", Range::closed(0.1, 1e7));
   if (body.radiusCircumscribing < body.radiusMean) {

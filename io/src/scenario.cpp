@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "srpgnc/io/bounds.hpp"
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/input_file.hpp"
@@ -34,25 +35,6 @@ std::string requireExistingFile(YamlMap& map, const std::string& key, const std:
 
 Range angleRange() { return Range::closed(-360.0, 360.0); }
 
-//! Physical bounds of the scenario keys (scenarios/README.md lists them): values outside are
-//! not small-body orbit control and would only reach the models as overflow or underflow.
-namespace bounds {
-const Range kOrbitA_km = Range::closed(1e-3, 1e5);           // 1 m .. 100,000 km
-const Range kDuration_day = Range{0.0, 3650.0, true, false};  // up to 10 years
-const Range kSigma_m2PerKg = Range::closed(1e-6, 1e2);        // a dense probe .. a solar sail
-const Range kArea_m2 = Range::closed(1e-6, 1e6);
-const Range kMass_kg = Range::closed(1e-3, 1e7);
-const Range kAlphaMax_deg = Range{0.01, 90.0, false, false};
-const Range kGain = Range::closed(0.0, 1e12);
-const Range kShape = Range{0.0, 1e3, true, false};
-const Range kShape0 = Range::closed(0.0, 1e3);
-const Range kBlend = Range::closed(0.0, 1e3);
-const Range kAtol = Range::closed(1e-15, 1e3);
-const Range kEscape_km = Range{0.0, 1e6, true, false};
-const Range kPosition_m = Range::closed(-1e9, 1e9);
-const Range kVelocity_mps = Range::closed(-1e4, 1e4);
-constexpr double kMaxSamples = 1e7;  // trajectory.csv rows (~3 GB)
-}  // namespace bounds
 
 OrbitSpec readOrbit(YamlMap& m) {
   OrbitSpec o;
@@ -212,7 +194,14 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     cfg.truth.srpParams.epsBack = m.requireDouble("eps_back", Range::closed(0.0, 1.0));
     if (cfg.truth.srpParams.epsFront + cfg.truth.srpParams.epsBack <= 0.0) m.fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
     cfg.truth.srpParams.lambertian = m.optionalDouble("lambertian", kLambertianCoefficient, Range::closed(0.0, 1.0));
-    cfg.truth.maxSlewRate = degToRad(m.optionalDouble("max_slew_rate_deg_s", 0.0, Range::closed(0.0, 180.0)));
+    const double slew_deg_s = m.optionalDouble("max_slew_rate_deg_s", 0.0, Range::closed(0.0, 180.0));
+    // [deg/s] slowest limit accepted: 1 deg a day; below it (5e-324 underflowed to "at once")
+    // no command would ever be reached.
+    constexpr double kMinSlewRate_deg_s = 1.0 / 86400.0;
+    if (slew_deg_s != 0.0 && slew_deg_s < kMinSlewRate_deg_s) {
+      m.fail("max_slew_rate_deg_s", "must be 0 (no limit) or at least 1.16e-05 deg/s (1 deg a day)");
+    }
+    cfg.truth.maxSlewRate = degToRad(slew_deg_s);
     cfg.controller.alphaMax = degToRad(m.requireDouble("alpha_max_deg", bounds::kAlphaMax_deg));
     m.finish();
   }
@@ -317,6 +306,9 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     if (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= referenceApoapsis) {
       m.fail("escape_guard_apoapsis_km", "must be 0 (off) or above the reference apoapsis " +
                                              std::to_string(mToKm(referenceApoapsis)) + " km");
+    }
+    if (p.escapeGuardApoapsis > 0.0 && sc.controller == ControllerKind::kNone) {
+      m.fail("escape_guard_apoapsis_km", "steers the spacecraft: it needs a controller (type is none)");
     }
     if (auto band = m.optionalMap("deadband")) {
       p.deadband.bandA = band->requireDouble("a_m", Range::positive());

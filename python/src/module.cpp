@@ -20,6 +20,7 @@
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
+#include "srpgnc/io/bounds.hpp"
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/run_outputs.hpp"
@@ -35,6 +36,33 @@ using namespace srpgnc;
 namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+//! ValueError "name: value V must be <range> unit" unless `v` lies in `range` (the YAML
+//! reader's bounds, io/bounds.hpp).
+double checked(const char* name, double v, const io::Range& range, const char* unit) {
+  if (!std::isfinite(v) || !range.contains(v)) {
+    throw py::value_error(std::string(name) + ": value " + std::to_string(v) + " must be " + range.describe() + " " + unit);
+  }
+  return v;
+}
+
+//! Run a simulation without the GIL, taking it back at each control tick to ask Python for a
+//! pending signal: Ctrl-C stops the run and raises KeyboardInterrupt at the next tick.
+class PythonSignals final : public sim::SimObserver {
+ public:
+  bool stopRequested() override {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) interrupted_ = true;  // the handler's exception is now set
+    return interrupted_;
+  }
+  //! Raise the pending exception (KeyboardInterrupt) if a signal stopped the run.
+  void raiseIfInterrupted() const {
+    if (interrupted_) throw py::error_already_set();
+  }
+
+ private:
+  bool interrupted_ = false;
+};
 
 //! A scenario from a path, or from YAML/JSON text with relative paths against base_dir.
 io::Scenario scenarioOf(const std::string& pathOrText, bool isText, const std::string& baseDir) {
@@ -115,10 +143,12 @@ py::tuple runScenario(const std::string& pathOrText, bool isText, const std::str
   io::Scenario sc = scenarioOf(pathOrText, isText, baseDir);
   sc.config.keepSamples = true;
   sim::SimResult result;
+  PythonSignals signals;
   {
     py::gil_scoped_release release;
-    result = sim::simulate(sc.config);
+    result = sim::simulate(sc.config, signals);
   }
+  signals.raiseIfInterrupted();
   const auto& columns = io::trajectoryColumns();
   const std::size_t nNumeric = columns.size() - io::kTrajectoryTextColumns;
   Array table = newArray(result.samples.size(), static_cast<py::ssize_t>(nNumeric));
@@ -189,6 +219,9 @@ py::tuple runCampaign(const std::string& file, long cases, int jobs) {
 class PyShGravity {
  public:
   PyShGravity(const std::string& path, int degree) {
+    if (degree < 0 || degree > kMaxGravityDegree) {
+      throw py::value_error("degree: value " + std::to_string(degree) + " must be in [0, " + std::to_string(kMaxGravityDegree) + "]");
+    }
     const io::ShFile file = io::readShFile(path, degree);
     if (const ParamStatus st = field_.configure(file.coefficients); !st.ok()) {
       throw py::value_error(path + ": " + std::string(st.field) + " " + st.rule);
@@ -225,6 +258,7 @@ class PyShGravity {
 class PyPolyhedronGravity {
  public:
   PyPolyhedronGravity(const std::string& path, double mu) {
+    checked("mu", mu, io::bounds::kMu_m3ps2, "m^3/s^2");
     io::ScenarioFiles files;
     model_ = files.polyhedron(path, mu, path);
   }
@@ -250,7 +284,7 @@ class PyPolyhedronGravity {
 
 //! --- elements ----------------------------------------------------------------------------
 Array elementsFromCartesian(const Array& states, double mu) {
-  if (!(mu > 0.0) || !std::isfinite(mu)) throw py::value_error("mu: must be finite and > 0 (m^3/s^2)");
+  checked("mu", mu, io::bounds::kMu_m3ps2, "m^3/s^2");
   Array out = newArray(rowsOf(states, 6, "states"), 6);
   double* o = out.mutable_data();
   forEachRow<6>(states, "states", " (non-finite, or r x v = 0)", [&](std::size_t k, const double* s) {
@@ -264,7 +298,7 @@ Array elementsFromCartesian(const Array& states, double mu) {
 }
 
 Array cartesianFromElements(const Array& elements, double mu) {
-  if (!(mu > 0.0) || !std::isfinite(mu)) throw py::value_error("mu: must be finite and > 0 (m^3/s^2)");
+  checked("mu", mu, io::bounds::kMu_m3ps2, "m^3/s^2");
   Array out = newArray(rowsOf(elements, 6, "elements"), 6);
   double* o = out.mutable_data();
   forEachRow<6>(elements, "elements", " (needs a(1 - e^2) > 0, e >= 0, 1 + e cos f > 0)", [&](std::size_t k, const double* x) {
@@ -292,13 +326,19 @@ srp::OpticalSrpParams srpParams(const py::dict& d) {
   srp::OpticalSrpParams p;
   for (const auto& item : d) {
     const std::string key = py::str(item.first);
-    const double v = item.second.cast<double>();
-    if (key == "sigma_m2_per_kg") p.sigma = v;
-    else if (key == "rho") p.rho = v;
-    else if (key == "s") p.s = v;
-    else if (key == "eps_front") p.epsFront = v;
-    else if (key == "eps_back") p.epsBack = v;
-    else if (key == "lambertian") p.lambertian = v;
+    double v = 0.0;
+    try {
+      v = item.second.cast<double>();
+    } catch (const py::cast_error&) {
+      throw py::value_error("params['" + key + "']: value " + std::string(py::repr(item.second)) + " is not a number");
+    }
+    const std::string name = "params['" + key + "']";
+    if (key == "sigma_m2_per_kg") p.sigma = checked(name.c_str(), v, io::bounds::kSigma_m2PerKg, "m^2/kg");
+    else if (key == "rho") p.rho = checked(name.c_str(), v, io::bounds::kUnit, "");
+    else if (key == "s") p.s = checked(name.c_str(), v, io::bounds::kUnit, "");
+    else if (key == "eps_front") p.epsFront = checked(name.c_str(), v, io::bounds::kUnit, "");
+    else if (key == "eps_back") p.epsBack = checked(name.c_str(), v, io::bounds::kUnit, "");
+    else if (key == "lambertian") p.lambertian = checked(name.c_str(), v, io::bounds::kUnit, "");
     else throw py::value_error("params: unknown key '" + key + "' (sigma_m2_per_kg, rho, s, eps_front, eps_back, lambertian)");
   }
   return p;
@@ -316,8 +356,9 @@ Array opticalSrpAcceleration(const Array& alpha, const Array& beta, const Array&
   double* o = out.mutable_data();
   for (std::size_t k = 0; k < n; ++k) {
     if (!(a[k] >= 0.0 && a[k] <= kPi / 2.0)) throw py::value_error("alpha: row " + std::to_string(k) + ": must be in [0, pi/2] rad");
-    if (!(dd[k] > 0.0) || !std::isfinite(dd[k]) || !std::isfinite(b[k])) {
-      throw py::value_error("d, beta: row " + std::to_string(k) + ": d must be finite and > 0 (m), beta finite (rad)");
+    if (!io::bounds::kSunDistance_m.contains(dd[k]) || !std::isfinite(b[k])) {
+      throw py::value_error("d, beta: row " + std::to_string(k) + ": d must be " + io::bounds::kSunDistance_m.describe() +
+                            " m, beta finite (rad)");
     }
   }
   {
@@ -344,6 +385,7 @@ class PyController {
   }
 
   ephemeris::HeliocentricState sunAt(double t) const {
+    if (!std::isfinite(t)) throw py::value_error("t: value " + std::to_string(t) + " must be finite (s since the epoch)");
     ephemeris::HeliocentricState s;
     orbit_.evaluate(epoch_.plusSeconds(t), s);
     return s;
@@ -477,7 +519,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("cartesian_from_elements", &cartesianFromElements, py::arg("elements"), py::arg("mu"));
   m.def("optical_srp_acceleration", &opticalSrpAcceleration, py::arg("alpha"), py::arg("beta"), py::arg("d"), py::arg("params"));
   m.def("frozen_terminator_orbit", &frozenTerminatorOrbit, py::arg("scenario"), py::arg("is_text"), py::arg("base_dir"));
-  m.def("solar_pressure", [](double d) { return srp::solarPressure(d); }, py::arg("d"));
+  m.def("solar_pressure", [](double d) { return srp::solarPressure(checked("d", d, io::bounds::kSunDistance_m, "m")); }, py::arg("d"));
   py::class_<PyShGravity>(m, "ShGravity")
       .def(py::init<const std::string&, int>(), py::arg("path"), py::arg("degree"))
       .def("acceleration", &PyShGravity::acceleration, py::arg("r"))

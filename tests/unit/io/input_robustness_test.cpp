@@ -254,3 +254,31 @@ TEST(InputRobustness, CampaignJsonEchoesTheBytesTheCasesWereBuiltFrom) {
   EXPECT_EQ(json.find("edited while"), std::string::npos);
   fs::remove_all(dir);
 }
+
+// Settings that were accepted and silently did something else. Oracle: the key named in the
+// error (docs: scenarios/README.md).
+TEST(InputRobustness, SettingsThatCannotMeanWhatTheySayAreErrors) {
+  const fs::path dir = scratch("silent");
+  struct Case {
+    std::string from, to, key;
+  };
+  const Case cases[] = {
+      // 5e-324 deg/s underflowed to 0 rad/s: an instantaneous slew.
+      {"  alpha_max_deg: 15", "  alpha_max_deg: 15\n  max_slew_rate_deg_s: 5e-324", "max_slew_rate_deg_s"},
+      // The guard steers: without a controller it would fly anyway.
+      {"  type: qlaw", "  type: none\n  escape_guard_apoapsis_km: 3.5", "escape_guard_apoapsis_km"},
+  };
+  for (const Case& c : cases) {
+    std::string text = s2Text(0.1);
+    replaceOnce(text, c.from, c.to);
+    std::ofstream(dir / "s.yaml") << text;
+    const Result v = cli("validate " + (dir / "s.yaml").string());
+    EXPECT_EQ(v.code, 2) << c.key << ": " << v.output;
+    EXPECT_NE(v.output.find(c.key), std::string::npos) << v.output;
+  }
+  std::string slow = s2Text(0.1);
+  replaceOnce(slow, "  alpha_max_deg: 15", "  alpha_max_deg: 15\n  max_slew_rate_deg_s: 1e-4");
+  std::ofstream(dir / "s.yaml") << slow;
+  EXPECT_EQ(cli("validate " + (dir / "s.yaml").string()).code, 0) << "a slow but real limit is accepted";
+  fs::remove_all(dir);
+}
