@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -74,7 +75,12 @@ int mpiWorker(const CampaignSpec& spec, const std::string& outDir) {
     long k = -1;
     MPI_Recv(&k, 1, MPI_LONG, 0, kTagCase, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (k < 0) break;
-    row = caseRow(runKept(spec, k, files, outDir));
+    try {
+      row = caseRow(runKept(spec, k, files, outDir));
+    } catch (const OutputError& ex) {  // the first output error ends the whole job with exit 5
+      std::fprintf(stderr, "srpgnc: output error: %s\n", ex.what());
+      MPI_Abort(MPI_COMM_WORLD, 5);
+    }
   }
   MPI_Finalize();
   return 0;
@@ -167,7 +173,10 @@ int commandCampaign(const CampaignOptions& o) {
   std::ofstream out(journal, std::ios::app);
   std::map<CaseOutcome, long> seen;
   long done = 0;
-  bool writeFailed = false;
+  // The first output error (the journal, a kept trajectory) stops handing out cases; the
+  // campaign then exits 5 naming it (nothing after it would be saved).
+  std::atomic<bool> outputFailed{false};
+  std::string outputError;
   ScenarioFiles files;
   // Every finished case, from a local thread or another rank: appended to the journal and
   // flushed (a killed campaign loses at most the cases in flight), counted, shown.
@@ -179,7 +188,7 @@ int commandCampaign(const CampaignOptions& o) {
     const std::lock_guard<std::mutex> g(lock);
     out << journalLine(line);
     out.flush();
-    if (!out) writeFailed = true;
+    if (!out && !outputFailed.exchange(true)) outputError = journal.string() + ": write failed (" + std::strerror(errno) + ")";
     rows[k] = line;
     ++seen[r.outcome];
     ++done;
@@ -192,7 +201,14 @@ int commandCampaign(const CampaignOptions& o) {
     }
   };
   const auto worker = [&] {
-    for (std::size_t i; gCampaignStop == 0 && (i = next++) < pending.size();) record(caseRow(runKept(spec, pending[i], files, outDir)));
+    for (std::size_t i; gCampaignStop == 0 && !outputFailed && (i = next++) < pending.size();) {
+      try {
+        record(caseRow(runKept(spec, pending[i], files, outDir)));
+      } catch (const OutputError& ex) {
+        const std::lock_guard<std::mutex> g(lock);
+        if (!outputFailed.exchange(true)) outputError = ex.what();
+      }
+    }
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
@@ -214,7 +230,7 @@ int commandCampaign(const CampaignOptions& o) {
       std::string row(static_cast<std::size_t>(size), '\0');
       MPI_Recv(row.data(), size, MPI_CHAR, status.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (!row.empty()) record(row);
-      const std::size_t i = gCampaignStop == 0 ? next++ : pending.size();
+      const std::size_t i = gCampaignStop == 0 && !outputFailed ? next++ : pending.size();
       long k = i < pending.size() ? pending[i] : -1;
       MPI_Send(&k, 1, MPI_LONG, status.MPI_SOURCE, kTagCase, MPI_COMM_WORLD);
       if (k < 0) ++stopped;
@@ -224,7 +240,7 @@ int commandCampaign(const CampaignOptions& o) {
   for (std::thread& t : pool) t.join();
   out.close();
   if (bar) std::fprintf(stderr, "\n");
-  if (writeFailed) throw OutputError(journal.string() + ": write failed (disk full?)");
+  if (outputFailed) throw OutputError(outputError);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (gCampaignStop != 0) {
     std::fprintf(stderr, "srpgnc: campaign interrupted by signal %d after %ld of %zu cases; `--resume` finishes it\n",

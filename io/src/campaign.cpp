@@ -396,6 +396,8 @@ CaseResult runCase(const CampaignSpec& c, long k, ScenarioFiles& files, const st
     r.rMin = res.rMin;
     r.rMax = res.rMax;
     r.alphaAtLimit = res.control.fraction(res.control.alphaAtLimit);
+  } catch (const OutputError&) {
+    throw;  // the case's trajectory could not be written: the campaign's fault, not the case's outcome
   } catch (const std::exception& ex) {  // a case never stops the campaign
     r.outcome = CaseOutcome::kNumericalFailure;
     r.message = ex.what();

@@ -282,3 +282,22 @@ TEST(InputRobustness, SettingsThatCannotMeanWhatTheySayAreErrors) {
   EXPECT_EQ(cli("validate " + (dir / "s.yaml").string()).code, 0) << "a slow but real limit is accepted";
   fs::remove_all(dir);
 }
+
+// An output error during a campaign. Oracle: the exit code and the journal. A kept trajectory
+// that cannot be written (trajectories/ is a file here, so no case's file can be created) was
+// turned into a numerical_failure row per case with exit 0; now the campaign stops at the first
+// output error with exit 5 naming the path, and no row in the journal says numerical_failure.
+TEST(InputRobustness, AnOutputErrorStopsTheCampaignAndChangesNoOutcome) {
+  const fs::path dir = scratch("keep");
+  std::ofstream(dir / "base.yaml") << s2Text(0.05);
+  std::ofstream(dir / "c.yaml") << "name: k\nbase: base.yaml\ncases: 40\nseed: 3\nkeep_trajectories: all\ndispersions:\n"
+                                   "  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 2, hi: 9}\n    direction: isotropic\n";
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "trajectories") << "a file where the folder should be\n";
+  const Result r = cli("campaign " + (dir / "c.yaml").string() + " --quiet --jobs 2 --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("output error: " + (dir / "out" / "trajectories").string()), std::string::npos) << r.output;
+  EXPECT_EQ(readText(dir / "out" / "cases.partial.csv").find("numerical_failure"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out" / "cases.csv"));
+  fs::remove_all(dir);
+}

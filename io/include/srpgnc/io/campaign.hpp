@@ -105,7 +105,9 @@ struct CaseResult {
   std::string message;           //!< the failure, for numerical failures and exceptions
 };
 
-//! Run case K (no file written unless `trajectoryPath` is set: the case's trajectory.csv).
+//! Run case K (no file written unless `trajectoryPath` is set: the case's trajectory.csv). Any
+//! failure of the case is its outcome (a row with the message), except an OutputError writing
+//! the trajectory, which is thrown: an output error never changes a case's outcome.
 [[nodiscard]] CaseResult runCase(const CampaignSpec& spec, long k, ScenarioFiles& files, const std::string& trajectoryPath = "");
 
 //! cases.csv: the header, and one row of a result (the row ends with a newline).
