@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
 COLOURS = {"converged": "tab:green", "bound_not_converged": "tab:orange", "escape": "tab:red",
-           "impact": "tab:purple", "numerical_failure": "black"}
+           "impact": "tab:purple", "numerical_failure": "black", "invalid_draw": "tab:gray"}
 FIXED = {"case", "outcome", "t_converged_day", "final_da_m", "final_de", "final_di_rad", "final_domega_rad",
          "final_draan_rad", "r_min_m", "r_max_m", "alpha_at_limit_fraction", "wall_s", "message"}
 

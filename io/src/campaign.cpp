@@ -65,7 +65,9 @@ std::optional<Distribution> readDistribution(YamlMap& parent, const std::string&
   } else if (kind == "normal") {
     d.kind = Distribution::Kind::kNormal;
     d.value = m->optionalDouble("mean", defaultMean, range);
-    d.sigma = m->requireDouble("sigma", Range::closed(0.0, 1e6));
+    // A sigma wider than the admissible interval draws mostly invalid cases: bounded by its width.
+    const double width = range.hi - range.lo;
+    d.sigma = m->requireDouble("sigma", Range::closed(0.0, std::isfinite(width) ? width : 1e6));
   } else {
     d.kind = Distribution::Kind::kUniform;
     d.lo = m->requireDouble("lo", range);
@@ -398,6 +400,10 @@ CaseResult runCase(const CampaignSpec& c, long k, ScenarioFiles& files, const st
     r.alphaAtLimit = res.control.fraction(res.control.alphaAtLimit);
   } catch (const OutputError&) {
     throw;  // the case's trajectory could not be written: the campaign's fault, not the case's outcome
+  } catch (const InputError& ex) {  // the drawn values make a scenario the reader refuses
+    r.outcome = CaseOutcome::kInvalidDraw;
+    r.message = ex.what();
+    r.draws.resize(drawColumns(c).size(), std::nan(""));
   } catch (const std::exception& ex) {  // a case never stops the campaign
     r.outcome = CaseOutcome::kNumericalFailure;
     r.message = ex.what();

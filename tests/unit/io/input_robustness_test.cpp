@@ -301,3 +301,30 @@ TEST(InputRobustness, AnOutputErrorStopsTheCampaignAndChangesNoOutcome) {
   EXPECT_FALSE(fs::exists(dir / "out" / "cases.csv"));
   fs::remove_all(dir);
 }
+
+// Draws. Oracle: the reader's own bounds. A sigma far wider than its key's interval is refused
+// where it is read; a draw that still makes an invalid scenario (a normal mu_scale below 0) is
+// an invalid_draw row naming the key, counted apart from numerical failures (it was a
+// numerical_failure row).
+TEST(InputRobustness, InvalidDrawsAreTheirOwnOutcome) {
+  const fs::path dir = scratch("draws");
+  std::ofstream(dir / "base.yaml") << s2Text(0.05);
+  const auto campaign = [&](const std::string& sigma) {
+    std::ofstream(dir / "c.yaml") << "name: d\nbase: base.yaml\ncases: 40\nseed: 5\ndispersions:\n  truth:\n"
+                                     "    mu_scale: {distribution: normal, mean: 1, sigma: "
+                                  << sigma << "}\n";
+  };
+  campaign("1e9");
+  const Result wide = cli("validate " + (dir / "c.yaml").string());
+  EXPECT_EQ(wide.code, 2) << wide.output;
+  EXPECT_NE(wide.output.find("sigma"), std::string::npos) << wide.output;
+  campaign("1.0");  // about 16 % of the draws below 0
+  const Result r = cli("campaign " + (dir / "c.yaml").string() + " --quiet --jobs 2 --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string cases = readText(dir / "out" / "cases.csv");
+  EXPECT_NE(cases.find("invalid_draw"), std::string::npos) << cases;
+  EXPECT_EQ(cases.find("numerical_failure"), std::string::npos) << cases;
+  const std::string json = readText(dir / "out" / "campaign.json");
+  EXPECT_NE(json.find("\"invalid_draw\""), std::string::npos) << json;
+  fs::remove_all(dir);
+}

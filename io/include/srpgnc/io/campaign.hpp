@@ -45,12 +45,15 @@ enum class KeepTrajectories { kNone, kFailures, kAll };
 inline constexpr std::array<EnumName<KeepTrajectories>, 3> kKeepTrajectoriesNames{{
     {KeepTrajectories::kNone, "none"}, {KeepTrajectories::kFailures, "failures"}, {KeepTrajectories::kAll, "all"}}};
 
-enum class CaseOutcome { kConverged, kBoundNotConverged, kEscape, kImpact, kNumericalFailure };
-inline constexpr std::array<EnumName<CaseOutcome>, 5> kCaseOutcomeNames{{{CaseOutcome::kConverged, "converged"},
+//! What became of a case. kInvalidDraw: the draws made a scenario the reader refuses (its
+//! message names the key and value), counted apart from numerical failures.
+enum class CaseOutcome { kConverged, kBoundNotConverged, kEscape, kImpact, kNumericalFailure, kInvalidDraw };
+inline constexpr std::array<EnumName<CaseOutcome>, 6> kCaseOutcomeNames{{{CaseOutcome::kConverged, "converged"},
                                                                         {CaseOutcome::kBoundNotConverged, "bound_not_converged"},
                                                                         {CaseOutcome::kEscape, "escape"},
                                                                         {CaseOutcome::kImpact, "impact"},
-                                                                        {CaseOutcome::kNumericalFailure, "numerical_failure"}}};
+                                                                        {CaseOutcome::kNumericalFailure, "numerical_failure"},
+                                                                        {CaseOutcome::kInvalidDraw, "invalid_draw"}}};
 
 struct CampaignSpec {
   std::string name;
