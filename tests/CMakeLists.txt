@@ -102,12 +102,12 @@ srpgnc_add_test_exe(test_paper_scenarios LABEL physics LIBS srpgnc::io SOURCES r
 srpgnc_add_test_exe(test_golden LABEL regression LIBS srpgnc::io SOURCES regression/golden_test.cpp)
 
 # Mutation fuzzing of the inputs through the real executable (tests/fuzz/mutate_inputs.cpp):
-# a few hundred mutants here; `build/bin/srpgnc_fuzz_inputs --mutants 10000` for a long run.
+# 800 mutants here (about 100 per family); `build/bin/srpgnc_fuzz_inputs --mutants 10000` for a long run.
 add_executable(srpgnc_fuzz_inputs fuzz/mutate_inputs.cpp)
-target_link_libraries(srpgnc_fuzz_inputs PRIVATE srpgnc_warnings Threads::Threads)
+target_link_libraries(srpgnc_fuzz_inputs PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)  # io: the journal format
 add_dependencies(srpgnc_fuzz_inputs srpgnc_cli)
 add_test(NAME fuzz.inputs COMMAND srpgnc_fuzz_inputs --cli $<TARGET_FILE:srpgnc_cli> --source ${PROJECT_SOURCE_DIR}
-         --mutants 400 --jobs 2 --keep ${PROJECT_BINARY_DIR}/fuzz_failures)
+         --mutants 800 --jobs 2 --keep ${PROJECT_BINARY_DIR}/fuzz_failures)
 set_tests_properties(fuzz.inputs PROPERTIES LABELS fuzz TIMEOUT 600)
 
 # libFuzzer entry points (clang only): configure with CXX=clang++ -DSRPGNC_FUZZERS=ON.

@@ -1,5 +1,8 @@
-// Deterministic mutation fuzzing of everything a user hands the CLI: the paper scenarios, the
-// body file, the coefficient file and a mesh, each mutated 1-3 times by line- and byte-level
+// Deterministic mutation fuzzing of everything a user hands the CLI, in eight families: the
+// paper scenarios, the body file, the coefficient file, a mesh, a campaign file, a campaign
+// journal (resumed: exit 0 must give the uninterrupted cases.csv), YAML anchors and aliases
+// and special files (a FIFO, /dev/zero, a directory, a symlink loop: exit 2 only), the first
+// four mutated 1-3 times by line- and byte-level
 // operators (interesting numbers, deleted, duplicated and swapped lines, stray bytes, truncation,
 // typos, second documents, deep nesting). Every mutant is run through the real executable and
 // must end in one of: exit 0 with finite outputs and a complete summary; exit 2 with one line
@@ -9,6 +12,7 @@
 // usage: srpgnc_fuzz_inputs --cli PATH --source DIR [--mutants N] [--first K] [--seed S] [--jobs J] [--keep DIR]
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,6 +33,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "srpgnc/io/campaign.hpp"
 
 namespace fs = std::filesystem;
 
@@ -247,12 +253,58 @@ int main(int argc, char** argv) {
   std::mutex lock;
   std::map<std::string, long> counts;
   std::vector<std::string> failures;
+  // The reference campaign of the journal family: its cases.csv, and the journal a kill after
+  // its last case would leave (built with the library's own journal format).
+  const auto campaignText = [](const fs::path& base) {
+    return "name: fz\nbase: " + base.string() +
+           "\ncases: 3\nseed: 11\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 2, hi: 8}\n"
+           "    direction: isotropic\n    position_sigma_m: 1.0\n  truth:\n    sigma_scale: {distribution: normal, mean: 1, sigma: 0.05}\n"
+           "    rho: {distribution: uniform, lo: 0.4, hi: 0.6}\n";
+  };
+  const fs::path refDir = root / "journal_reference";
+  fs::create_directories(refDir);
+  {
+    std::string base = scenarios[2];
+    const auto at = base.find("duration_day: 0.2");
+    base.replace(at, 17, "duration_day: 0.05");
+    base.replace(base.find("../bodies/bennu.yaml"), 20, fs::absolute(paper / "../bodies/bennu.yaml").lexically_normal().string());
+    const std::string rel = "../../data/bennu/bennu_radar_16x16.csv";
+    base.replace(base.find(rel), rel.size(), fs::absolute(paper / rel).lexically_normal().string());
+    writeFile(refDir / "base.yaml", base);
+    writeFile(refDir / "campaign.yaml", campaignText(refDir / "base.yaml"));
+  }
+  bool refTimedOut = false;
+  if (runProcess({cli, "campaign", (refDir / "campaign.yaml").string(), "--out", (refDir / "out").string(), "--quiet", "--jobs", "1"},
+                 refDir / "stderr.txt", 120.0, refTimedOut) != 0) {
+    std::fprintf(stderr, "the reference campaign failed: %s\n", readFile(refDir / "stderr.txt").c_str());
+    return 1;
+  }
+  const auto withoutWall = [](const std::string& csv) {
+    std::string out;
+    std::stringstream in(csv);
+    for (std::string line; std::getline(in, line);) {
+      const std::size_t last = line.rfind(','), before = line.rfind(',', last - 1);
+      out += line.substr(0, before) + line.substr(last) + "\n";
+    }
+    return out;
+  };
+  const std::string referenceCases = withoutWall(readFile(refDir / "out/cases.csv"));
+  std::string referenceJournal;
+  {
+    const srpgnc::io::CampaignSpec spec = srpgnc::io::loadCampaign((refDir / "campaign.yaml").string());
+    std::stringstream rows(readFile(refDir / "out/cases.csv"));
+    std::string header, line;
+    std::getline(rows, header);
+    referenceJournal = srpgnc::io::journalHeader(spec) + header + "\n";
+    while (std::getline(rows, line)) referenceJournal += srpgnc::io::journalLine(line);
+  }
+  const char* families[] = {"scenario", "body", "coefficients", "mesh", "campaign", "journal", "anchors", "special files"};
   const auto worker = [&] {
     for (long k; (k = first + next++) < first + mutants;) {
       std::mt19937_64 rng(seed * 1000003ULL + static_cast<unsigned long>(k));
       const fs::path dir = root / ("case" + std::to_string(k));
       fs::create_directories(dir);
-      const int target = static_cast<int>(rng() % 4);  // 0 scenario, 1 body, 2 coefficients, 3 mesh
+      const int target = static_cast<int>(rng() % 8);  // families[]
       const auto mutateN = [&](std::string text) {
         const int n = 1 + static_cast<int>(rng() % 3);
         for (int j = 0; j < n; ++j) text = mutate(text, rng);
@@ -270,10 +322,54 @@ int main(int argc, char** argv) {
       replace(scenario, "../../data/bennu/bennu_radar_16x16.csv", fieldPath.string());
       std::vector<std::string> args;
       bool isRun = true;
+      bool mustRefuse = false;    // anchors, special files: exit 2 and nothing else
+      bool journalCase = false;   // exit 0 must give the reference cases.csv
       if (target == 3 && rng() % 2 == 0) {
         args = {cli, "gravity-from-shape", meshPath.string(), "--degree", "4", "--mu", "4", "--ref-radius-m", "auto", "--out",
                 (dir / "out.csv").string()};
         isRun = false;
+      } else if (target == 4) {  // a mutated campaign file over a short base
+        replace(scenario, "duration_day: 0.2", "duration_day: 0.05");
+        writeFile(dir / "base.yaml", scenario);
+        writeFile(dir / "campaign.yaml", mutateN(campaignText(dir / "base.yaml")));
+        args = {cli, "campaign", (dir / "campaign.yaml").string(), "--out", (dir / "out").string(), "--quiet", "--jobs", "1", "--cases", "3"};
+        isRun = false;
+      } else if (target == 5) {  // the reference campaign resumed from a mutated journal
+        fs::create_directories(dir / "out");
+        writeFile(dir / "out/cases.partial.csv", mutateN(referenceJournal));
+        args = {cli, "campaign", (refDir / "campaign.yaml").string(), "--out", (dir / "out").string(), "--quiet", "--jobs", "1", "--resume"};
+        isRun = false;
+        journalCase = true;
+      } else if (target == 6) {  // an anchor on one key's value, an alias as another's
+        std::vector<std::string> lines = splitLines(scenario);
+        std::vector<std::size_t> keyLines;
+        for (std::size_t j = 0; j < lines.size(); ++j) {
+          const std::string& l = lines[j];
+          const std::size_t colon = l.find(": ");
+          if (colon != std::string::npos && l.find('#') > colon && l.find_first_not_of(' ') < colon && colon + 2 < l.size()) keyLines.push_back(j);
+        }
+        const std::size_t a = keyLines[rng() % keyLines.size()], b = keyLines[rng() % keyLines.size()];
+        lines[a].insert(lines[a].find(": ") + 2, "&fz ");
+        if (rng() % 2 == 0 && b > a) lines[b] = lines[b].substr(0, lines[b].find(": ") + 2) + "*fz";
+        scenario = joinLines(lines);
+        writeFile(dir / "case.yaml", scenario);
+        args = {cli, "run", (dir / "case.yaml").string(), "--out", (dir / "out").string(), "--quiet"};
+        mustRefuse = true;
+      } else if (target == 7) {  // a special file where a file is expected
+        const fs::path special = dir / "special";
+        switch (rng() % 4) {
+          case 0: mkfifo(special.c_str(), 0600); break;
+          case 1: fs::create_symlink("/dev/zero", special); break;
+          case 2: fs::create_directory(special); break;
+          default: fs::create_symlink(special, special); break;  // a loop of one
+        }
+        const int where = static_cast<int>(rng() % 3);  // the scenario itself, its body, its field
+        if (where == 1) replace(scenario, bodyPath.string(), special.string());
+        if (where == 2) replace(scenario, fieldPath.string(), special.string());
+        writeFile(dir / "case.yaml", scenario);
+        args = {cli, rng() % 2 == 0 ? "run" : "validate", where == 0 ? special.string() : (dir / "case.yaml").string()};
+        if (args[1] == "run") args.insert(args.end(), {"--out", (dir / "out").string(), "--quiet"});
+        mustRefuse = true;
       } else {
         if (target == 3) {  // a polyhedron run on the mutated mesh
           replace(scenario, "  model: spherical_harmonics", "  model: polyhedron");
@@ -287,8 +383,19 @@ int main(int argc, char** argv) {
       }
       bool timedOut = false;
       const int status = runProcess(args, dir / "stderr.txt", 30.0, timedOut);
-      Outcome o = classify(status, timedOut, readFile(dir / "stderr.txt"), dir, dir / "out", isRun);
-      if (isRun && o.kind != Outcome::kFailure) {
+      // Every message names a file of the case's folder (the journal family's campaign file is the reference's).
+      Outcome o = classify(status, timedOut, readFile(dir / "stderr.txt"), target == 5 ? root : dir, dir / "out", isRun);
+      if (mustRefuse && o.kind != Outcome::kFailure && o.kind != Outcome::kInputError) {
+        o = {Outcome::kFailure, std::string(families[target]) + ": accepted: " + readFile(dir / "stderr.txt")};
+      }
+      if (journalCase && o.kind == Outcome::kOk && withoutWall(readFile(dir / "out/cases.csv")) != referenceCases) {
+        o = {Outcome::kFailure, "a mutated journal changed the results"};
+      }
+      if (target == 4 && o.kind == Outcome::kOk &&
+          (readFile(dir / "out/campaign.json").empty() || readFile(dir / "out/cases.csv").find("nan") != std::string::npos)) {
+        o = {Outcome::kFailure, "campaign exit 0 without its files, or a nan in cases.csv"};
+      }
+      if (isRun && target != 7 && o.kind != Outcome::kFailure) {
         // `validate` makes every check `run` makes: it refuses (exit 2) exactly what run refuses.
         bool validateTimedOut = false;
         const int v = runProcess({cli, "validate", (dir / "case.yaml").string()}, dir / "validate.txt", 30.0, validateTimedOut);
@@ -304,8 +411,9 @@ int main(int argc, char** argv) {
       {
         std::lock_guard<std::mutex> g(lock);
         ++counts[names[o.kind]];
+        ++counts[std::string("  family ") + families[target] + ": " + names[o.kind]];
         if (o.kind == Outcome::kFailure) {
-          failures.push_back("mutant " + std::to_string(k) + " (" + std::string(args[1]) + "): " + o.detail);
+          failures.push_back("mutant " + std::to_string(k) + " (" + families[target] + ", " + std::string(args[1]) + "): " + o.detail);
           if (!keep.empty()) {
             std::error_code ec;
             fs::create_directories(keep, ec);
@@ -324,6 +432,7 @@ int main(int argc, char** argv) {
   for (const auto& [name, n] : counts) std::printf("  %-28s %ld\n", name.c_str(), n);
   for (std::size_t k = 0; k < failures.size() && k < 20; ++k) std::printf("  %s\n", failures[k].c_str());
   const long bad = counts.count("FAILURE") != 0 ? counts["FAILURE"] : 0;
+  fs::remove_all(refDir);
   std::printf("%ld passed, %ld failed\n", mutants - bad, bad);
   return bad == 0 ? 0 : 1;
 }

@@ -21,6 +21,10 @@ std::atomic<long> gNew{0};
 std::atomic<long> gMalloc{0};
 }  // namespace
 
+// GCC 12 at -O1 with the sanitizers sees the replaced new and delete as a mismatched pair
+// (-Wmismatched-new-delete): both sides are this file's, malloc and free.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t size) {
   gNew.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
