@@ -51,6 +51,13 @@ if(SRPGNC_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Extra compile options of the libraries and the srpgnc executable only, not of the tests: the
+# sanitizer leg of tools/test.sh builds the tests at -O0 (fast to compile) and these at -O1
+# (the code every test exercises runs a few times faster under the sanitizers).
+set(SRPGNC_PRODUCT_COMPILE_OPTIONS "" CACHE STRING "Compile options of the libraries and the executable only (e.g. -O1)")
+add_library(srpgnc_product_options INTERFACE)
+target_compile_options(srpgnc_product_options INTERFACE ${SRPGNC_PRODUCT_COMPILE_OPTIONS})
+
 # Warnings for every target of this project (STYLE.md).
 add_library(srpgnc_warnings INTERFACE)
 target_compile_options(srpgnc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow
@@ -82,17 +89,21 @@ target_include_directories(srpgnc PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
     $<INSTALL_INTERFACE:include>)
-target_link_libraries(srpgnc PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:srpgnc_warnings>)
+target_link_libraries(srpgnc PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:srpgnc_warnings> $<BUILD_INTERFACE:srpgnc_product_options>)
 target_compile_features(srpgnc PUBLIC cxx_std_20)
 set_target_properties(srpgnc PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The flight core must build without exceptions (STYLE.md); this object library proves it on
-# every build.
-add_library(srpgnc_core_noexcept OBJECT ${SRPGNC_CORE_SOURCES} tests/unit/core/all_headers_noexcept.cpp)
-target_include_directories(srpgnc_core_noexcept PRIVATE ${PROJECT_SOURCE_DIR}/include
-                           ${PROJECT_BINARY_DIR}/generated/include)
-target_link_libraries(srpgnc_core_noexcept PRIVATE Eigen3::Eigen srpgnc_warnings)
-target_compile_options(srpgnc_core_noexcept PRIVATE -fno-exceptions -fno-rtti)
+# every build that checks it (the Release leg of tools/test.sh; the sanitizer leg skips the
+# second compile of the core).
+option(SRPGNC_CHECK_NOEXCEPT "Compile the flight core again with -fno-exceptions -fno-rtti" ON)
+if(SRPGNC_CHECK_NOEXCEPT)
+  add_library(srpgnc_core_noexcept OBJECT ${SRPGNC_CORE_SOURCES} tests/unit/core/all_headers_noexcept.cpp)
+  target_include_directories(srpgnc_core_noexcept PRIVATE ${PROJECT_SOURCE_DIR}/include
+                             ${PROJECT_BINARY_DIR}/generated/include)
+  target_link_libraries(srpgnc_core_noexcept PRIVATE Eigen3::Eigen srpgnc_warnings)
+  target_compile_options(srpgnc_core_noexcept PRIVATE -fno-exceptions -fno-rtti)
+endif()
 
 # One ground layer library: srpgnc_<name> exported as srpgnc::<name>, headers in <dir>/include.
 function(srpgnc_add_layer name)
@@ -102,7 +113,7 @@ function(srpgnc_add_layer name)
   set_target_properties(srpgnc_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
   target_include_directories(srpgnc_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                              $<INSTALL_INTERFACE:include>)
-  target_link_libraries(srpgnc_${name} PRIVATE $<BUILD_INTERFACE:srpgnc_warnings>)
+  target_link_libraries(srpgnc_${name} PRIVATE $<BUILD_INTERFACE:srpgnc_warnings> $<BUILD_INTERFACE:srpgnc_product_options>)
 endfunction()
 
 # The ground layers: simulation (closed loop, ground tools), then I/O (files, YAML).

@@ -97,17 +97,22 @@ srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_alloca
 
 # Label `physics`: whole-model verdicts (35-day paper scenarios, coefficient files regenerated
 # from the shapes), run by the Release leg only; the golden two-day run stays in every leg.
-srpgnc_add_test_exe(test_gravity_regression LABEL physics LIBS srpgnc::io SOURCES regression/gravity_fields_test.cpp)
-srpgnc_add_test_exe(test_paper_scenarios LABEL physics LIBS srpgnc::io SOURCES regression/paper_scenarios_test.cpp)
+option(SRPGNC_BUILD_PHYSICS_TESTS "Build the physics verdicts (label physics; the sanitizer leg leaves them out)" ON)
+if(SRPGNC_BUILD_PHYSICS_TESTS)
+  srpgnc_add_test_exe(test_gravity_regression LABEL physics LIBS srpgnc::io SOURCES regression/gravity_fields_test.cpp)
+  srpgnc_add_test_exe(test_paper_scenarios LABEL physics LIBS srpgnc::io SOURCES regression/paper_scenarios_test.cpp)
+endif()
 srpgnc_add_test_exe(test_golden LABEL regression LIBS srpgnc::io SOURCES regression/golden_test.cpp)
 
 # Mutation fuzzing of the inputs through the real executable (tests/fuzz/mutate_inputs.cpp):
-# 800 mutants here (about 100 per family); `build/bin/srpgnc_fuzz_inputs --mutants 10000` for a long run.
+# SRPGNC_FUZZ_MUTANTS mutants here (800, about 100 per family; the sanitizer leg runs fewer, each
+# process being ~20x slower); `build/bin/srpgnc_fuzz_inputs --mutants 10000` for a long run.
+set(SRPGNC_FUZZ_MUTANTS 800 CACHE STRING "Mutants of the ctest fuzz.inputs")
 add_executable(srpgnc_fuzz_inputs fuzz/mutate_inputs.cpp)
 target_link_libraries(srpgnc_fuzz_inputs PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)  # io: the journal format
 add_dependencies(srpgnc_fuzz_inputs srpgnc_cli)
 add_test(NAME fuzz.inputs COMMAND srpgnc_fuzz_inputs --cli $<TARGET_FILE:srpgnc_cli> --source ${PROJECT_SOURCE_DIR}
-         --mutants 800 --jobs 2 --keep ${PROJECT_BINARY_DIR}/fuzz_failures)
+         --mutants ${SRPGNC_FUZZ_MUTANTS} --jobs 2 --keep ${PROJECT_BINARY_DIR}/fuzz_failures)
 set_tests_properties(fuzz.inputs PROPERTIES LABELS fuzz TIMEOUT 600)
 
 # libFuzzer entry points (clang only): configure with CXX=clang++ -DSRPGNC_FUZZERS=ON.

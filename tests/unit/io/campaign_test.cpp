@@ -59,6 +59,14 @@ fs::path makeCampaign(const std::string& name, long cases, const std::string& ex
 
 int sh(const std::string& cmd) { return WEXITSTATUS(std::system(cmd.c_str())); }
 
+// Under AddressSanitizer a case runs about 20x slower: the kill tests need fewer cases to be
+// killed part-way (their oracle, the uninterrupted run, is the same either way).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long kKilledCampaignCases = 60;
+#else
+constexpr long kKilledCampaignCases = 400;
+#endif
+
 //! cases.csv without its wall-time column.
 std::vector<std::string> withoutWall(const fs::path& file) {
   std::ifstream in(file);
@@ -202,7 +210,7 @@ TEST(Campaign, MpiRanksGiveTheSameFilesAsThreads) {
 }
 
 TEST(Campaign, ResumeAfterAKillGivesTheUninterruptedResult) {
-  const fs::path dir = makeCampaign("resume", 400);
+  const fs::path dir = makeCampaign("resume", kKilledCampaignCases);
   const std::string cli = std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet --jobs 2";
   ASSERT_EQ(sh(cli + " --out " + (dir / "whole").string()), 0);
   const auto whole = withoutWall(dir / "whole/cases.csv");
@@ -240,4 +248,40 @@ TEST(Campaign, BadCampaignFilesNameTheKey) {
   EXPECT_NE(errorOf("name: x\nbase: base.yaml\ncases: 3\nseed: 1\ndispersion: {}\n").find("unknown key 'dispersion'"),
             std::string::npos);
   fs::remove_all(dir);
+}
+
+// A killed MPI rank. Oracle: the process table and an uninterrupted run. kill -9 of rank 2 under
+// `mpirun -n 3` ends the whole job (mpirun notices the lost rank; `timeout` turns a hang into
+// exit 124, which fails the test), and `--resume` without MPI completes the journal to the
+// uninterrupted cases.csv.
+TEST(Campaign, AKilledMpiRankEndsTheJobAndTheJournalResumesIt) {
+#ifndef SRPGNC_MPIRUN
+  GTEST_SKIP() << "srpgnc was built without MPI (libopenmpi-dev, openmpi-bin)";
+#else
+  const fs::path dir = makeCampaign("mpikill", kKilledCampaignCases);
+  const std::string campaign = std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet";
+  ASSERT_EQ(sh(campaign + " --jobs 2 --out " + (dir / "whole").string()), 0);
+  const auto whole = withoutWall(dir / "whole/cases.csv");
+  const std::string out = (dir / "killed").string(), journal = out + "/cases.partial.csv";
+  // Rank 2 is the process whose environment says OMPI_COMM_WORLD_RANK=2. `timeout` (SIGTERM,
+  // exit 124) bounds a hang; mpirun itself reports the killed rank's signal (137).
+  std::ofstream(dir / "kill.sh") << "ASAN_OPTIONS=detect_leaks=0 timeout 120 " << SRPGNC_MPIRUN
+                                 << " --allow-run-as-root --oversubscribe -n 3 " << campaign << " --out " << out
+                                 << " > /dev/null 2>&1 &\nm=$!\n"
+                                    "for i in $(seq 4000); do n=$(wc -l < " << journal
+                                 << " 2>/dev/null || echo 0); [ \"$n\" -ge 12 ] && break; sleep 0.005; done\n"
+                                    "for p in $(pgrep -f 'campaign " << (dir / "campaign.yaml").string()
+                                 << "'); do grep -qz '^OMPI_COMM_WORLD_RANK=2$' /proc/$p/environ 2>/dev/null && kill -9 $p; done\n"
+                                    "wait $m\necho $? > " << (dir / "mpirun_exit.txt").string() << "\n";
+  sh("bash " + (dir / "kill.sh").string());
+  std::ifstream codeFile(dir / "mpirun_exit.txt");
+  int code = -1;
+  codeFile >> code;
+  EXPECT_NE(code, 0) << "mpirun finished as if nothing happened";
+  EXPECT_NE(code, 124) << "mpirun hung after the rank was killed";
+  ASSERT_FALSE(fs::exists(fs::path(out) / "cases.csv")) << "the campaign finished before the kill: lengthen it";
+  ASSERT_EQ(sh(campaign + " --jobs 2 --resume --out " + out), 0);
+  EXPECT_EQ(whole, withoutWall(fs::path(out) / "cases.csv"));
+  fs::remove_all(dir);
+#endif
 }
