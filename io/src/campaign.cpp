@@ -128,8 +128,11 @@ CampaignSpec loadCampaign(const std::string& file) {
   const std::string dir = fs::path(file).parent_path().string();
   c.file = file;
   c.name = requireOutputName(root);
-  // The base scenario: a file (relative to the campaign file) or an inline map.
+  // The base scenario: a file (relative to the campaign file) or an inline map. The documents as
+  // parsed keep their positions (a clone does not): errors of the merged scenario are reported
+  // where the value was written.
   std::string baseDir = dir;
+  YAML::Node baseDocument, overridesDocument;
   if (root.has("base") && root.node()["base"].IsMap()) {
     c.baseFile = file + " (base)";
     c.baseTree = YAML::Clone(root.node()["base"]);
@@ -139,7 +142,8 @@ CampaignSpec loadCampaign(const std::string& file) {
     if (const std::string problem = inputFileProblem(c.baseFile); !problem.empty()) {
       root.fail("base", "names a file that " + problem + " (" + c.baseFile + ")");
     }
-    c.baseTree = YAML::Clone(YamlMap::loadFile(c.baseFile).node());
+    baseDocument = YamlMap::loadFile(c.baseFile).node();
+    c.baseTree = YAML::Clone(baseDocument);
     baseDir = fs::path(c.baseFile).parent_path().string();
   }
   absolutePaths(c.baseTree, baseDir);
@@ -156,11 +160,28 @@ CampaignSpec loadCampaign(const std::string& file) {
         }
       }
     };
+    overridesDocument = o->node();
     YAML::Node overrides = YAML::Clone(o->node());
     absolutePaths(overrides, dir);
     merge(c.baseTree, overrides);
   }
-  c.nominal = buildScenario(YamlMap::fromNode(YAML::Clone(c.baseTree), c.baseFile), baseDir);
+  try {
+    c.nominal = buildScenario(YamlMap::fromNode(YAML::Clone(c.baseTree), c.baseFile), baseDir);
+  } catch (const InputError& ex) {
+    // A bad value of a key: in the overrides when they set it (the campaign file's line), else in
+    // the base (its own file and line; an inline base is the campaign file's).
+    if (ex.keyPath().empty()) throw;
+    if (const std::string at = positionOfKey(overridesDocument, ex.keyPath()); !at.empty()) {
+      throw InputError(file + ":" + at + " key 'overrides." + ex.keyPath() + "': " + ex.detail(), ex.keyPath(), ex.detail());
+    }
+    const bool inlineBase = !baseDocument.IsDefined() || baseDocument.IsNull();
+    const YAML::Node& base = inlineBase ? root.node()["base"] : baseDocument;
+    if (const std::string at = positionOfKey(base, ex.keyPath()); !at.empty()) {
+      throw InputError((inlineBase ? file : c.baseFile) + ":" + at + " key '" + (inlineBase ? "base." : "") + ex.keyPath() + "': " + ex.detail(),
+                       ex.keyPath(), ex.detail());
+    }
+    throw;
+  }
   c.inputDigests = {{"version", sha256Hex(kVersionString)}, {"campaign", sha256Hex(c.yamlText)}};
   if (inputFileProblem(c.baseFile).empty()) c.inputDigests.emplace_back("base", sha256OfFile(c.baseFile));
   c.inputDigests.emplace_back("body", sha256OfFile(c.nominal.body.file));

@@ -249,7 +249,31 @@ std::string YamlMap::where(const std::string& key) const {
 }
 
 void YamlMap::fail(const std::string& key, const std::string& what) const {
-  throw InputError(where(key) + ": value " + scalarText(node_[key]) + " " + what);
+  const std::string detail = "value " + scalarText(node_[key]) + " " + what;
+  throw InputError(where(key) + ": " + detail, keyPath(key), detail);
+}
+
+std::string positionOfKey(const YAML::Node& root, const std::string& keyPath) {
+  // Node::reset rebinds; operator= would write one node's content into the other (yaml-cpp).
+  YAML::Node current;
+  current.reset(root);
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = keyPath.find('.', start);
+    const std::string key = keyPath.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!current.IsMap()) return "";
+    bool found = false;
+    for (const auto& entry : current) {
+      if (entry.first.IsScalar() && entry.first.Scalar() == key) {
+        current.reset(entry.second);
+        found = true;
+        break;
+      }
+    }
+    if (!found) return "";
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return markText(current.Mark());
 }
 
 YAML::Node YamlMap::lookup(const std::string& key, bool required) {

@@ -328,3 +328,29 @@ TEST(InputRobustness, InvalidDrawsAreTheirOwnOutcome) {
   EXPECT_NE(json.find("\"invalid_draw\""), std::string::npos) << json;
   fs::remove_all(dir);
 }
+
+// Where a campaign's bad value was written. Oracle: the line numbers of the files the test
+// writes. The merged base and overrides are a copy without positions: errors were reported at
+// 1:1 of the base file, also for a value written in the campaign's overrides.
+TEST(InputRobustness, ErrorsOfABaseOrAnOverrideNameTheirOwnFileAndLine) {
+  const fs::path dir = scratch("marks");
+  std::string base = s2Text(0.05);
+  replaceOnce(base, "  rho: 0.5", "  rho: 1.5");
+  std::ofstream(dir / "bad_base.yaml") << base;
+  std::size_t baseLine = 1;
+  for (std::size_t at = 0; (at = base.find('\n', at)) != std::string::npos && at < base.find("  rho: 1.5"); ++at) ++baseLine;
+  std::ofstream(dir / "good_base.yaml") << s2Text(0.05);
+  const std::string dispersions = "dispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
+  std::ofstream(dir / "c1.yaml") << "name: m\nbase: bad_base.yaml\ncases: 1\nseed: 1\n" << dispersions;
+  std::ofstream(dir / "c2.yaml") << "name: m\nbase: good_base.yaml\ncases: 1\nseed: 1\noverrides:\n  spacecraft:\n    rho: 2.0\n"
+                                 << dispersions;
+  const Result b = cli("validate " + (dir / "c1.yaml").string());
+  EXPECT_EQ(b.code, 2) << b.output;
+  EXPECT_NE(b.output.find((dir / "bad_base.yaml").string() + ":" + std::to_string(baseLine) + ":"), std::string::npos)
+      << "line " << baseLine << ": " << b.output;
+  const Result o = cli("validate " + (dir / "c2.yaml").string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find((dir / "c2.yaml").string() + ":7:"), std::string::npos) << o.output;  // "    rho: 2.0" is line 7
+  EXPECT_NE(o.output.find("overrides.spacecraft.rho"), std::string::npos) << o.output;
+  fs::remove_all(dir);
+}

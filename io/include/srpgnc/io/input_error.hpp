@@ -9,6 +9,16 @@ namespace srpgnc::io {
 class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  //! A bad value of a YAML key: `keyPath` ("spacecraft.rho") and `detail` ("value '2' must be
+  //! in [0, 1]") kept apart from the message, so that a reader that merged documents (a
+  //! campaign's base and overrides) can name the file and line where the value was written.
+  InputError(const std::string& message, std::string keyPath, std::string detail)
+      : std::runtime_error(message), keyPath_(std::move(keyPath)), detail_(std::move(detail)) {}
+  [[nodiscard]] const std::string& keyPath() const noexcept { return keyPath_; }
+  [[nodiscard]] const std::string& detail() const noexcept { return detail_; }
+
+ private:
+  std::string keyPath_, detail_;
 };
 
 //! An output that could not be written (folder, file, full disk), naming the path. Exit code 5.

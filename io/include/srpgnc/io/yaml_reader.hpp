@@ -48,6 +48,10 @@ struct Range {
   [[nodiscard]] std::string describe() const;
 };
 
+//! "LINE:COLUMN:" of the value at `keyPath` ("a.b.c") in a parsed document, "" when the path is
+//! not there or the node carries no position.
+[[nodiscard]] std::string positionOfKey(const YAML::Node& root, const std::string& keyPath);
+
 //! Edit distance used for "did you mean" suggestions.
 [[nodiscard]] std::size_t editDistance(const std::string& a, const std::string& b);
 
