@@ -121,7 +121,7 @@ set_tests_properties(fuzz.inputs PROPERTIES LABELS fuzz TIMEOUT 600)
 
 # libFuzzer entry points (clang only): configure with CXX=clang++ -DSRPGNC_FUZZERS=ON.
 if(SRPGNC_FUZZERS)
-  foreach(target fuzz_scenario fuzz_mesh)
+  foreach(target fuzz_scenario fuzz_mesh fuzz_campaign fuzz_journal)
     add_executable(${target} fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE srpgnc::io)
     target_compile_definitions(${target} PRIVATE SRPGNC_PAPER_DIR="${PROJECT_SOURCE_DIR}/scenarios/paper")
