@@ -114,19 +114,22 @@ TEST(PaperScenarios, S2LiteralDerivativeAboutTheCentreConvergesToo) {
 }
 
 TEST(PaperScenarios, ConvergenceVerdictDoesNotDependOnTheControllerOrigin) {
-  // DESIGN.md §7: the verdict is judged about the reference origin. Oracle: the elements of
-  // r - x_offset x_ACH computed here from each sample's state. With the controller's elements
-  // about the shifted origin they are also the controller's own; about the centre they differ
-  // (S2 starts with a = 2707.2 m about the centre and 2675.6 m about the shifted origin).
+  // DESIGN.md §7: the verdict is judged about the reference origin. Oracle: a and e of
+  // r - x_offset x_ACH from the closed forms (vis-viva a = 1 / (2/r - v^2/mu), the eccentricity
+  // vector e = ((v^2 - mu/r) r - (r.v) v) / mu), written here apart from the library's
+  // conversion. With the controller's elements about the shifted origin they are also the
+  // controller's own; about the centre they differ (S2 starts with a = 2707.2 m about the
+  // centre and 2675.6 m about the shifted origin).
   const ScenarioRun shifted = run("s2_paper_shifted.yaml");
   const ScenarioRun centre = run("s2_stationkeeping_qlaw.yaml");
   for (const ScenarioRun* r : {&shifted, &centre}) {
-    const double xOffset = r->sc.config.controller.xOffset;
+    const double xOffset = r->sc.config.controller.xOffset, mu = r->sc.body.mu;
     for (const Sample& s : r->r.samples) {
-      orbit::OrbitalElements el;
-      (void)orbit::elementsFromCartesian(s.r_SA_ACH - Vec3(xOffset, 0.0, 0.0), s.v_SA_ACH, r->sc.body.mu, el);
-      ASSERT_EQ(el.a, s.elementsRef.a);
-      ASSERT_EQ(el.e, s.elementsRef.e);
+      const Vec3 rr = s.r_SA_ACH - Vec3(xOffset, 0.0, 0.0), v = s.v_SA_ACH;
+      const double a = 1.0 / (2.0 / rr.norm() - v.squaredNorm() / mu);
+      const double e = (((v.squaredNorm() - mu / rr.norm()) * rr - rr.dot(v) * v) / mu).norm();
+      ASSERT_NEAR(s.elementsRef.a, a, 1e-9 * a);  // [-] a few ulp of the two formulas' rounding
+      ASSERT_NEAR(s.elementsRef.e, e, 1e-9);
     }
   }
   for (const Sample& s : shifted.r.samples) ASSERT_EQ(s.elements.a, s.elementsRef.a);
@@ -299,5 +302,5 @@ TEST(PaperScenarios, PolyhedronGravityAgreesWithTheSeriesOutsideTheBrillouinSphe
   ASSERT_EQ(a.r.samples.size(), b.samples.size());
   const double d = (a.r.samples.back().r_SA_ACH - b.samples.back().r_SA_ACH).norm();
   std::printf("S2 0.5 d: |r_SH - r_polyhedron| = %.3e m (polyhedron run %.2f s)\n", d, b.wallSeconds);
-  EXPECT_LT(d, 1e-2);  // measured 2e-10 m
+  EXPECT_LT(d, 2e-9);  // measured 2e-10 m: the two fields agree to rounding here, 10x margin
 }

@@ -128,6 +128,14 @@ TEST(NoAllocation, EveryPathOfStepAllocatesNothing) {
   ControllerParams disabled = base;
   disabled.controlEnabled = false;
   variants.push_back(disabled);
+  // The escape guard (its attitude of fastest energy loss), low enough to engage on the rotated
+  // and sped-up states below, and the SRP-aware best-case rates (a grid over the cone).
+  ControllerParams guard = base;
+  guard.escapeGuardApoapsis = 1.02 * base.reference.a * (1.0 + base.reference.e);
+  variants.push_back(guard);
+  ControllerParams srpAware = base;
+  srpAware.qlaw.bestRates = BestCaseRates::kSrpAware;
+  variants.push_back(srpAware);
   // Inputs along the orbit (ok and no-authority states), a circular equatorial state
   // (singular), a NaN state (non-finite).
   const ControllerInput nominal = test::stationkeepingInput();
@@ -149,6 +157,7 @@ TEST(NoAllocation, EveryPathOfStepAllocatesNothing) {
   inputs.push_back(bad);
 
   std::array<long, 16> seen{};
+  long guardSteps = 0;
   const long before = allocations();
   OrbitController unconfigured;
   ControllerOutput out;
@@ -163,6 +172,7 @@ TEST(NoAllocation, EveryPathOfStepAllocatesNothing) {
       for (const ControllerInput& in : inputs) {
         const Status st = ctrl.step(in, out);
         ++seen[static_cast<std::size_t>(st)];
+        guardSteps += out.mode == ControlMode::kEscapeGuard ? 1 : 0;
         sum += std::isfinite(out.alpha) ? out.alpha : 1.0;
       }
     }
@@ -171,6 +181,7 @@ TEST(NoAllocation, EveryPathOfStepAllocatesNothing) {
   const long after = allocations();
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
+  EXPECT_GT(guardSteps, 0) << "the escape guard's path was not taken";
   // Every status path was taken.
   for (const Status st : {Status::kOk, Status::kNoControlAuthority, Status::kSingularElements, Status::kNonFinite,
                           Status::kNotConfigured}) {

@@ -109,19 +109,32 @@ TEST(Cli, OutputFailuresHaveTheirOwnExitCodeAndLeaveNoFinishedLookingFiles) {
 }
 
 TEST(Cli, InterruptedRunStopsAtTheNextTickAndSaysSo) {
+  // A ten-year S2 (minutes of work), signalled once its trajectory.csv.partial exists: the
+  // signal always arrives during the run, on any machine, so the test never skips itself.
   namespace fs = std::filesystem;
-  const std::string s2 = (srpgnc::test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string();
+  const fs::path paper = srpgnc::test::sourceDir() / "scenarios/paper";
   const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_sigint";
-  const std::string cmd = std::string(SRPGNC_CLI) + " run " + s2 + " --out " + dir.string() + " --quiet & pid=$!; sleep 0.02; kill -INT $pid; wait $pid; echo exit=$?";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(paper / "s2_stationkeeping_qlaw.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("duration_day: 35"), 16, "duration_day: 3650");
+  for (const std::string rel : {"../bodies/bennu.yaml", "../../data/bennu/bennu_radar_16x16.csv"}) {
+    text.replace(text.find(rel), rel.size(), (paper / rel).lexically_normal().string());
+  }
+  std::ofstream(dir / "long.yaml") << text;
+  const fs::path outDir = dir / "out";
+  const std::string cmd = std::string(SRPGNC_CLI) + " run " + (dir / "long.yaml").string() + " --out " + outDir.string() +
+                          " --quiet & pid=$!; for i in $(seq 6000); do [ -e " + (outDir / "trajectory.csv.partial").string() +
+                          " ] && break; sleep 0.005; done; kill -INT $pid; wait $pid; echo exit=$?";
   FILE* pipe = popen(("bash -c '" + cmd + "' 2>&1").c_str(), "r");
   std::string out;
   std::array<char, 512> buf{};
   while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
   pclose(pipe);
-  if (out.find("exit=0") != std::string::npos) GTEST_SKIP() << "the run finished before the signal: " << out;
   EXPECT_NE(out.find("exit=130"), std::string::npos) << out;
   EXPECT_NE(out.find("interrupted by signal 2"), std::string::npos) << out;
-  std::ifstream summary(dir / "summary.json");
+  std::ifstream summary(dir / "out" / "summary.json");
   std::stringstream js;
   js << summary.rdbuf();
   EXPECT_NE(js.str().find("\"complete\": false"), std::string::npos) << js.str();

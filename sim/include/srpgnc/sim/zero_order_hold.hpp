@@ -1,7 +1,8 @@
 #pragma once
-//! The control update of the loop: at each tick the controller's step() on the true state (plus
-//! the Sun state of the epoch), and the command it returns held until the next tick (or, for an
-//! open-loop replay, the scheduled command).
+//! The control update of the loop: at each tick the controller's step() on the state it is
+//! given (the true state, or the true state with the navigation errors of `errors:` when a
+//! campaign sets them) and the Sun state of the epoch, and the command it returns held until the
+//! next tick (or, for an open-loop replay, the scheduled command).
 #include <array>
 #include <random>
 
