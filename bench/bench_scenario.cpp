@@ -1,4 +1,4 @@
-// Whole-scenario cost (issue 5): S2 for 35 days with the 16x16 field, tide and SRP, and the same
+// Whole-scenario cost: S2 for 35 days with the 16x16 field, tide and SRP, and the same
 // with point-mass gravity (the difference is the spherical-harmonic share). Counters: RHS
 // evaluations, steps, control updates and the wall time per RHS evaluation.
 #include <benchmark/benchmark.h>
@@ -7,6 +7,8 @@
 #include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/frames/body_fixed_frame.hpp"
+#include "srpgnc/sim/truth_dynamics.hpp"
+#include "srpgnc/sim/zero_order_hold.hpp"
 
 using namespace srpgnc;
 
@@ -27,6 +29,73 @@ static void BM_S2_35day_16x16(benchmark::State& state) { runScenario(state, "s2_
 BENCHMARK(BM_S2_35day_16x16)->Unit(benchmark::kMillisecond)->Iterations(5);
 static void BM_S2_35day_point_mass(benchmark::State& state) { runScenario(state, "s2_point_mass.yaml"); }
 BENCHMARK(BM_S2_35day_point_mass)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// Baseline (docs/runner.md): the same closed loop as BM_S2_35day_16x16 without SUNDIALS and
+// without outputs: the project's own right-hand side (sim::TruthDynamics: 16x16 field, tide,
+// SRP) and controller (sim::ZeroOrderHold), one fixed Dormand-Prince 5(4) step of 300 s per
+// control period written here. The ratio of the two in one run is the loop's overhead; the
+// counter final_m is the distance of its final state from simulate()'s.
+namespace {
+using State6 = sim::State6;
+// Dormand & Prince (1980), the 5th-order weights (its last stage is the new solution: FSAL).
+constexpr double kC[7] = {0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0};
+constexpr double kA[7][6] = {{},
+                             {1.0 / 5.0},
+                             {3.0 / 40.0, 9.0 / 40.0},
+                             {44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0},
+                             {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0},
+                             {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0},
+                             {35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0}};
+
+State6 plainLoop(const sim::SimConfig& c, long& rhsEvals) {
+  sim::TruthDynamics dynamics(c);
+  sim::ZeroOrderHold hold(c, dynamics);
+  const Mat3 dcm_N_ACH = dynamics.at(0.0).dcm_ACH_N.transpose();
+  const Vec3 r = dcm_N_ACH * c.r0_ACH, v = dcm_N_ACH * c.v0_ACH;
+  State6 y{r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+  double t = 0.0;
+  (void)hold.update(t, y);
+  std::array<State6, 7> k{};
+  for (long tick = 1; t < c.duration; ++tick) {
+    const double tTick = std::min(static_cast<double>(tick) * c.controlPeriod, c.duration), h = tTick - t;
+    dynamics.beginSegment(t, tTick);
+    (void)dynamics.rhs(t, y, k[0]);
+    for (int s = 1; s < 7; ++s) {
+      State6 ys = y;
+      for (int j = 0; j < s; ++j) {
+        for (std::size_t i = 0; i < 6; ++i) ys[i] += h * kA[s][j] * k[static_cast<std::size_t>(j)][i];
+      }
+      (void)dynamics.rhs(t + kC[s] * h, ys, k[static_cast<std::size_t>(s)]);
+      if (s == 6) y = ys;  // the 7th stage's argument is the 5th-order solution
+    }
+    rhsEvals += 7;
+    t = tTick;
+    (void)hold.update(t, y);
+  }
+  return y;
+}
+}  // namespace
+
+static void BM_S2_35day_16x16_plain_loop(benchmark::State& state) {
+  const io::Scenario sc = io::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/s2_stationkeeping_qlaw.yaml");
+  sim::SimConfig reference = sc.config;
+  reference.keepSamples = true;
+  const sim::SimResult r = sim::simulate(reference);
+  State6 y{};
+  long evals = 0;
+  for (auto _ : state) {
+    evals = 0;
+    y = plainLoop(sc.config, evals);
+    benchmark::DoNotOptimize(y);
+  }
+  // The loop's final state in ACH against simulate()'s last sample.
+  sim::TruthDynamics dynamics(sc.config);
+  dynamics.beginSegment(sc.config.duration - sc.config.controlPeriod, sc.config.duration);
+  const Vec3 rEnd = dynamics.at(sc.config.duration).dcm_ACH_N * Vec3(y[0], y[1], y[2]);
+  state.counters["rhs_evals"] = static_cast<double>(evals);
+  state.counters["final_m"] = (rEnd - r.samples.back().r_SA_ACH).norm();
+}
+BENCHMARK(BM_S2_35day_16x16_plain_loop)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // Pieces of the right-hand side other than gravity.
 static void BM_HeliocentricEvaluate(benchmark::State& state) {
