@@ -38,7 +38,7 @@ endif()
 include(GNUInstallDirs)
 install(TARGETS srpgnc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/data DESTINATION ${CMAKE_INSTALL_DATADIR}/srpgnc)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot_campaign.py
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot_campaign.py ${PROJECT_SOURCE_DIR}/tools/plot_common.py
                  ${PROJECT_SOURCE_DIR}/tools/plot_work_precision.py ${PROJECT_SOURCE_DIR}/tools/capture_sweep.sh
         DESTINATION ${CMAKE_INSTALL_DATADIR}/srpgnc/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

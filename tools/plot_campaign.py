@@ -16,26 +16,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
+from plot_common import save  # noqa: E402
 
 COLOURS = {"converged": "tab:green", "bound_not_converged": "tab:orange", "escape": "tab:red",
            "impact": "tab:purple", "numerical_failure": "black", "invalid_draw": "tab:gray"}
 FIXED = {"case", "outcome", "t_converged_day", "final_da_m", "final_de", "final_di_rad", "final_domega_rad",
          "final_draan_rad", "r_min_m", "r_max_m", "alpha_at_limit_fraction", "wall_s", "message"}
-
-
-def save(fig, out):
-    """Write the figure under a temporary name and rename it: a failed write leaves nothing
-    half-written."""
-    partial = out + ".partial.png"
-    try:
-        fig.savefig(partial, dpi=110)
-        os.replace(partial, out)
-    except OSError:
-        if os.path.exists(partial):
-            os.remove(partial)
-        raise
-    finally:
-        plt.close(fig)
 
 
 def number(text):

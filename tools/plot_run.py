@@ -20,21 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
-
-
-def save(fig, out):
-    """Write the figure under a temporary name and rename it: a failed write (a full disk, a
-    file-size limit) leaves no half-written picture."""
-    partial = out + ".partial.png"
-    try:
-        fig.savefig(partial, dpi=110)
-        os.replace(partial, out)
-    except OSError:
-        if os.path.exists(partial):
-            os.remove(partial)
-        raise
-    finally:
-        plt.close(fig)
+from plot_common import save  # noqa: E402
 
 
 def load(run_dir):

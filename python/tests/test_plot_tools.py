@@ -4,6 +4,7 @@ entries, titles) and cases.csv's values read as numbers: a fixed value written a
 import csv
 import importlib.util
 import json
+import sys
 
 import matplotlib
 
@@ -14,6 +15,8 @@ from conftest import SOURCE, cli  # noqa: E402
 
 
 def tool(name):
+    if str(SOURCE / "tools") not in sys.path:  # the tools import plot_common from their folder
+        sys.path.insert(0, str(SOURCE / "tools"))
     spec = importlib.util.spec_from_file_location(name, SOURCE / "tools" / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

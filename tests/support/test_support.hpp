@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -44,6 +45,19 @@ inline std::filesystem::path sourceDir() { return SRPGNC_SOURCE_DIR; }
 //! ../shared reference folder; tests that need it call GTEST_SKIP when it is absent.
 inline std::filesystem::path sharedDir() { return SRPGNC_SHARED_DIR; }
 inline bool sharedAvailable() { return std::filesystem::exists(sharedDir() / "DESIGN.md"); }
+
+//! The paper's S2 scenario text with its body and field paths made absolute (so that the text
+//! can be written anywhere) and `duration_day` set to `days`.
+inline std::string s2ScenarioText(double days) {
+  const std::filesystem::path paper = sourceDir() / "scenarios/paper";
+  std::ifstream in(paper / "s2_stationkeeping_qlaw.yaml");
+  std::string s((std::istreambuf_iterator<char>(in)), {});
+  s.replace(s.find("duration_day: 35"), 16, "duration_day: " + std::to_string(days));
+  for (const std::string rel : {"../bodies/bennu.yaml", "../../data/bennu/bennu_radar_16x16.csv"}) {
+    s.replace(s.find(rel), rel.size(), (paper / rel).lexically_normal().string());
+  }
+  return s;
+}
 
 }  // namespace srpgnc::test
 

@@ -42,14 +42,7 @@ fs::path makeCampaign(const std::string& name, long cases, const std::string& ex
   const fs::path dir = fs::temp_directory_path() / ("srpgnc_campaign_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const fs::path paper = test::sourceDir() / "scenarios/paper";
-  std::ifstream in(paper / "s2_stationkeeping_qlaw.yaml");
-  std::string s((std::istreambuf_iterator<char>(in)), {});
-  s.replace(s.find("duration_day: 35"), 16, "duration_day: 2");
-  for (const std::string rel : {"../bodies/bennu.yaml", "../../data/bennu/bennu_radar_16x16.csv"}) {
-    s.replace(s.find(rel), rel.size(), (paper / rel).lexically_normal().string());
-  }
-  std::ofstream(dir / "base.yaml") << s;
+  std::ofstream(dir / "base.yaml") << test::s2ScenarioText(2);
   std::ofstream(dir / "campaign.yaml") << "name: " << name << "\nbase: base.yaml\ncases: " << cases
                                        << "\nseed: 7\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 4, hi: 12}\n"
                                           "    direction: isotropic\n    position_sigma_m: 2.0\n"

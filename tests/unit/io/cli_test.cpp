@@ -112,17 +112,10 @@ TEST(Cli, InterruptedRunStopsAtTheNextTickAndSaysSo) {
   // A ten-year S2 (minutes of work), signalled once its trajectory.csv.partial exists: the
   // signal always arrives during the run, on any machine, so the test never skips itself.
   namespace fs = std::filesystem;
-  const fs::path paper = srpgnc::test::sourceDir() / "scenarios/paper";
   const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_sigint";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ifstream in(paper / "s2_stationkeeping_qlaw.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  text.replace(text.find("duration_day: 35"), 16, "duration_day: 3650");
-  for (const std::string rel : {"../bodies/bennu.yaml", "../../data/bennu/bennu_radar_16x16.csv"}) {
-    text.replace(text.find(rel), rel.size(), (paper / rel).lexically_normal().string());
-  }
-  std::ofstream(dir / "long.yaml") << text;
+  std::ofstream(dir / "long.yaml") << srpgnc::test::s2ScenarioText(3650);
   const fs::path outDir = dir / "out";
   const std::string cmd = std::string(SRPGNC_CLI) + " run " + (dir / "long.yaml").string() + " --out " + outDir.string() +
                           " --quiet & pid=$!; for i in $(seq 6000); do [ -e " + (outDir / "trajectory.csv.partial").string() +
@@ -296,22 +289,10 @@ TEST(Cli, EveryWritingSubcommandReportsAFailedWriteAsExit5) {
 // off now imposes nothing, and one that is on keeps every stride-th update of a long orbit.
 TEST(Cli, ValidateAndRunAgreeOnAShortControlPeriod) {
   namespace fs = std::filesystem;
-  const fs::path src = srpgnc::test::sourceDir();
   const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_validate_run";
   fs::create_directories(dir);
-  std::ifstream in(src / "scenarios/paper/s2_stationkeeping_qlaw.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  const auto replace = [&text](const std::string& from, const std::string& to) {
-    const std::size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  replace("body: ../bodies/bennu.yaml", "body: " + (src / "scenarios/bodies/bennu.yaml").string());
-  replace("file: ../../data/bennu/bennu_radar_16x16.csv", "file: " + (src / "data/bennu/bennu_radar_16x16.csv").string());
-  replace("duration_day: 35", "duration_day: 0.5");
-  replace("control_period_s: 300", "control_period_s: 60");
+  std::string text = srpgnc::test::s2ScenarioText(0.5);
+  text.replace(text.find("control_period_s: 300"), 21, "control_period_s: 60");
   for (const bool deadband : {false, true}) {
     std::string scenario = text;
     if (deadband) scenario.insert(scenario.find("  element_origin: centre"), "  deadband: {a_m: 50, e: 0.01}\n");

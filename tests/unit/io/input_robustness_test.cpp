@@ -47,16 +47,7 @@ fs::path scratch(const std::string& name) {
   fs::create_directories(dir);
   return dir;
 }
-//! S2 with absolute paths and `duration_day` days, its text.
-std::string s2Text(double days) {
-  const fs::path paper = srpgnc::test::sourceDir() / "scenarios/paper";
-  std::string s = readText(paper / "s2_stationkeeping_qlaw.yaml");
-  s.replace(s.find("duration_day: 35"), 16, "duration_day: " + std::to_string(days));
-  for (const std::string rel : {"../bodies/bennu.yaml", "../../data/bennu/bennu_radar_16x16.csv"}) {
-    s.replace(s.find(rel), rel.size(), (paper / rel).lexically_normal().string());
-  }
-  return s;
-}
+std::string s2Text(double days) { return srpgnc::test::s2ScenarioText(days); }
 void replaceOnce(std::string& text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
   ASSERT_NE(at, std::string::npos) << from;
