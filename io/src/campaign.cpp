@@ -133,6 +133,7 @@ CampaignSpec loadCampaign(const std::string& file) {
   // where the value was written.
   std::string baseDir = dir;
   YAML::Node baseDocument, overridesDocument;
+  std::string baseText;  //!< the base file's bytes as read (parsed and digested once)
   if (root.has("base") && root.node()["base"].IsMap()) {
     c.baseFile = file + " (base)";
     c.baseTree = YAML::Clone(root.node()["base"]);
@@ -142,7 +143,8 @@ CampaignSpec loadCampaign(const std::string& file) {
     if (const std::string problem = inputFileProblem(c.baseFile); !problem.empty()) {
       root.fail("base", "names a file that " + problem + " (" + c.baseFile + ")");
     }
-    baseDocument = YamlMap::loadFile(c.baseFile).node();
+    baseText = readInputFile(c.baseFile, kMaxYamlBytes);
+    baseDocument = YamlMap::loadString(baseText, c.baseFile).node();
     c.baseTree = YAML::Clone(baseDocument);
     baseDir = fs::path(c.baseFile).parent_path().string();
   }
@@ -183,7 +185,7 @@ CampaignSpec loadCampaign(const std::string& file) {
     throw;
   }
   c.inputDigests = {{"version", sha256Hex(kVersionString)}, {"campaign", sha256Hex(c.yamlText)}};
-  if (inputFileProblem(c.baseFile).empty()) c.inputDigests.emplace_back("base", sha256OfFile(c.baseFile));
+  if (!baseText.empty()) c.inputDigests.emplace_back("base", sha256Hex(baseText));
   c.inputDigests.emplace_back("body", sha256OfFile(c.nominal.body.file));
   if (!c.nominal.gravityFile.empty()) c.inputDigests.emplace_back("gravity", sha256OfFile(c.nominal.gravityFile));
   c.cases = root.requireInt("cases", 1, 10000000);
@@ -480,15 +482,16 @@ bool parseCaseRow(const std::string& line, std::size_t draws, long& k) {
   }
 }
 
+namespace {
+constexpr std::size_t kRowDigestHex = 16;    //!< hex digits of SHA-256 kept per journal row (64 bits)
+constexpr std::size_t kInputDigestHex = 16;  //!< hex digits of each input's SHA-256 in the journal header
+}  // namespace
+
 std::string journalHeader(const CampaignSpec& spec) {
   std::string h = "# srpgnc campaign journal";
-  for (const auto& [name, digest] : spec.inputDigests) h += " " + name + "=" + digest.substr(0, 16);
+  for (const auto& [name, digest] : spec.inputDigests) h += " " + name + "=" + digest.substr(0, kInputDigestHex);
   return h + "\n";
 }
-
-namespace {
-constexpr std::size_t kRowDigestHex = 16;  //!< hex digits of SHA-256 kept per journal row (64 bits)
-}  // namespace
 
 std::string journalLine(const std::string& row) { return row + "|" + sha256Hex(row).substr(0, kRowDigestHex) + "\n"; }
 
@@ -509,7 +512,7 @@ std::map<long, std::string> readJournal(const std::string& path, const CampaignS
       if (const std::size_t eq = w.find('='); eq != std::string::npos) found[w.substr(0, eq)] = w.substr(eq + 1);
     }
     for (const auto& [name, digest] : spec.inputDigests) {
-      if (found[name] != digest.substr(0, 16)) changed += (changed.empty() ? "" : ", ") + name;
+      if (found[name] != digest.substr(0, kInputDigestHex)) changed += (changed.empty() ? "" : ", ") + name;
     }
     throw InputError(path + ":1: the journal was written for other inputs (changed: " + (changed.empty() ? "the header" : changed) +
                      "); its cases would not be this campaign's: run without --resume to start afresh");

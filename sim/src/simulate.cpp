@@ -71,6 +71,13 @@ class SampleRecorder {
 //! phi^2 / 8 (1.9e-3 deg at 1 deg).
 constexpr double kSlewKnotAngle = 1.0 * kPi / 180.0;
 
+//! The flown attitude at t as a knot to the observer.
+void emitAttitude(const TruthDynamics& dynamics, SimObserver& observer, double t, bool beforeUpdate) {
+  double alpha = 0.0, beta = 0.0;
+  dynamics.attitudeAt(t, alpha, beta);
+  observer.onAttitude(t, alpha, beta, beforeUpdate);
+}
+
 //! The flown attitude on [t0, t1] (a segment without a control update) to the observer: the
 //! knots along a slew under way and at its end.
 void emitSlewKnots(const TruthDynamics& dynamics, double t0, double t1, SimObserver& observer) {
@@ -80,10 +87,7 @@ void emitSlewKnots(const TruthDynamics& dynamics, double t0, double t1, SimObser
   const double dt = rate > 0.0 ? kSlewKnotAngle / rate : tEnd - t0;
   const long n = std::max(1L, static_cast<long>(std::ceil((tEnd - t0) / dt)));
   for (long k = 1; k <= n; ++k) {
-    const double t = k == n ? tEnd : t0 + static_cast<double>(k) * (tEnd - t0) / static_cast<double>(n);
-    double alpha = 0.0, beta = 0.0;
-    dynamics.attitudeAt(t, alpha, beta);
-    observer.onAttitude(t, alpha, beta, false);
+    emitAttitude(dynamics, observer, k == n ? tEnd : t0 + static_cast<double>(k) * (tEnd - t0) / static_cast<double>(n), false);
   }
 }
 
@@ -136,23 +140,16 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
   ZeroOrderHold hold(config, dynamics);
   const EventFunctions events(config.events, config.body.mu);
   SampleRecorder recorder(config, hold, dynamics, observer, res);
+  const Integrator::Rhs rhs = [&dynamics](double t, const State6& y, State6& dy) { return dynamics.rhs(t, y, dy); };
   const std::unique_ptr<Integrator> integrator = makeIntegrator(
-      config.integrator, [&dynamics](double t, const State6& y, State6& dy) { return dynamics.rhs(t, y, dy); },
-      events.count(), [&events](double, const State6& y, double* g) { events.evaluate(y, g); });
+      config.integrator, rhs, events.count(), [&events](double, const State6& y, double* g) { events.evaluate(y, g); });
   // Samples between control ticks come from a second integration (same method and
   // tolerances) started at the last stop of the main one: the main integration stops only at
   // ticks, slew ends and roots, so its solution does not depend on the output cadence.
-  const std::unique_ptr<Integrator> sampler = makeIntegrator(
-      config.integrator, [&dynamics](double t, const State6& y, State6& dy) { return dynamics.rhs(t, y, dy); }, 0,
-      [](double, const State6&, double*) {});
+  const std::unique_ptr<Integrator> sampler = makeIntegrator(config.integrator, rhs, 0, [](double, const State6&, double*) {});
   State6 y = initialState(config, dynamics, res);
   double t = 0.0;
   bool stopped = false;
-  const auto attitudeKnot = [&](double tk, bool beforeUpdate) {
-    double alpha = 0.0, beta = 0.0;
-    dynamics.attitudeAt(tk, alpha, beta);
-    observer.onAttitude(tk, alpha, beta, beforeUpdate);
-  };
   // The samples on the cadence strictly inside (t0, t1), from (t0, y0); false: stop the run.
   const auto recordInterior = [&](double t0, const State6& y0, double t1) {
     bool started = false;
@@ -170,7 +167,7 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
     integrator->reset(t, y);
     hold.update(t, y);
     observer.onControlUpdate(t, hold.held());
-    attitudeKnot(t, false);
+    emitAttitude(dynamics, observer, t, false);
     stopped = !recorder.record(t, y, true);
     for (long tick = 1; !stopped; ++tick) {
       const double tTick = std::min(static_cast<double>(tick) * config.controlPeriod, config.duration);
@@ -200,11 +197,11 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
         if (slewing && sameTime(t, tSlewEnd)) integrator->reset(t, y);  // the slew ended: restart past the kink
       }
       emitSlewKnots(dynamics, tSegment, t, observer);
-      attitudeKnot(t, !stopped && t < config.duration && !sameTime(t, config.duration));
+      emitAttitude(dynamics, observer, t, !stopped && t < config.duration && !sameTime(t, config.duration));
       if (stopped || t >= config.duration || sameTime(t, config.duration)) break;
       hold.update(t, y);
       observer.onControlUpdate(t, hold.held());
-      attitudeKnot(t, false);
+      emitAttitude(dynamics, observer, t, false);
       integrator->reset(t, y);  // the right-hand side jumps: restart the multistep history
       observer.onProgress(t, config.duration);
       if (observer.stopRequested()) {
