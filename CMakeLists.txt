@@ -15,6 +15,7 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 endif()
 
 option(SRPGNC_WERROR "Treat warnings as errors (CI)" OFF)
+option(SRPGNC_PORTABLE "Flight core in plain C++20 only: no AVX2 kernel, no CPU detection (docs/conventions.md)" OFF)
 option(SRPGNC_BUILD_TESTS "Build the tests" ${SRPGNC_TOP_LEVEL})
 option(SRPGNC_BUILD_APPS "Build the srpgnc executable" ${SRPGNC_TOP_LEVEL})
 option(SRPGNC_BUILD_BENCH "Build the benchmarks" ${SRPGNC_TOP_LEVEL})
@@ -29,21 +30,23 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # entry points are in tests/fuzz (docs/reliability.md).
 # The Python package (python/): on when pybind11 and the Python headers are found; off in the
 # sanitizer build (an instrumented extension cannot load into an uninstrumented interpreter).
-# Debian's interpreter (numpy, matplotlib from apt), whatever python3 comes first on PATH.
-if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python_EXECUTABLE /usr/bin/python3)
+if(NOT CMAKE_CROSSCOMPILING)
+  # Debian's interpreter (numpy, matplotlib from apt), whatever python3 comes first on PATH.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+  # A pip build (scikit-build-core) takes pybind11 2.12 or newer from PyPI (pyproject.toml), the
+  # first built for numpy 2; the CMake build Debian's 2.10, whose arrays the module makes with
+  # explicit strides (python/src/module.cpp, newVector) so that numpy 2 reads them right.
+  if(DEFINED SKBUILD)
+    set(SRPGNC_PYBIND11_MIN 2.12)
+  else()
+    set(SRPGNC_PYBIND11_MIN 2.10)
+  endif()
+  find_package(pybind11 ${SRPGNC_PYBIND11_MIN} CONFIG QUIET)
 endif()
-set(PYBIND11_FINDPYTHON ON)
-find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
-# A pip build (scikit-build-core) takes pybind11 2.12 or newer from PyPI (pyproject.toml), the
-# first built for numpy 2; the CMake build Debian's 2.10, whose arrays the module makes with
-# explicit strides (python/src/module.cpp, newVector) so that numpy 2 reads them right.
-if(DEFINED SKBUILD)
-  set(SRPGNC_PYBIND11_MIN 2.12)
-else()
-  set(SRPGNC_PYBIND11_MIN 2.10)
-endif()
-find_package(pybind11 ${SRPGNC_PYBIND11_MIN} CONFIG QUIET)
 option(SRPGNC_PYTHON "Build the Python package srpgnc (pybind11)" ${pybind11_FOUND})
 option(SRPGNC_FUZZERS "Build the libFuzzer entry points (needs clang)" OFF)
 if(SRPGNC_FUZZERS)
@@ -91,6 +94,9 @@ target_include_directories(srpgnc PUBLIC
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(srpgnc PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:srpgnc_warnings> $<BUILD_INTERFACE:srpgnc_product_options>)
 target_compile_features(srpgnc PUBLIC cxx_std_20)
+if(SRPGNC_PORTABLE)
+  target_compile_definitions(srpgnc PUBLIC SRPGNC_PORTABLE)
+endif()
 set_target_properties(srpgnc PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The flight core must build without exceptions (STYLE.md); this object library proves it on
@@ -112,6 +118,7 @@ if(SRPGNC_CHECK_NOEXCEPT)
                              ${PROJECT_BINARY_DIR}/generated/include ${PROJECT_BINARY_DIR}/generated)
   target_link_libraries(srpgnc_core_noexcept PRIVATE Eigen3::Eigen srpgnc_warnings)
   target_compile_options(srpgnc_core_noexcept PRIVATE -fno-exceptions -fno-rtti)
+  target_compile_definitions(srpgnc_core_noexcept PRIVATE $<TARGET_PROPERTY:srpgnc,INTERFACE_COMPILE_DEFINITIONS>)
 endif()
 
 # One ground layer library: srpgnc_<name> exported as srpgnc::<name>, headers in <dir>/include.
@@ -125,7 +132,19 @@ function(srpgnc_add_layer name)
   target_link_libraries(srpgnc_${name} PRIVATE $<BUILD_INTERFACE:srpgnc_warnings> $<BUILD_INTERFACE:srpgnc_product_options>)
 endfunction()
 
-# The ground layers: simulation (closed loop, ground tools), then I/O (files, YAML).
+# The ground layers: ground tools (mesh tables, shape harmonics), simulation (closed loop,
+# SUNDIALS), then I/O (files, YAML).
+add_subdirectory(ground)
+# A core-only build (the flight core, the ground tools and their unit tests; Eigen and
+# GoogleTest only) is what a cross compile for a flight computer needs (tools/cross-check.sh).
+option(SRPGNC_CORE_ONLY "Build the flight core, the ground tools and their unit tests only" OFF)
+if(SRPGNC_CORE_ONLY)
+  if(SRPGNC_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  return()
+endif()
 add_subdirectory(sim)
 add_subdirectory(io)
 
@@ -150,12 +169,29 @@ endif()
 # Install and export: find_package(srpgnc) then target_link_libraries(... srpgnc::srpgnc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS srpgnc srpgnc_sim srpgnc_io EXPORT srpgncTargets
+# One export set per dependency level, so that a consumer of the core finds neither SUNDIALS
+# nor yaml-cpp (cmake/srpgncConfig.cmake.in): core (srpgnc, ground: Eigen), sim (SUNDIALS),
+# io (yaml-cpp).
+install(TARGETS srpgnc srpgnc_ground EXPORT srpgncCoreTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/srpgnc sim/include/srpgnc io/include/srpgnc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS srpgnc_sim EXPORT srpgncSimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS srpgnc_io EXPORT srpgncIoTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/srpgnc ground/include/srpgnc sim/include/srpgnc io/include/srpgnc
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/srpgnc/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srpgnc)
-install(EXPORT srpgncTargets NAMESPACE srpgnc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/srpgnc)
+foreach(level Core Sim Io)
+  install(EXPORT srpgnc${level}Targets NAMESPACE srpgnc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/srpgnc)
+endforeach()
+# pkg-config for the flight core and the ground tools (Eigen through eigen3.pc).
+set(SRPGNC_PC_CFLAGS "")
+if(SRPGNC_PORTABLE)
+  set(SRPGNC_PC_CFLAGS "-DSRPGNC_PORTABLE")
+endif()
+configure_file(cmake/srpgnc.pc.in ${PROJECT_BINARY_DIR}/srpgnc.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/srpgnc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 configure_package_config_file(cmake/srpgncConfig.cmake.in ${PROJECT_BINARY_DIR}/srpgncConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/srpgnc)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/srpgncConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -32,16 +32,18 @@ static void BM_ShAcceleration(benchmark::State& state) {
 }
 BENCHMARK(BM_ShAcceleration)->Arg(4)->Arg(8)->Arg(16);
 
-static void BM_ShAccelerationReferenceKernel(benchmark::State& state) {
-  const gravity::ShGravity<16> g = bennuField(static_cast<int>(state.range(0)));
+// The plain C++ kernel at the target's baseline instruction set (x86-64: SSE2), skipping the
+// AVX2 dispatch: what the portable build (SRPGNC_PORTABLE) and a target without AVX2 run.
+static void BM_ShAccelerationBaselineKernel(benchmark::State& state) {
+  const gravity::ShGravity<16> g = bennuField(16);
   Vec3 r(1200.0, -800.0, 1500.0), a;
   for (auto _ : state) {
     benchmark::DoNotOptimize(r);
-    benchmark::DoNotOptimize(g.accelerationReference(r, a));
+    benchmark::DoNotOptimize(gravity::ShGravity<16>::kernelFull(g, r, a));
     benchmark::DoNotOptimize(a);
   }
 }
-BENCHMARK(BM_ShAccelerationReferenceKernel)->Arg(16);
+BENCHMARK(BM_ShAccelerationBaselineKernel);
 
 static void BM_ShAccelerationAndGradient(benchmark::State& state) {
   const gravity::ShGravity<16> g = bennuField(16);

@@ -1,5 +1,5 @@
 # srpgnc::sim: the closed loop (truth dynamics, events, zero-order hold, samples, convergence,
-# CVODE) and the allocating ground tools (polyhedron tables, shape harmonics). No YAML, no files.
+# the SUNDIALS integrators CVODE and ARKODE). No YAML, no files.
 find_package(SUNDIALS 6.4 REQUIRED)
 srpgnc_add_layer(sim SOURCES
     src/cvode_integrator.cpp
@@ -10,9 +10,7 @@ srpgnc_add_layer(sim SOURCES
     src/zero_order_hold.cpp
     src/sample.cpp
     src/convergence.cpp
-    src/simulate.cpp
-    src/polyhedron_model.cpp
-    src/shape_harmonics.cpp)
-target_link_libraries(srpgnc_sim PUBLIC srpgnc::srpgnc PRIVATE
+    src/simulate.cpp)
+target_link_libraries(srpgnc_sim PUBLIC srpgnc::ground PRIVATE
     SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared
     SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)

@@ -1,5 +1,14 @@
 find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
+# GoogleTest: the installed package, or built from its sources for a cross compile
+# (SRPGNC_GTEST_SOURCE_DIR=/usr/src/googletest, Debian's libgtest-dev ships them).
+set(SRPGNC_GTEST_SOURCE_DIR "" CACHE PATH "Build GoogleTest from these sources instead of find_package(GTest)")
+if(SRPGNC_GTEST_SOURCE_DIR)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${SRPGNC_GTEST_SOURCE_DIR} ${PROJECT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)  # defines GTest::gtest_main
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # One executable per domain keeps link times short and failures local.
@@ -9,7 +18,7 @@ function(srpgnc_add_test_exe name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE SRPGNC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SRPGNC_SHARED_DIR="${SRPGNC_SHARED_DIR}"
-                             SRPGNC_CLI="$<TARGET_FILE:srpgnc_cli>")
+                             SRPGNC_CLI="$<$<TARGET_EXISTS:srpgnc_cli>:$<TARGET_FILE:srpgnc_cli>>")
   target_link_libraries(${name} PRIVATE srpgnc::srpgnc GTest::gtest_main srpgnc_warnings ${ARG_LIBS})
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -25,7 +34,7 @@ srpgnc_add_test_exe(test_frames LABEL unit SOURCES
     unit/frames/ach_frame_test.cpp
     unit/frames/body_fixed_frame_test.cpp)
 srpgnc_add_test_exe(test_srp LABEL unit SOURCES unit/srp/optical_srp_test.cpp)
-srpgnc_add_test_exe(test_gravity LABEL unit LIBS srpgnc::sim SOURCES
+srpgnc_add_test_exe(test_gravity LABEL unit LIBS srpgnc::ground SOURCES
     unit/gravity/point_mass_test.cpp
     unit/gravity/solar_tide_test.cpp
     unit/gravity/sh_gravity_test.cpp
@@ -33,6 +42,26 @@ srpgnc_add_test_exe(test_gravity LABEL unit LIBS srpgnc::sim SOURCES
 srpgnc_add_test_exe(test_orbit LABEL unit SOURCES
     unit/orbit/elements_test.cpp
     unit/orbit/gauss_equations_test.cpp)
+srpgnc_add_test_exe(test_control LABEL unit SOURCES
+    unit/control/attitude_law_test.cpp
+    unit/control/qlaw_gain_test.cpp
+    unit/control/constant_gain_test.cpp
+    unit/control/frozen_terminator_orbit_test.cpp
+    unit/control/orbit_controller_test.cpp
+    unit/control/deadband_test.cpp)
+# Brute-force oracles (attitude grids, shape quadratures): their cost is the test's own loops,
+# compiled like the product (-O1 in the sanitizer leg instead of -O0: 42 s to a few seconds).
+set_source_files_properties(unit/control/attitude_law_test.cpp unit/sim/shape_harmonics_test.cpp
+                            PROPERTIES COMPILE_OPTIONS "${SRPGNC_PRODUCT_COMPILE_OPTIONS}")
+# Allocation counting replaces the global operator new: its own executable.
+srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
+
+# A core-only build (cross compiles, tools/cross-check.sh) stops here: the tests below need
+# SUNDIALS, yaml-cpp or the executable.
+if(SRPGNC_CORE_ONLY)
+  return()
+endif()
+
 srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
     unit/io/yaml_reader_test.cpp
     unit/io/epoch_parse_test.cpp
@@ -62,7 +91,7 @@ add_dependencies(test_sim srpgnc_cli)
 add_test(NAME packaging.find_package
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/packaging/check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
-set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "closed loop: ok.*consumer: .* ok.*installed: run, scenario and campaign from .* ok")
+set_tests_properties(packaging.find_package PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "closed loop: ok.*consumer: .* ok.*ground consumer: .* ok.*pkg-config: core and ground consumers ok.*installed: run, scenario and campaign from .* ok")
 
 # summary.json and campaign.json of every shipped scenario and campaign against docs/schema/.
 add_test(NAME schema.outputs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/schema/check_outputs.py
@@ -85,19 +114,6 @@ if(SRPGNC_DPKG_DEB)
                        RUN_SERIAL TRUE)
 endif()
 
-srpgnc_add_test_exe(test_control LABEL unit SOURCES
-    unit/control/attitude_law_test.cpp
-    unit/control/qlaw_gain_test.cpp
-    unit/control/constant_gain_test.cpp
-    unit/control/frozen_terminator_orbit_test.cpp
-    unit/control/orbit_controller_test.cpp
-    unit/control/deadband_test.cpp)
-# Brute-force oracles (attitude grids, shape quadratures): their cost is the test's own loops,
-# compiled like the product (-O1 in the sanitizer leg instead of -O0: 42 s to a few seconds).
-set_source_files_properties(unit/control/attitude_law_test.cpp unit/sim/shape_harmonics_test.cpp
-                            PROPERTIES COMPILE_OPTIONS "${SRPGNC_PRODUCT_COMPILE_OPTIONS}")
-# Allocation counting replaces the global operator new: its own executable.
-srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
 
 # Label `physics`: whole-model verdicts (35-day paper scenarios, coefficient files regenerated
 # from the shapes), run by the Release leg only; the golden two-day run stays in every leg.

@@ -3,7 +3,8 @@
 # its part of the ctest suite:
 #   1. build/        Release, warnings as errors (the product as shipped): every test;
 #   2. build-check/  AddressSanitizer and UndefinedBehaviorSanitizer, asserts kept (tests at -O0,
-#                    the libraries and the executable at -O1)
+#                    the libraries and the executable at -O1), the flight core in its portable
+#                    form (SRPGNC_PORTABLE: plain C++20, no GCC vectors, no AVX2 dispatch)
 #                    (any sanitizer report fails the test that caused it): everything memory
 #                    errors can affect (unit tests, fuzzing, the golden run, the campaign and
 #                    CLI process tests), not the packaging checks nor the 35-day physics
@@ -32,7 +33,7 @@ warnings="-Wno-maybe-uninitialized"
 # physics verdicts, the second -fno-exceptions compile of the core, benchmarks, studies, Python.
 cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSRPGNC_PRODUCT_COMPILE_OPTIONS=-O1 \
       -DSRPGNC_WERROR=ON -DSRPGNC_BUILD_BENCH=OFF -DSRPGNC_BUILD_STUDIES=OFF -DSRPGNC_PYTHON=OFF \
-      -DSRPGNC_BUILD_PHYSICS_TESTS=OFF -DSRPGNC_CHECK_NOEXCEPT=OFF -DSRPGNC_FUZZ_MUTANTS=300 \
+      -DSRPGNC_BUILD_PHYSICS_TESTS=OFF -DSRPGNC_CHECK_NOEXCEPT=OFF -DSRPGNC_FUZZ_MUTANTS=300 -DSRPGNC_PORTABLE=ON \
       -DCMAKE_CXX_FLAGS="$sanitize $warnings" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" &&
   cmake --build build-check --parallel "$(nproc)" &&
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \

@@ -12,6 +12,24 @@ cmake -S "$source_dir/tests/packaging/consumer" -B "$work/build" -G Ninja -DCMAK
 cmake --build "$work/build" > /dev/null
 "$work/build/consumer_closed_loop"
 "$work/build/consumer"
+# The core and the ground tools alone, with SUNDIALS and yaml-cpp unfindable: the package must
+# not look for them.
+cmake -S "$source_dir/tests/packaging/consumer_core" -B "$work/build-core" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+      --no-warn-unused-cli -DCMAKE_DISABLE_FIND_PACKAGE_SUNDIALS=TRUE -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=TRUE \
+      -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_EXE_LINKER_FLAGS="$link_flags" > /dev/null
+cmake --build "$work/build-core" > /dev/null
+"$work/build-core/consumer_core" > /dev/null
+"$work/build-core/consumer_ground"
+# The same two through pkg-config (srpgnc.pc) and the compiler alone.
+pc="$work/prefix/lib/pkgconfig"
+[ -d "$pc" ] || pc="$(dirname "$(find "$work/prefix" -name srpgnc.pc | head -1)")"
+for consumer in consumer/main.cpp consumer_core/ground.cpp; do
+  # shellcheck disable=SC2046,SC2086
+  c++ $cxx_flags "$source_dir/tests/packaging/$consumer" -o "$work/pc_consumer" \
+      $(PKG_CONFIG_PATH="$pc" pkg-config --define-prefix --cflags --libs srpgnc) $link_flags
+  "$work/pc_consumer" > /dev/null
+done
+echo "pkg-config: core and ground consumers ok"
 # The installed executable from outside the source and build trees; hidden (an empty tmpfs over
 # each) when unshare can make a mount namespace, so that nothing there can be read.
 prefix="$work/prefix"

@@ -76,7 +76,7 @@ TEST(GravityFields, BennuSeriesAgainstPolyhedron) {
   std::mt19937 rng(test::testSeed());
   std::normal_distribution<double> n01(0.0, 1.0);
   std::vector<Vec3> dirs;
-  for (int k = 0; k < 200; ++k) dirs.push_back(Vec3(n01(rng), n01(rng), n01(rng)).normalized());
+  for (int k = 0; k < 200; ++k) dirs.push_back(test::drawVec3(rng, n01).normalized());
   std::printf("max |a_SH - a_poly| / |a_point_mass| over %zu directions (Bennu radar shape, R_ref = 290 m)\n", dirs.size());
   std::printf("degree   r = 1.2 R     r = 2 R       r = 4 R\n");
   using Row = std::array<double, 3>;

@@ -31,6 +31,17 @@ inline ::testing::AssertionResult nearMixed(const Vec3& actual, const Vec3& expe
                                        << ") |err| " << err << " > tol " << tol;
 }
 
+//! Three draws of `dist` in this order, as a vector. Vec3(d(rng), d(rng), d(rng)) is not: the
+//! order in which a function's arguments are evaluated is unspecified (GCC evaluates them right
+//! to left on x86-64 and left to right on aarch64), so the same seed would test other points.
+template <class Rng, class Dist>
+[[nodiscard]] Vec3 drawVec3(Rng& rng, Dist& dist) {
+  const double x = dist(rng);
+  const double y = dist(rng);
+  const double z = dist(rng);
+  return Vec3(x, y, z);
+}
+
 //! Seed for randomised tests: SRPGNC_TEST_SEED if set, else a fixed default; always printed so a
 //! failure can be replayed.
 inline std::uint32_t testSeed() {

@@ -8,10 +8,21 @@
 #include <utility>
 #include <cmath>
 #include <complex>
+#include <cstring>
 
 #include "srpgnc/core/capacity.hpp"
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"
+
+// Unless SRPGNC_PORTABLE is defined (a CMake option of the core, docs/conventions.md), GCC and
+// Clang run the kernel's dot products on generic vectors, and on x86-64 the AVX2 + FMA build of
+// the kernel is chosen at run time where the CPU has it. The portable build is plain C++20.
+#if !defined(SRPGNC_PORTABLE) && (defined(__GNUC__) || defined(__clang__))
+#define SRPGNC_SH_VECTOR_LANES 1
+#if defined(__x86_64__)
+#define SRPGNC_SH_AVX2_DISPATCH 1
+#endif
+#endif
 
 namespace srpgnc::gravity {
 
@@ -47,12 +58,9 @@ class ShGravity {
   //! [m/s^2] acceleration at r [m], both in ACAF. kInsideReferenceSphere when |r| < R (the
   //! series may diverge there; the value is still returned), kNonFinite for r = 0 or NaN.
   [[nodiscard]] Status acceleration(const Vec3& r, Vec3& a) const noexcept;
-  //! The previous kernel (per-order partial sums), kept as an independent check of acceleration().
-  [[nodiscard]] Status accelerationReference(const Vec3& r, Vec3& a) const noexcept;
-
-  //! The acceleration kernel for one instruction set: inlined into acceleration() (portable)
-  //! and into shAccelerationAvx2() (compiled for AVX2 + FMA, chosen at configure() when the CPU
-  //! has them).
+  //! The acceleration kernel, plain C++20: inlined into acceleration() (the target's baseline
+  //! instruction set) and, on x86-64 unless SRPGNC_PORTABLE is defined, into
+  //! shAccelerationAvx2() (compiled for AVX2 + FMA, chosen at configure() when the CPU has them).
   [[gnu::always_inline]] static inline Status kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept;
   //! The same for degree == N, with every row's length known at compile time.
   [[gnu::always_inline]] static inline Status kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noexcept;
@@ -70,7 +78,7 @@ class ShGravity {
   using Table = std::array<double, static_cast<std::size_t>(kRows * kRows)>;
   [[nodiscard]] static constexpr std::size_t idx(int n, int m) noexcept { return static_cast<std::size_t>(n * kRows + m); }
 
-  //! Row n of V, W (m = 0..n) from rows n - 1 and n - 2.
+  //! Row n of V, W (m = 0..n) from rows n - 1 and n - 2 (n <= N + 2).
   void buildRow(int n, double x0, double y0, double z0, double rho2, Table& v, Table& w) const noexcept;
   //! V_nm, W_nm for n <= nMax. Returns the status of the point.
   [[nodiscard]] Status harmonics(const Vec3& r, int nMax, Table& v, Table& w) const noexcept;
@@ -79,38 +87,58 @@ class ShGravity {
   // each acceleration component, combined at configure() from the three terms of Montenbruck &
   // Gill (2000) Eq. 3.33 that use that harmonic; rows padded to kLanes with zeros.
   static constexpr int kLanes = 4;
-  using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
+  //! kLanes partial sums of a dot product: the same sums in the same order on every path.
+  struct Lanes {
+#if defined(SRPGNC_SH_VECTOR_LANES)
+    // GCC/Clang generic vectors (any architecture: two SSE2 or NEON registers, one AVX2
+    // register in shAccelerationAvx2), which GCC 12 does not reach from plain code (2-3x
+    // slower measured in bench_gravity).
+    using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
+    Pack l = {};
+    [[gnu::always_inline]] void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
+      Pack a, b, c, d;  // loads through memcpy: no aliasing question, no alignment assumed
+      std::memcpy(&a, cv, sizeof a);
+      std::memcpy(&b, v, sizeof b);
+      std::memcpy(&c, cw, sizeof c);
+      std::memcpy(&d, w, sizeof d);
+      l += a * b + c * d;
+    }
+    [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
+#else
+    // Plain C++20 (SRPGNC_PORTABLE, or a compiler without GCC vectors).
+    double l[kLanes] = {};
+    void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
+      for (int i = 0; i < kLanes; ++i) l[i] += cv[i] * v[i] + cw[i] * w[i];
+    }
+    [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
+#endif
+  };
+  struct Sums {
+    Lanes x, y, z;
+  };
   [[gnu::always_inline]] static inline void row(const ShGravity& g, int k, const double* v1, const double* w1,
                                                  const double* v2, const double* w2, double* vk, double* wk, double x0,
-                                                 double y0, double z0, double rho2, Lanes& sx, Lanes& sy, Lanes& sz) noexcept;
-  template <int K>
-  [[gnu::always_inline]] static inline void fixedRow(const ShGravity& g, const double* v1, const double* w1,
-                                                      const double* v2, const double* w2, double* vk, double* wk,
-                                                      double x0, double y0, double z0, double rho2, Lanes& sx,
-                                                      Lanes& sy, Lanes& sz) noexcept;
+                                                 double y0, double z0, double rho2, Sums& sums) noexcept;
+  [[gnu::always_inline]] static inline Status finish(const ShGravity& g, const Sums& sums, double r2, Vec3& a) noexcept;
   static constexpr int kRowStride = ((N + 2 + kLanes - 1) / kLanes) * kLanes;  // j = 0..N+1, padded
   using RowTable = std::array<double, static_cast<std::size_t>((N + 2) * kRowStride)>;
   [[nodiscard]] static constexpr std::size_t ridx(int k, int j) noexcept { return static_cast<std::size_t>(k * kRowStride + j); }
   alignas(32) RowTable xv_{}, xw_{}, yv_{}, yw_{}, zv_{}, zw_{};
-  RowTable recA_{};  //!< (2k - 1)/(k - j) (recursion along k for j <= k - 2)
-  RowTable recB_{};  //!< (k + j - 1)/(k - j)
 
-  Table c_{};        //!< unnormalized C_nm
-  Table s_{};        //!< unnormalized S_nm
-  Table zonalA_{};   //!< (2n - 1)/(n - m)
-  Table zonalB_{};   //!< (n + m - 1)/(n - m)
-  Table cLadder_{};  //!< (n - m + 2)(n - m + 1) C_nm
-  Table sLadder_{};  //!< (n - m + 2)(n - m + 1) S_nm
-  Table cZonal_{};   //!< (n - m + 1) C_nm
-  Table sZonal_{};   //!< (n - m + 1) S_nm
+  Table c_{};      //!< unnormalized C_nm
+  Table s_{};      //!< unnormalized S_nm
+  Table recA_{};   //!< (2n - 1)/(n - m): Cunningham's recursion along n for m <= n - 2
+  Table recB_{};   //!< (n + m - 1)/(n - m)
   double mu_ = 0.0;
   double radius_ = 0.0;
   int degree_ = -1;
-  bool useAvx2_ = false;  //!< runtime dispatch (N = kMaxGravityDegree only)
+  bool useAvx2_ = false;  //!< runtime dispatch (SRPGNC_SH_AVX2_DISPATCH, N = kMaxGravityDegree only)
 };
 
+#if defined(SRPGNC_SH_AVX2_DISPATCH)
 //! ShGravity<kMaxGravityDegree>::kernel compiled for AVX2 + FMA (src/gravity/sh_gravity_avx2.cpp).
 [[nodiscard]] Status shAccelerationAvx2(const ShGravity<kMaxGravityDegree>& g, const Vec3& r, Vec3& a) noexcept;
+#endif
 
 // ---------------------------------------------------------------------------------------------
 
@@ -139,16 +167,8 @@ ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
   }
   for (int n = 0; n < kRows; ++n) {
     for (int m = 0; m < n; ++m) {
-      zonalA_[idx(n, m)] = (2.0 * n - 1.0) / (n - m);
-      zonalB_[idx(n, m)] = (n + m - 1.0) / (n - m);
-    }
-  }
-  for (int n = 0; n <= k.degree; ++n) {
-    for (int m = 0; m <= n; ++m) {
-      cLadder_[idx(n, m)] = (n - m + 2.0) * (n - m + 1.0) * c_[idx(n, m)];
-      sLadder_[idx(n, m)] = (n - m + 2.0) * (n - m + 1.0) * s_[idx(n, m)];
-      cZonal_[idx(n, m)] = (n - m + 1.0) * c_[idx(n, m)];
-      sZonal_[idx(n, m)] = (n - m + 1.0) * s_[idx(n, m)];
+      recA_[idx(n, m)] = (2.0 * n - 1.0) / (n - m);
+      recB_[idx(n, m)] = (n + m - 1.0) / (n - m);
     }
   }
   // Combined kernel coefficients: harmonic (k, j) enters degree n = k - 1 through the orders
@@ -160,8 +180,6 @@ ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
   yw_.fill(0.0);
   zv_.fill(0.0);
   zw_.fill(0.0);
-  recA_.fill(0.0);
-  recB_.fill(0.0);
   for (int kk = 1; kk <= k.degree + 1; ++kk) {
     const int n = kk - 1;
     for (int j = 0; j <= kk; ++j) {
@@ -190,19 +208,15 @@ ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
       }
     }
   }
-  for (int kk = 2; kk <= N + 1; ++kk) {
-    for (int j = 0; j <= kk - 2; ++j) {
-      recA_[ridx(kk, j)] = (2.0 * kk - 1.0) / (kk - j);
-      recB_[ridx(kk, j)] = (kk + j - 1.0) / (kk - j);
-    }
-  }
   mu_ = k.mu;
   radius_ = k.radius;
   degree_ = k.degree;
+#if defined(SRPGNC_SH_AVX2_DISPATCH)
   if constexpr (N == kMaxGravityDegree) {
     __builtin_cpu_init();
     useAvx2_ = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   }
+#endif
   return {};
 }
 
@@ -221,8 +235,8 @@ void ShGravity<N>::buildRow(int n, double x0, double y0, double z0, double rho2,
   if (n < 2) return;
   // ... then the rest of the row from rows n - 1 and n - 2: no dependency along m, so the loop
   // vectorises (a recursion along n for each m would be latency bound).
-  const double* __restrict za = &zonalA_[idx(n, 0)];
-  const double* __restrict zb = &zonalB_[idx(n, 0)];
+  const double* __restrict za = &recA_[idx(n, 0)];
+  const double* __restrict zb = &recB_[idx(n, 0)];
   const double* __restrict v2 = &v[idx(n - 2, 0)];
   const double* __restrict w2 = &w[idx(n - 2, 0)];
   for (int m = 0; m <= n - 2; ++m) {
@@ -246,9 +260,11 @@ Status ShGravity<N>::harmonics(const Vec3& r, int nMax, Table& v, Table& w) cons
 
 template <int N>
 Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
+#if defined(SRPGNC_SH_AVX2_DISPATCH)
   if constexpr (N == kMaxGravityDegree) {
     if (useAvx2_) return shAccelerationAvx2(*this, r, a);
   }
+#endif
   return degree_ == N ? kernelFull(*this, r, a) : kernel(*this, r, a);
 }
 
@@ -257,8 +273,7 @@ Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept
   // Rows k = 1..degree + 1 of the harmonics (V + i W, Cunningham's recursion as buildRow) are
   // built in three rotating buffers, and each is consumed right away by six dot products with
   // the combined coefficient rows: no table of harmonics, no per-order partial sums in memory.
-  // The dot products run on kLanes-wide vectors (GCC vector extensions: two SSE2 halves in the
-  // portable build, one AVX2 register in shAccelerationAvx2); the rows are zero-padded.
+  // The dot products keep kLanes partial sums (Sums); the rows are zero-padded.
   a.setZero();
   if (g.degree_ < 0) return Status::kNotConfigured;
   const double r2 = r.squaredNorm();
@@ -275,9 +290,9 @@ Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept
   double* vk = bufV[2];  // row k
   double* wk = bufW[2];
   v1[0] = radius / std::sqrt(r2);  // row 0
-  Lanes sx = {}, sy = {}, sz = {};
+  Sums sums;
   for (int k = 1; k <= g.degree_ + 1; ++k) {
-    row(g, k, v1, w1, v2, w2, vk, wk, x0, y0, z0, rho2, sx, sy, sz);
+    row(g, k, v1, w1, v2, w2, vk, wk, x0, y0, z0, rho2, sums);
     double* tv = v2;  // rotate: k - 2 <- k - 1 <- k <- (old k - 2)
     double* tw = w2;
     v2 = v1;
@@ -287,10 +302,7 @@ Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept
     vk = tv;
     wk = tw;
   }
-  const double scale = g.mu_ / (radius * radius);
-  a = Vec3(scale * ((sx[0] + sx[1]) + (sx[2] + sx[3])), scale * ((sy[0] + sy[1]) + (sy[2] + sy[3])),
-           scale * ((sz[0] + sz[1]) + (sz[2] + sz[3])));
-  return r2 < radius * radius ? Status::kInsideReferenceSphere : Status::kOk;
+  return finish(g, sums, r2, a);
 }
 
 template <int N>
@@ -298,12 +310,12 @@ template <int N>
                                                      const double* __restrict w1, const double* __restrict v2,
                                                      const double* __restrict w2, double* __restrict vk,
                                                      double* __restrict wk, double x0, double y0, double z0, double rho2,
-                                                     Lanes& sx, Lanes& sy, Lanes& sz) noexcept {
+                                                     Sums& sums) noexcept {
   // Row k of V + i W (Cunningham's recursion, as buildRow), zero-padded to whole lanes, then
   // its six dot products with the combined coefficient rows.
   const double f = 2.0 * k - 1.0;
-  const double* __restrict ra = &g.recA_[ridx(k, 0)];
-  const double* __restrict rb = &g.recB_[ridx(k, 0)];
+  const double* __restrict ra = &g.recA_[idx(k, 0)];
+  const double* __restrict rb = &g.recB_[idx(k, 0)];
   for (int j = 0; j <= k - 2; ++j) {
     const double fa = ra[j] * z0, fb = rb[j] * rho2;
     vk[j] = fa * v1[j] - fb * v2[j];
@@ -315,32 +327,24 @@ template <int N>
   wk[k] = f * (x0 * w1[k - 1] + y0 * v1[k - 1]);
   const int end = ((k + kLanes) / kLanes) * kLanes;  // j = 0..k rounded up to whole lanes
   for (int j = k + 1; j < end; ++j) vk[j] = wk[j] = 0.0;
-  // Loads through memcpy (no aliasing question, and no vector return value across an ABI).
-  const auto load = [](Lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); };
-  for (int j0 = 0; j0 < end; j0 += kLanes) {
-    const std::size_t e = ridx(k, j0);
-    Lanes V, W, cxv, cxw, cyv, cyw, czv, czw;
-    load(V, vk + j0);
-    load(W, wk + j0);
-    load(cxv, &g.xv_[e]);
-    load(cxw, &g.xw_[e]);
-    load(cyv, &g.yv_[e]);
-    load(cyw, &g.yw_[e]);
-    load(czv, &g.zv_[e]);
-    load(czw, &g.zw_[e]);
-    sx += cxv * V + cxw * W;
-    sy += cyv * V + cyw * W;
-    sz += czv * V + czw * W;
+  const double* __restrict xv = &g.xv_[ridx(k, 0)];
+  const double* __restrict xw = &g.xw_[ridx(k, 0)];
+  const double* __restrict yv = &g.yv_[ridx(k, 0)];
+  const double* __restrict yw = &g.yw_[ridx(k, 0)];
+  const double* __restrict zv = &g.zv_[ridx(k, 0)];
+  const double* __restrict zw = &g.zw_[ridx(k, 0)];
+  for (int j = 0; j < end; j += kLanes) {
+    sums.x.add(xv + j, vk + j, xw + j, wk + j);
+    sums.y.add(yv + j, vk + j, yw + j, wk + j);
+    sums.z.add(zv + j, vk + j, zw + j, wk + j);
   }
 }
 
 template <int N>
-template <int K>
-[[gnu::always_inline]] inline void ShGravity<N>::fixedRow(const ShGravity& g, const double* v1, const double* w1,
-                                                          const double* v2, const double* w2, double* vk, double* wk,
-                                                          double x0, double y0, double z0, double rho2, Lanes& sx, Lanes& sy,
-                                                          Lanes& sz) noexcept {
-  row(g, K, v1, w1, v2, w2, vk, wk, x0, y0, z0, rho2, sx, sy, sz);  // K constant: the loops unroll and vectorise
+[[gnu::always_inline]] inline Status ShGravity<N>::finish(const ShGravity& g, const Sums& sums, double r2, Vec3& a) noexcept {
+  const double scale = g.mu_ / (g.radius_ * g.radius_);
+  a = Vec3(scale * sums.x.total(), scale * sums.y.total(), scale * sums.z.total());
+  return r2 < g.radius_ * g.radius_ ? Status::kInsideReferenceSphere : Status::kOk;
 }
 
 template <int N>
@@ -358,67 +362,12 @@ Status ShGravity<N>::kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noex
   alignas(32) double V[N + 3][kRowStride], W[N + 3][kRowStride];
   V[1][0] = radius / std::sqrt(r2);  // row 0
   W[1][0] = 0.0;
-  Lanes sx = {}, sy = {}, sz = {};
+  Sums sums;
+  // k = Ks + 1 a constant in each call: the loops unroll and vectorise.
   [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
-    (fixedRow<Ks + 1>(g, V[Ks + 1], W[Ks + 1], V[Ks], W[Ks], V[Ks + 2], W[Ks + 2], x0, y0, z0, rho2, sx, sy, sz), ...);
+    (row(g, Ks + 1, V[Ks + 1], W[Ks + 1], V[Ks], W[Ks], V[Ks + 2], W[Ks + 2], x0, y0, z0, rho2, sums), ...);
   }(std::make_integer_sequence<int, N + 1>{});
-  const double scale = g.mu_ / (radius * radius);
-  a = Vec3(scale * ((sx[0] + sx[1]) + (sx[2] + sx[3])), scale * ((sy[0] + sy[1]) + (sy[2] + sy[3])),
-           scale * ((sz[0] + sz[1]) + (sz[2] + sz[3])));
-  return r2 < radius * radius ? Status::kInsideReferenceSphere : Status::kOk;
-}
-
-template <int N>
-Status ShGravity<N>::accelerationReference(const Vec3& r, Vec3& a) const noexcept {
-  // One pass over the degrees: row n + 1 of the harmonics is built (buildRow, as harmonics()
-  // does) and degree n is accumulated right away, so the serial recursion and the
-  // accumulation overlap. Montenbruck & Gill (2000) Eq. 3.33, with the ladder factors folded
-  // into the coefficient tables at configure(); the sums are kept per order m.
-  a.setZero();
-  if (degree_ < 0) return Status::kNotConfigured;
-  const double r2 = r.squaredNorm();
-  if (!std::isfinite(r2) || !(r2 > 0.0)) return Status::kNonFinite;
-  const double rho = radius_ / r2;
-  const double x0 = r.x() * rho, y0 = r.y() * rho, z0 = r.z() * rho;
-  const double rho2 = radius_ * rho;
-  Table v, w;
-  v[idx(0, 0)] = radius_ / std::sqrt(r2);
-  w[idx(0, 0)] = 0.0;
-  std::array<double, static_cast<std::size_t>(kRows)> sx{}, sy{}, sz{};
-  double ax = 0.0, ay = 0.0, az = 0.0;
-  for (int n1 = 1; n1 <= degree_ + 1; ++n1) {
-    buildRow(n1, x0, y0, z0, rho2, v, w);
-    const double* __restrict vn = &v[idx(n1, 0)];
-    const double* __restrict wn = &w[idx(n1, 0)];
-    // Degree n = n1 - 1 from row n1.
-    const int n = n1 - 1;
-    const double* __restrict c = &c_[idx(n, 0)];
-    const double* __restrict s = &s_[idx(n, 0)];
-    const double* __restrict cf = &cLadder_[idx(n, 0)];
-    const double* __restrict sf = &sLadder_[idx(n, 0)];
-    const double* __restrict cz = &cZonal_[idx(n, 0)];
-    const double* __restrict szc = &sZonal_[idx(n, 0)];
-    double* __restrict px = sx.data();
-    double* __restrict py = sy.data();
-    double* __restrict pz = sz.data();
-    ax -= c[0] * vn[1];  // m = 0
-    ay -= c[0] * wn[1];
-    az -= cz[0] * vn[0];
-    for (int m = 1; m <= n; ++m) {
-      px[m] += (cf[m] * vn[m - 1] + sf[m] * wn[m - 1]) - (c[m] * vn[m + 1] + s[m] * wn[m + 1]);
-      py[m] += (sf[m] * vn[m - 1] - cf[m] * wn[m - 1]) + (s[m] * vn[m + 1] - c[m] * wn[m + 1]);
-      pz[m] -= cz[m] * vn[m] + szc[m] * wn[m];
-    }
-  }
-  for (int m = 1; m <= degree_; ++m) {
-    const std::size_t k = static_cast<std::size_t>(m);
-    ax += 0.5 * sx[k];
-    ay += 0.5 * sy[k];
-    az += sz[k];
-  }
-  const double scale = mu_ / (radius_ * radius_);
-  a = Vec3(scale * ax, scale * ay, scale * az);
-  return r2 < radius_ * radius_ ? Status::kInsideReferenceSphere : Status::kOk;
+  return finish(g, sums, r2, a);
 }
 
 template <int N>

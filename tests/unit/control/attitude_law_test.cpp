@@ -53,7 +53,8 @@ void bruteForceCheck(double alphaMaxDeg) {
   std::uniform_real_distribution<double> logMag(-6.0, 6.0);
   double worstBetter = 0.0;
   for (int k = 0; k < 1500; ++k) {
-    const Vec3 chi = Vec3(n01(rng), n01(rng), n01(rng)).normalized() * std::pow(10.0, logMag(rng));
+    const Vec3 direction = test::drawVec3(rng, n01).normalized();
+    const Vec3 chi = direction * std::pow(10.0, logMag(rng));
     AttitudeCommand cmd;
     const Status st = law.solve(chi, cmd);
     ASSERT_TRUE(st == Status::kOk || st == Status::kNoControlAuthority);
@@ -131,11 +132,14 @@ TEST(SrpAttitudeLaw, OptimalInputBeatsSunFacingAndSampledInputs) {
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> ua(0.0, 15.0 * kDegToRad), ub(-kPi, kPi);
   for (int k = 0; k < 2000; ++k) {
-    const Vec3 chi(n01(rng), n01(rng), n01(rng));
+    const Vec3 chi = test::drawVec3(rng, n01);
     AttitudeCommand cmd;
     const Status st = law.solve(chi, cmd);
     EXPECT_LE(cmd.jPerG0, law.costPerG0(chi, 0.0, 0.0) + 1e-14);
-    for (int s = 0; s < 20; ++s) EXPECT_LE(cmd.jPerG0, law.costPerG0(chi, ua(rng), ub(rng)) + 1e-14);
+    for (int s = 0; s < 20; ++s) {
+      const double alpha = ua(rng);
+      EXPECT_LE(cmd.jPerG0, law.costPerG0(chi, alpha, ub(rng)) + 1e-14);
+    }
     // Whenever some admissible attitude decreases V, the law does (V never increases by choice).
     if (st == Status::kOk) {
       EXPECT_LT(cmd.jPerG0, 0.0);

@@ -34,7 +34,7 @@ TEST(PolyhedronGravity, LaplacianIsGaussLawInsideAndZeroOutside) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int inside = 0, outside = 0;
   for (int k = 0; k < 400; ++k) {
-    const Vec3 p(400.0 * u(rng), 400.0 * u(rng), 400.0 * u(rng));
+    const Vec3 p = 400.0 * test::drawVec3(rng, u);
     const double q = std::pow(p.x() / 300.0, 2) + std::pow(p.y() / 250.0, 2) + std::pow(p.z() / 200.0, 2);
     if (std::abs(q - 1.0) < 0.1) continue;  // skip the shell between the mesh and the ellipsoid
     PolyhedronEvaluation e;

@@ -9,6 +9,7 @@
 
 #include "srpgnc/gravity/point_mass.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
+#include "sh_reference.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
@@ -37,7 +38,8 @@ Coeffs randomField(std::uint32_t seed, int degree) {
 Vec3 randomPoint(std::mt19937& rng, double rMin, double rMax) {
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u(rMin, rMax);
-  return Vec3(n01(rng), n01(rng), n01(rng)).normalized() * u(rng);
+  const Vec3 direction = test::drawVec3(rng, n01).normalized();
+  return direction * u(rng);
 }
 }  // namespace
 
@@ -175,35 +177,43 @@ TEST(ShGravity, StatusesAndBadConfiguration) {
   EXPECT_STREQ(g.configure(c).field, "C00");
 }
 
-TEST(ShGravity, FastKernelsMatchThePreviousKernel) {
-  // Oracle: the previous evaluator (per-order partial sums, accelerationReference), an
-  // independent arrangement of Eq. 3.33. Every path of the new kernel against it: the
-  // run-time-degree loop, the compile-time full-degree loop, and the AVX2 build where the CPU has
-  // it, over random points from 1 R to 20 R, the poles included, and several degrees.
+TEST(ShGravity, EveryKernelPathMatchesTheIndependentEvaluator) {
+  // Oracle: test::shAccelerationOracle (tests/support/sh_reference.hpp), the per-order partial
+  // sums of Eq. 3.33 over a full harmonic table, sharing no code with the kernel. Every path of
+  // the kernel against it (the run-time-degree loop, the compile-time full-degree loop, the
+  // dispatched one, and the AVX2 build where it exists and the CPU has it) over random points
+  // from 1 R to 20 R, the poles included, and several degrees; and the paths against each other
+  // to 1e-15 (the portable build runs the plain C++ kernel only).
   std::mt19937 rng(test::testSeed());
   double worst = 0.0;
   for (int degree : {0, 1, 2, 5, 15, 16}) {
     ShGravity<16> g;
-    ASSERT_TRUE(g.configure(randomField(7u + static_cast<std::uint32_t>(degree), degree)).ok());
+    const ShCoefficients<16> field = randomField(7u + static_cast<std::uint32_t>(degree), degree);
+    ASSERT_TRUE(g.configure(field).ok());
     std::vector<Vec3> points = {Vec3(0.0, 0.0, 600.0), Vec3(0.0, 0.0, -4000.0), Vec3(1e-9, 0.0, 900.0)};
     for (int k = 0; k < 300; ++k) points.push_back(randomPoint(rng, 290.0, 5800.0));
     for (const Vec3& r : points) {
-      Vec3 ref, a;
-      ASSERT_EQ(g.accelerationReference(r, ref), Status::kOk);
+      const Vec3 ref = test::shAccelerationOracle(field, r);
+      Vec3 plain;
+      ASSERT_EQ(ShGravity<16>::kernel(g, r, plain), Status::kOk);
       const auto check = [&](Status st, const Vec3& value, const char* path) {
         ASSERT_EQ(st, Status::kOk) << path;
         const double rel = (value - ref).norm() / ref.norm();
         worst = std::max(worst, rel);
         EXPECT_LT(rel, 1e-14) << path << " degree " << degree << " r " << r.transpose();
+        EXPECT_LT((value - plain).norm(), 1e-15 * plain.norm()) << path << " against the plain kernel";
       };
+      Vec3 a;
+      check(Status::kOk, plain, "run-time degree");
       check(g.acceleration(r, a), a, "dispatch");
-      check(ShGravity<16>::kernel(g, r, a), a, "run-time degree");
       if (degree == 16) check(ShGravity<16>::kernelFull(g, r, a), a, "compile-time degree");
+#if defined(SRPGNC_SH_AVX2_DISPATCH)
       __builtin_cpu_init();
       if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) check(shAccelerationAvx2(g, r, a), a, "avx2");
+#endif
     }
   }
-  std::printf("worst relative difference to the previous kernel: %.2e\n", worst);
+  std::printf("worst relative difference to the independent evaluator: %.2e\n", worst);
   // Unconfigured: a status and zeros, never a number with kOk.
   const ShGravity<16> none;
   Vec3 a = Vec3::Constant(1.0);

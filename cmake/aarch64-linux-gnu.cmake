@@ -1,0 +1,15 @@
+# Cross compile for 64-bit Arm Linux with Debian's g++-aarch64-linux-gnu; the test programs run
+# under qemu-user (tools/cross-check.sh).
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR aarch64)
+set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
+set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
+set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
+set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)  # Eigen is headers only: the host's copy serves
+find_program(SRPGNC_QEMU_AARCH64 qemu-aarch64)
+if(SRPGNC_QEMU_AARCH64)
+  set(CMAKE_CROSSCOMPILING_EMULATOR ${SRPGNC_QEMU_AARCH64} -L /usr/aarch64-linux-gnu)
+endif()

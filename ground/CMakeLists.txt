@@ -1,0 +1,7 @@
+# srpgnc::ground: the allocating ground tools of the flight core's models (polyhedron tables
+# from a mesh, mass properties, spherical harmonics from a shape). Eigen only: no SUNDIALS, no
+# YAML, no files.
+srpgnc_add_layer(ground SOURCES
+    src/polyhedron_model.cpp
+    src/shape_harmonics.cpp)
+target_link_libraries(srpgnc_ground PUBLIC srpgnc::srpgnc)
