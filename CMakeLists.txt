@@ -61,7 +61,7 @@ set(SRPGNC_PRODUCT_COMPILE_OPTIONS "" CACHE STRING "Compile options of the libra
 add_library(srpgnc_product_options INTERFACE)
 target_compile_options(srpgnc_product_options INTERFACE ${SRPGNC_PRODUCT_COMPILE_OPTIONS})
 
-# Warnings for every target of this project (STYLE.md).
+# Warnings for every target of this project (docs/conventions.md).
 add_library(srpgnc_warnings INTERFACE)
 target_compile_options(srpgnc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow
                        $<$<BOOL:${SRPGNC_WERROR}>:-Werror>
@@ -99,7 +99,7 @@ if(SRPGNC_PORTABLE)
 endif()
 set_target_properties(srpgnc PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The flight core must build without exceptions (STYLE.md); this object library proves it on
+# The flight core must build without exceptions (docs/conventions.md); this object library proves it on
 # every build that checks it (the Release leg of tools/test.sh; the sanitizer leg skips the
 # second compile of the core).
 option(SRPGNC_CHECK_NOEXCEPT "Compile the flight core again with -fno-exceptions -fno-rtti" ON)
@@ -203,6 +203,7 @@ install(FILES ${PROJECT_BINARY_DIR}/srpgncConfig.cmake ${PROJECT_BINARY_DIR}/srp
 set(CPACK_PACKAGE_NAME srpgnc)
 set(CPACK_PACKAGE_VENDOR "srpgnc")
 set(CPACK_PACKAGE_CONTACT "srpgnc developers")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "SRP-based orbit control GNC library and tools for small bodies")
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)

@@ -1,4 +1,4 @@
-// Controller kernels (issue 4): the attitude law alone and a full step() with each gain.
+// Controller kernels: the attitude law alone and a full step() with each gain.
 #include <benchmark/benchmark.h>
 
 #include "controller_fixture.hpp"
@@ -35,7 +35,7 @@ static void BM_ControllerStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ControllerStep)->Arg(0)->Arg(1);
 
-//! step() with each option of issue 13: 0 the paper's Q-law, 1 SRP-aware rates, 2 the escape
+//! step() with each controller option: 0 the paper's Q-law, 1 SRP-aware rates, 2 the escape
 //! guard in force (8 mm/s: apoapsis above 4 km). The deadband lives in the caller (ZeroOrderHold).
 static void BM_ControllerStepOptions(benchmark::State& state) {
   control::ControllerParams p = test::stationkeepingParams();

@@ -1,4 +1,4 @@
-// Dynamics kernels per call (issue 2): tide, SRP force, elements from Cartesian, B matrix.
+// Dynamics kernels per call: tide, SRP force, elements from Cartesian, B matrix.
 #include <benchmark/benchmark.h>
 
 #include "srpgnc/core/constants.hpp"

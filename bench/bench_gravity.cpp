@@ -1,4 +1,4 @@
-// Gravity kernels (issue 3): degree-16 spherical harmonics (acceleration, with gradient) and
+// Gravity kernels: degree-16 spherical harmonics (acceleration, with gradient) and
 // the polyhedron model, whose cost grows linearly with the number of faces.
 #include <benchmark/benchmark.h>
 

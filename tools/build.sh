@@ -4,7 +4,7 @@
 # usage: bash tools/build.sh [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSRPGNC_WERROR=ON ${SRPGNC_CMAKE_ARGS:-}
+cmake --preset release ${SRPGNC_CMAKE_ARGS:-}  # CMakePresets.json
 if [ $# -gt 0 ]; then
   cmake --build build --parallel "$(nproc)" --target "$@"
 else

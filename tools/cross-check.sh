@@ -17,10 +17,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq && $SUDO apt-get install -y -qq "${missing[@]}"
 fi
 start=$(date +%s)
-cmake -S . -B build-aarch64 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake \
-      -DCMAKE_BUILD_TYPE=Release -DSRPGNC_WERROR=ON -DSRPGNC_CORE_ONLY=ON -DSRPGNC_PORTABLE=ON \
-      -DSRPGNC_CHECK_NOEXCEPT=ON -DSRPGNC_PYTHON=OFF -DSRPGNC_GTEST_SOURCE_DIR=/usr/src/googletest > /dev/null
-cmake --build build-aarch64 --parallel "$(nproc)"
+cmake --preset aarch64 > /dev/null  # CMakePresets.json
+cmake --build --preset aarch64 --parallel "$(nproc)"
 file build-aarch64/bin/test_gravity | grep -q "ARM aarch64" || { echo "cross-check: not an aarch64 build"; exit 1; }
-ctest --test-dir build-aarch64 --output-on-failure --parallel "$(nproc)" --timeout 600
+ctest --preset aarch64 --parallel "$(nproc)"
 echo "cross-check: aarch64 core and ground unit tests passed under qemu in $(( $(date +%s) - start )) s"

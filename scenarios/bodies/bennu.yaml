@@ -1,5 +1,5 @@
 # (101955) Bennu as the paper models it (Oguri & McMahon, Table 1), with the heliocentric orbit
-# and the pole from the staged public data in ../shared/data/bennu (see third_party_notes.md).
+# and the pole from the staged public data in $SRPGNC_SHARED_DIR/data/bennu (see third_party_notes.md).
 name: Bennu
 # Paper Table 1: mu_sb = 4.0e-9 km^3/s^2 (the measured value is 4.89; the paper's is kept).
 mu_m3_per_s2: 4.0
@@ -19,7 +19,7 @@ pole:
   prime_meridian_epoch: "2000-01-01T12:00:00 TDB"
 heliocentric_orbit:
   # JPL Horizons, solution sb-101955-118 (Farnocchia et al. 2021), ecliptic and mean equinox of
-  # J2000, from ../shared/data/bennu/bennu_heliocentric_elements.txt.
+  # J2000, from $SRPGNC_SHARED_DIR/data/bennu/bennu_heliocentric_elements.txt.
   epoch: "2011-01-01T00:00:00 TDB"
   a_au: 1.1263910258948120
   e: 0.2037450762416414

@@ -1,6 +1,6 @@
 # S0 — no control: the spacecraft flies Sun-facing (alpha = 0).
 # Reproduces Oguri & McMahon, "Stationkeeping control", Fig. 5: with the +5 mm/s insertion error
-# the spacecraft escapes in about 8 days (DESIGN.md §7: osculating energy turns positive at
+# the spacecraft escapes in about 8 days (docs/design.md §7: osculating energy turns positive at
 # about 8.1 d). V is still computed (Q-law, Table 3) for the record.
 name: s0_uncontrolled
 description: "Paper S0: uncontrolled (Sun-facing), +5 mm/s insertion error: escapes in about 8 days (Fig. 5)"

@@ -30,8 +30,8 @@ initial_state:
 controller:
   type: constant
   k: [1, 1, 1, 1, 1]            # K = I5 (paper, "Simulation settings")
-  a_unit: km                    # the paper works in km (DESIGN.md §4)
-  element_origin: centre        # elements about the body centre (DESIGN.md §7 option)
+  a_unit: km                    # the paper works in km (docs/design.md §4)
+  element_origin: centre        # elements about the body centre (docs/design.md §7 option)
 control_period_s: 300
 integrator:
   method: erk_dp54

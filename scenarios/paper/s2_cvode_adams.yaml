@@ -36,7 +36,7 @@ controller:                     # Table 3
   b: 0.01
   rp_min_km: 0.283
   angle_derivative: exact       # sign(sin(x - x_r)): the exact gradient of the angle distance
-  element_origin: centre        # elements about the body centre (DESIGN.md §7 option)
+  element_origin: centre        # elements about the body centre (docs/design.md §7 option)
 control_period_s: 300
 integrator:
   method: cvode_adams

@@ -1,4 +1,4 @@
-# S2 variant — +4.9 mm/s: away from the stability boundary of DESIGN.md §7 the Q-law controller
+# S2 variant — +4.9 mm/s: away from the stability boundary of docs/design.md §7 the Q-law controller
 # keeps the spacecraft bound and converges whatever the two ambiguity options; this file uses the
 # exact angle-distance derivative and the shifted origin (the variant that escapes at +5.1 mm/s).
 name: s2_dv4p9_bound

@@ -1,5 +1,5 @@
 # S2 variant — +5.1 mm/s with the exact angle-distance derivative and elements about the shifted
-# origin: past the stability boundary of DESIGN.md §7 the spacecraft escapes.
+# origin: past the stability boundary of docs/design.md §7 the spacecraft escapes.
 name: s2_dv5p1_exact_shifted_escape
 description: "S2 variant: +5.1 mm/s, exact angle derivative, shifted origin: escapes"
 body: ../bodies/bennu.yaml

@@ -1,5 +1,5 @@
 # S2 variant — +5 mm/s with the exact angle-distance derivative and elements about the shifted
-# origin. DESIGN.md §7: an independent implementation escapes at about 18 d with this choice.
+# origin. docs/design.md §7: an independent implementation escapes at about 18 d with this choice.
 name: s2_exact_shifted
 description: "S2 variant: +5 mm/s, exact angle derivative, shifted origin (on the stability boundary)"
 body: ../bodies/bennu.yaml

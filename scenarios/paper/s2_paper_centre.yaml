@@ -1,6 +1,6 @@
 # S2 with the literal Eq. 15 angle derivative (d/dx of the angle distance = 1) and elements about
 # the body centre: the library's default before the capture study of docs/control.md chose the
-# exact derivative. Converges too (DESIGN.md §7), more slowly.
+# exact derivative. Converges too (docs/design.md §7), more slowly.
 name: s2_paper_centre
 description: "Paper S2, literal Eq. 15 derivative, elements about the centre: Q-law stationkeeping on the 2 km frozen terminator orbit, +5 mm/s insertion error (Figs. 7-9)"
 body: ../bodies/bennu.yaml
@@ -37,7 +37,7 @@ controller:                     # Table 3
   b: 0.01
   rp_min_km: 0.283
   angle_derivative: paper       # literal Eq. 15 (d/dx of the angle distance = 1)
-  element_origin: centre        # elements about the body centre (DESIGN.md §7 option)
+  element_origin: centre        # elements about the body centre (docs/design.md §7 option)
 control_period_s: 300
 integrator:
   method: erk_dp54

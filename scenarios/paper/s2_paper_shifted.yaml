@@ -1,6 +1,6 @@
 # S2 variant — the 16x16 field with the literal Eq. 15 derivative and elements about the shifted
 # origin: the option set that converges with point-mass gravity (s2_point_mass.yaml) stays bound
-# here but does not meet the orbit-mean convergence criterion in 35 days (DESIGN.md §7's
+# here but does not meet the orbit-mean convergence criterion in 35 days (docs/design.md §7's
 # stability boundary, tipped by the body's C20/C22).
 name: s2_paper_shifted
 description: "S2 variant: 16x16 field, literal Eq. 15 derivative, shifted origin: bound but not converged"

@@ -1,6 +1,6 @@
 # S2 variant — point-mass gravity for the body (tide and SRP kept), literal Eq. 15 derivative,
 # elements about the shifted origin: the setting of the independent implementation quoted in
-# DESIGN.md §7 and issue 5, which converges; with the 16x16 field the same options do not
+# docs/design.md §7, which converges; with the 16x16 field the same options do not
 # (s2_paper_shifted.yaml).
 name: s2_point_mass
 description: "S2 with point-mass body gravity (the independent implementation's setting): converges"

@@ -1,7 +1,7 @@
 # S2 — stationkeeping with the state-dependent (Q-law) gain.
 # Reproduces Oguri & McMahon, "Stationkeeping control", Figs. 7, 8 (right) and 9 (right):
 # +5 mm/s along +y_ACH at the reference periapsis, 35 days, Q-law gain of Table 3.
-# DESIGN.md §7: this case sits on a stability boundary. With the 16x16 field it converges with the
+# docs/design.md §7: this case sits on a stability boundary. With the 16x16 field it converges with the
 # exact angle derivative and the controller's elements about the body centre (the YAML default,
 # chosen by the capture study in docs/control.md) and with the literal Eq. 15 derivative about the
 # centre (s2_paper_centre.yaml); the literal derivative with the shifted origin converges only
@@ -43,7 +43,7 @@ controller:                     # Table 3
   b: 0.01
   rp_min_km: 0.283
   angle_derivative: exact       # sign(sin(x - x_r)): the exact gradient of the angle distance
-  element_origin: centre        # elements about the body centre (DESIGN.md §7 option)
+  element_origin: centre        # elements about the body centre (docs/design.md §7 option)
 control_period_s: 300
 integrator:
   method: erk_dp54

@@ -1,6 +1,6 @@
 # S3 — orbit transfer A (1.5 km) -> B (1.0 km), OSIRIS-REx-like spacecraft (Table 2), Q-law gain.
 # Reproduces Oguri & McMahon, "Orbit transfer", Figs. 10 and 12 (left): completes in about 10 days.
-# Orbits from Table 4; the controller uses the target orbit's x_offset (DESIGN.md §7).
+# Orbits from Table 4; the controller uses the target orbit's x_offset (docs/design.md §7).
 name: s3_transfer_osirisrex
 description: "Paper S3: transfer from frozen orbit A (1.5 km) to B (1.0 km), sigma = 1/74 (Figs. 10, 12 left)"
 body: ../bodies/bennu.yaml
@@ -41,7 +41,7 @@ controller:                     # Table 3
   b: 0.01
   rp_min_km: 0.283
   angle_derivative: paper       # literal Eq. 15 (d/dx of the angle distance = 1)
-  element_origin: centre        # elements about the body centre (DESIGN.md §7 option)
+  element_origin: centre        # elements about the body centre (docs/design.md §7 option)
 control_period_s: 300
 integrator:
   method: erk_dp54

@@ -41,7 +41,7 @@ controller:                     # Table 3
   b: 0.01
   rp_min_km: 0.283
   angle_derivative: paper       # literal Eq. 15 (d/dx of the angle distance = 1)
-  element_origin: centre        # elements about the body centre (DESIGN.md §7 option)
+  element_origin: centre        # elements about the body centre (docs/design.md §7 option)
 control_period_s: 300
 integrator:
   method: erk_dp54

@@ -23,7 +23,9 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
   s.V = now.V;
   // Control part of dV/dt at this state under the command in force (truth SRP of the held attitude).
   const double d = dynamics.at(t).sun.d;
-  s.vDotControl = -now.chi_ACH.dot(dynamics.srp().accelerationACH(held.alpha, held.beta, d));
+  s.vDotControl = held.mode == control::ControlMode::kEscapeGuard
+                      ? 0.0  // V is not steered in the guard (its chi is -v, not a gradient of V)
+                      : -now.chi_ACH.dot(dynamics.srp().accelerationACH(held.alpha, held.beta, d));
   s.dSun = d;
   s.g0 = now.g0;
   s.energy = 0.5 * s.v_SA_ACH.squaredNorm() - dynamics.mu() / s.r_SA_ACH.norm();

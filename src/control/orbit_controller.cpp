@@ -91,7 +91,7 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
       if (st == Status::kNonFinite) return st;
       out.alpha = cmd.alpha;
       out.beta = cmd.beta;
-      out.vDotControl = cmd.jPerG0 * out.g0;  // [m^2/s^3] here: dE/dt of the command
+      // No Lyapunov function is steered here: V and vDotControl stay 0 (the mode says so).
       attitudeFrames(cmd.alpha, cmd.beta, out);
       out.a_srp_ACH = srp_.accelerationACH(cmd.alpha, cmd.beta, in.sun.d);
       return st;

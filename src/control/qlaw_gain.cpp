@@ -195,7 +195,7 @@ Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
                                                                      : rates(in.x, in.g0, in.mu, q.b, rt);
   if (rateStatus != Status::kOk) return rateStatus;
 
-  // Scaled distances x^_j = d_j / xdot~_j and Eq. 15's first line (DESIGN.md §4 correction).
+  // Scaled distances x^_j = d_j / xdot~_j and Eq. 15's first line (docs/design.md §4 correction).
   Vec5 xh, dxh;
   for (int j = 0; j < 5; ++j) {
     const double rate = rt.xdotMax(j);
@@ -203,7 +203,7 @@ Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
     dxh(j) = dd(j) / rate - d(j) / (rate * rate) * rt.dXdotMaxDx(j);
   }
 
-  // S_a (Eq. 11) and its derivative with the chain factor 1/(m a_r) (DESIGN.md §4).
+  // S_a (Eq. 11) and its derivative with the chain factor 1/(m a_r) (docs/design.md §4).
   const double aRef = in.xRef(kA);
   const double u = (in.x(kA) - aRef) / (q.m * aRef);
   const double un = std::pow(u, q.n);

@@ -60,12 +60,12 @@ Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu, OrbitalEle
   return Status::kOk;
 }
 
-Mat3 dcmRtnFromElements(const OrbitalElements& el) noexcept {
-  return dcmRtnFromAngles(std::cos(el.omega + el.f), std::sin(el.omega + el.f), std::cos(el.i), std::sin(el.i),
+Mat3 dcmSchFromElements(const OrbitalElements& el) noexcept {
+  return dcmSchFromAngles(std::cos(el.omega + el.f), std::sin(el.omega + el.f), std::cos(el.i), std::sin(el.i),
                           std::cos(el.raan), std::sin(el.raan));
 }
 
-Mat3 dcmRtnFromAngles(double ct, double st, double ci, double si, double cO, double sO) noexcept {
+Mat3 dcmSchFromAngles(double ct, double st, double ci, double si, double cO, double sO) noexcept {
   // R3(theta) R1(i) R3(raan) multiplied out (rows: r, theta, h).
   Mat3 m;
   m << cO * ct - sO * st * ci, sO * ct + cO * st * ci, st * si,
@@ -87,10 +87,10 @@ Status cartesianFromElements(const OrbitalElements& el, double mu, Vec3& r, Vec3
   if (!(p > 0.0) || el.e < 0.0 || !(denom > 0.0) || !(mu > 0.0)) return Status::kInvalidParameter;
   const double rMag = p / denom;
   const double vScale = std::sqrt(mu / p);
-  // In RTN: r = (r, 0, 0), v = sqrt(mu/p) (e sin f, 1 + e cos f, 0).
-  const Mat3 dcm_X_RTN = dcmRtnFromElements(el).transpose();
-  r = dcm_X_RTN * Vec3(rMag, 0.0, 0.0);
-  v = dcm_X_RTN * Vec3(vScale * el.e * sf, vScale * denom, 0.0);
+  // In SCH: r = (r, 0, 0), v = sqrt(mu/p) (e sin f, 1 + e cos f, 0).
+  const Mat3 dcm_X_SCH = dcmSchFromElements(el).transpose();
+  r = dcm_X_SCH * Vec3(rMag, 0.0, 0.0);
+  v = dcm_X_SCH * Vec3(vScale * el.e * sf, vScale * denom, 0.0);
   return Status::kOk;
 }
 

@@ -7,7 +7,7 @@ namespace srpgnc::orbit {
 namespace {
 
 //! B^SCH and the trigonometric values it shares with dcm_SCH_X.
-Status fillRtn(const OrbitalElements& el, double mu, Mat53& B, double& ct, double& st, double& ci,
+Status fillSch(const OrbitalElements& el, double mu, Mat53& B, double& ct, double& st, double& ci,
                double& sinI) noexcept {
   B.setZero();
   const double p = el.p > 0.0 ? el.p : semiLatusRectum(el.a, el.e);
@@ -41,20 +41,20 @@ Status fillRtn(const OrbitalElements& el, double mu, Mat53& B, double& ct, doubl
 
 }  // namespace
 
-Status gaussMatrixRtn(const OrbitalElements& el, double mu, Mat53& B_SCH) noexcept {
+Status gaussMatrixSch(const OrbitalElements& el, double mu, Mat53& B_SCH) noexcept {
   double ct = 0.0, st = 0.0, ci = 0.0, si = 0.0;
-  return fillRtn(el, mu, B_SCH, ct, st, ci, si);
+  return fillSch(el, mu, B_SCH, ct, st, ci, si);
 }
 
 Status gaussMatrixAch(const OrbitalElements& el, double mu, Mat53& B_ACH) noexcept {
   Mat53 B_SCH;
   double ct = 0.0, st = 0.0, ci = 0.0, si = 0.0;
-  const Status status = fillRtn(el, mu, B_SCH, ct, st, ci, si);
+  const Status status = fillSch(el, mu, B_SCH, ct, st, ci, si);
   if (status != Status::kOk) {
     B_ACH.setZero();
     return status;
   }
-  B_ACH = B_SCH * dcmRtnFromAngles(ct, st, ci, si, std::cos(el.raan), std::sin(el.raan));
+  B_ACH = B_SCH * dcmSchFromAngles(ct, st, ci, si, std::cos(el.raan), std::sin(el.raan));
   return status;
 }
 

@@ -106,7 +106,7 @@ TEST(GravityFields, BennuSeriesAgainstPolyhedron) {
     EXPECT_LT(table[8][static_cast<std::size_t>(j)], table[2][static_cast<std::size_t>(j)]);
     EXPECT_LT(table[2][static_cast<std::size_t>(j)], table[0][static_cast<std::size_t>(j)]);
   }
-  EXPECT_LT(table[16][1], 1e-6);  // the bound at r >= 2 R
+  EXPECT_LT(table[16][1], 1e-6);  // the field's stated accuracy at r >= 2 R (docs/gravity.md)
   EXPECT_LT(table[16][2], 1e-6);
 }
 

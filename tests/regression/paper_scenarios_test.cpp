@@ -1,10 +1,10 @@
 // The paper's scenarios end to end, each checking its claim. Oracles: the paper's statements
 // (S0 escapes in ~8 d; S1 bound, not converged; S2 converges "almost perfectly"; S3 completes in
-// ~10 d; S4 in ~5 d) and the independent point-mass implementation quoted in DESIGN.md §7 (S0
+// ~10 d; S4 in ~5 d) and the independent point-mass implementation quoted in docs/design.md §7 (S0
 // energy positive at ~8.1 d; +5.0 mm/s exact/shifted escapes at ~18 d; +4.9 bound; +5.1
 // exact/shifted escapes; elements about the centre stay bound and converge; S3/S4 converged at
 // ~10 d / ~5.5 d, which matches our "confirmed" time: window start plus two orbits).
-// Convergence is always judged about the reference orbit's own origin (DESIGN.md §7). On every
+// Convergence is always judged about the reference orbit's own origin (docs/design.md §7). On every
 // row of every run: alpha <= alpha_max and all values finite (the loop's own contract).
 #include <gtest/gtest.h>
 
@@ -105,7 +105,7 @@ TEST(PaperScenarios, S2QlawConvergesWithTheSixteenBySixteenField) {
 }
 
 TEST(PaperScenarios, S2LiteralDerivativeAboutTheCentreConvergesToo) {
-  // DESIGN.md §7: elements about the centre converge with either derivative.
+  // docs/design.md §7: elements about the centre converge with either derivative.
   const ScenarioRun r = run("s2_paper_centre.yaml");
   EXPECT_TRUE(r.r.events.empty());
   ASSERT_TRUE(r.c().converged);
@@ -114,7 +114,7 @@ TEST(PaperScenarios, S2LiteralDerivativeAboutTheCentreConvergesToo) {
 }
 
 TEST(PaperScenarios, ConvergenceVerdictDoesNotDependOnTheControllerOrigin) {
-  // DESIGN.md §7: the verdict is judged about the reference origin. Oracle: a and e of
+  // docs/design.md §7: the verdict is judged about the reference origin. Oracle: a and e of
   // r - x_offset x_ACH from the closed forms (vis-viva a = 1 / (2/r - v^2/mu), the eccentricity
   // vector e = ((v^2 - mu/r) r - (r.v) v) / mu), written here apart from the library's
   // conversion. With the controller's elements about the shifted origin they are also the
@@ -138,7 +138,7 @@ TEST(PaperScenarios, ConvergenceVerdictDoesNotDependOnTheControllerOrigin) {
 
 TEST(PaperScenarios, S2PointMassConvergesAsTheIndependentImplementation) {
   // Oracle: the independent implementation stays bound and converges with elements about the
-  // centre (DESIGN.md §7); the strict criterion and the five final errors say how well.
+  // centre (docs/design.md §7); the strict criterion and the five final errors say how well.
   const ScenarioRun r = run("s2_point_mass.yaml");
   EXPECT_TRUE(r.r.events.empty());
   ASSERT_TRUE(r.c().converged);
@@ -183,7 +183,7 @@ TEST(PaperScenarios, S4TransferHayabusaCompletesInAboutFiveDays) {
 }
 
 TEST(PaperScenarios, TransfersHoldTheTargetAfterwardsWithTheExactDerivative) {
-  // Issue 13, option 6: the same law keeps a completed transfer on its target, no new scenario.
+  // Holding a target: the same law keeps a completed transfer on its target, no new scenario.
   // Oracle: every one-orbit mean of the samples' elements about the reference origin after the
   // confirmed convergence, recomputed here, is inside the criterion (50 m, 0.01) to the end of
   // the 35 days. With the literal derivative (the paper scenario) S3's e wanders to 0.09.

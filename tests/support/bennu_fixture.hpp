@@ -1,6 +1,6 @@
 #pragma once
 // Bennu's heliocentric orbit from the JPL Horizons elements staged in
-// ../shared/data/bennu/bennu_heliocentric_elements.txt (epoch JD 2455562.5 TDB, ecliptic J2000),
+// $SRPGNC_SHARED_DIR/data/bennu/bennu_heliocentric_elements.txt (epoch JD 2455562.5 TDB, ecliptic J2000),
 // shared by the tests that need a real ephemeris without reading files.
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"

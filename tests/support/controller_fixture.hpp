@@ -1,5 +1,5 @@
 #pragma once
-// The paper's stationkeeping setup (DESIGN.md §7) as controller parameters and input, shared by
+// The paper's stationkeeping setup (docs/design.md §7) as controller parameters and input, shared by
 // the controller tests and benchmarks.
 #include <cmath>
 

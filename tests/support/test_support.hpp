@@ -53,7 +53,7 @@ inline std::uint32_t testSeed() {
 
 //! Repository source directory (for scenarios/ and data/).
 inline std::filesystem::path sourceDir() { return SRPGNC_SOURCE_DIR; }
-//! ../shared reference folder; tests that need it call GTEST_SKIP when it is absent.
+//! The reference folder (CMake SRPGNC_SHARED_DIR: the paper, shape data with provenance); tests that need it call GTEST_SKIP when it is absent.
 inline std::filesystem::path sharedDir() { return SRPGNC_SHARED_DIR; }
 inline bool sharedAvailable() { return std::filesystem::exists(sharedDir() / "DESIGN.md"); }
 
@@ -75,6 +75,6 @@ inline std::string s2ScenarioText(double days) {
 #define SRPGNC_REQUIRE_SHARED()                                                                         \
   do {                                                                                                  \
     if (!::srpgnc::test::sharedAvailable())                                                             \
-      GTEST_SKIP() << "../shared not found at " << ::srpgnc::test::sharedDir()                          \
+      GTEST_SKIP() << "reference folder (SRPGNC_SHARED_DIR) not found at " << ::srpgnc::test::sharedDir()                          \
                    << " (set -DSRPGNC_SHARED_DIR=...); this test needs its reference data";              \
   } while (0)

@@ -1,5 +1,5 @@
 #pragma once
-//! The closed-form optimal SRP attitude (paper Eq. 9, corrected as DESIGN.md §3): minimise
+//! The closed-form optimal SRP attitude (paper Eq. 9, corrected as docs/design.md §3): minimise
 //! J = -chi . g(alpha, beta) over alpha in [0, alpha_max], beta in [0, 2 pi).
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/status.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 //! Constant diagonal gain V = 1/2 dx^T K dx (paper's K = I5 case). The semi-major-axis unit is
-//! explicit because it changes the law (DESIGN.md §4: the paper works in km).
+//! explicit because it changes the law (docs/design.md §4: the paper works in km).
 #include <array>
 
 #include "srpgnc/control/gain.hpp"

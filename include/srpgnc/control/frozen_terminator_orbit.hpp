@@ -1,5 +1,5 @@
 #pragma once
-//! Frozen terminator orbits with the shifted origin (paper Eqs. 21-22, DESIGN.md §5).
+//! Frozen terminator orbits with the shifted origin (paper Eqs. 21-22, docs/design.md §5).
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/enum_table.hpp"
 #include "srpgnc/core/status.hpp"
@@ -41,7 +41,7 @@ class FrozenTerminatorOrbit {
   //! [m] Eq. 22 for a given (a, e_r), e.g. the tabulated e_r of the paper.
   [[nodiscard]] static double xOffset(double a, double e, double g0, double coefficientSum, double mu) noexcept;
 
-  //! Reference elements of the terminator geometry (DESIGN.md §5): orbit normal along +x_ACH,
+  //! Reference elements of the terminator geometry (docs/design.md §5): orbit normal along +x_ACH,
   //! periapsis toward -z_ACH.
   [[nodiscard]] static orbit::OrbitalElements terminatorElements(double a, double e) noexcept;
 };

@@ -20,7 +20,7 @@ namespace srpgnc::control {
 enum class GainKind { kConstant, kQlaw };
 inline constexpr std::array<EnumName<GainKind>, 2> kGainKindNames{{{GainKind::kConstant, "constant"}, {GainKind::kQlaw, "qlaw"}}};
 
-//! Origin of the controller's osculating elements (DESIGN.md §2, §7). No default: kUnset makes
+//! Origin of the controller's osculating elements (docs/design.md §2, §7). No default: kUnset makes
 //! configure() fail with the field named.
 enum class ElementOrigin {
   kUnset,    //!< not chosen: configure() fails
@@ -75,7 +75,7 @@ struct ControllerOutput {
   Eigen::Quaterniond quat_ACH_P = Eigen::Quaterniond::Identity();  //!< rotation matrix = dcm_ACH_P
   Vec3 chi_ACH = Vec3::Zero();                  //!< steering vector the command was computed from
   double V = 0.0;                               //!< Lyapunov function value
-  double vDotControl = 0.0;                     //!< [V/s] control part of dV/dt at the command
+  double vDotControl = 0.0;                     //!< [V/s] control part of dV/dt at the command (0 in kEscapeGuard)
   double g0 = 0.0;                              //!< [m/s^2] sigma P(d)
   orbit::OrbitalElements elements{};            //!< osculating elements about the controller origin
   Status elementsStatus = Status::kOk;          //!< classification of those elements

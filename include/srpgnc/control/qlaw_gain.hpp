@@ -1,5 +1,5 @@
 #pragma once
-//! State-dependent Q-law gain (paper Eqs. 10-20 with the corrections of DESIGN.md §4).
+//! State-dependent Q-law gain (paper Eqs. 10-20 with the corrections of docs/design.md §4).
 #include <array>
 
 #include "srpgnc/control/attitude_law.hpp"
@@ -8,7 +8,7 @@
 
 namespace srpgnc::control {
 
-//! Derivative of the angle distance arccos(cos(x - x_r)) used in Eq. 15 (DESIGN.md §4, §7).
+//! Derivative of the angle distance arccos(cos(x - x_r)) used in Eq. 15 (docs/design.md §4, §7).
 //! No default: kUnset makes configure() fail with the field named (docs/control.md says why the
 //! choice matters and which one the measurements support).
 enum class AngleDistanceDerivative {

@@ -1,5 +1,5 @@
 #pragma once
-//! Compile-time capacities of the fixed-allocation library (STYLE.md: one header).
+//! Compile-time capacities of the fixed-allocation library (docs/conventions.md: one header).
 
 namespace srpgnc {
 

@@ -15,7 +15,7 @@ inline constexpr double kSpeedOfLightPaper = 2.998e8;
 inline constexpr double kSunEarthDistancePaper = 1.496e11;
 //! [m] astronomical unit (IAU 2012 Resolution B2, exact).
 inline constexpr double kAstronomicalUnit = 1.495978707e11;
-//! [m^3/s^2] heliocentric gravitational parameter (DE430/IERS 2010, as DESIGN.md §6 fixes).
+//! [m^3/s^2] heliocentric gravitational parameter (DE430/IERS 2010, as docs/design.md §6 fixes).
 inline constexpr double kMuSun = 1.32712440018e20;
 //! [m^3/(kg s^2)] Newtonian constant of gravitation (CODATA 2018).
 inline constexpr double kGravitationalConstant = 6.67430e-11;

@@ -1,5 +1,5 @@
 #pragma once
-//! One status enum for every off-nominal condition the library reports (STYLE.md: statuses for
+//! One status enum for every off-nominal condition the library reports (docs/conventions.md: statuses for
 //! data that can really happen, asserts for programmer errors).
 #include <cstdint>
 

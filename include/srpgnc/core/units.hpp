@@ -1,5 +1,5 @@
 #pragma once
-//! Unit conversions at the edges (STYLE.md: SI inside, units in the names outside, converted
+//! Unit conversions at the edges (docs/conventions.md: SI inside, units in the names outside, converted
 //! once by named functions). Every YAML key, CSV column and CLI option with a non-SI unit goes
 //! through one of these.
 #include "srpgnc/core/constants.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 //! Two-body heliocentric orbit of the small body from osculating elements at an epoch
-//! (ecliptic and equinox of J2000, the frame N of DESIGN.md §1).
+//! (ecliptic and equinox of J2000, the frame N of docs/design.md §1).
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-//! Asteroid-Centered Hill frame (DESIGN.md §1): x = Sun->asteroid, z = heliocentric orbit normal,
+//! Asteroid-Centered Hill frame (docs/design.md §1): x = Sun->asteroid, z = heliocentric orbit normal,
 //! y = z x x. It rotates at the true-anomaly rate fdot_sb about z.
 #include "srpgnc/core/types.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 //! Asteroid-Centered Asteroid-Fixed frame (ACAF): spins at a constant rate about its z axis (the
 //! pole). The orientation is computed exactly from the spin angle W = W0 + rate (t - t0) at each
-//! call (DESIGN.md §1), never extrapolated.
+//! call (docs/design.md §1), never extrapolated.
 #include "srpgnc/core/enum_table.hpp"
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-//! Osculating Keplerian elements <-> Cartesian state about a point (DESIGN.md §2). The frame of
+//! Osculating Keplerian elements <-> Cartesian state about a point (docs/design.md §2). The frame of
 //! the angles is the frame of the Cartesian vectors (ACH axes in the controller).
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"
@@ -38,11 +38,11 @@ struct OrbitalElements {
 //! Semi-latus rectum from a and e (for building elements by hand).
 [[nodiscard]] inline double semiLatusRectum(double a, double e) noexcept { return a * (1.0 - e * e); }
 
-//! [-] DCM from the frame of the elements to the orbit's RTN frame (SCH: r, theta = h x r, h):
+//! [-] DCM from the frame of the elements to the orbit's SCH frame (r, theta = h x r, h):
 //! dcm_SCH_X = R3(omega + f) R1(i) R3(raan).
-[[nodiscard]] Mat3 dcmRtnFromElements(const OrbitalElements& el) noexcept;
+[[nodiscard]] Mat3 dcmSchFromElements(const OrbitalElements& el) noexcept;
 //! The same from the cosines and sines of theta = omega + f, i and raan (no trigonometry).
-[[nodiscard]] Mat3 dcmRtnFromAngles(double cosTheta, double sinTheta, double cosI, double sinI, double cosRaan,
+[[nodiscard]] Mat3 dcmSchFromAngles(double cosTheta, double sinTheta, double cosI, double sinI, double cosRaan,
                                     double sinRaan) noexcept;
 
 }  // namespace srpgnc::orbit

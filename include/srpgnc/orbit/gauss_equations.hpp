@@ -1,6 +1,6 @@
 #pragma once
 //! Gauss variational equations for (a, e, i, omega, raan) (paper Eqs. 5-6 with the 1/sqrt(mu)
-//! restored, DESIGN.md §2; Vallado 2013 §9.3, Battin 1999 §10.4).
+//! restored, docs/design.md §2; Vallado 2013 §9.3, Battin 1999 §10.4).
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/math.hpp"
 #include "srpgnc/core/types.hpp"
@@ -24,7 +24,7 @@ enum ElementIndex : int { kA = 0, kE = 1, kI = 2, kOmega = 3, kRaan = 4 };
 //! (r, theta, h) components [m/s^2]. Units of the rows: a [s], e [s/m], angles [s/m].
 //! kSingularElements (and B = 0) when e < kCircularEccentricity, sin i < kEquatorialSinInclination,
 //! e >= 1 or p <= 0: B is unbounded there.
-[[nodiscard]] Status gaussMatrixRtn(const OrbitalElements& el, double mu, Mat53& B_SCH) noexcept;
+[[nodiscard]] Status gaussMatrixSch(const OrbitalElements& el, double mu, Mat53& B_SCH) noexcept;
 
 //! B^ACH = B^SCH dcm_SCH_ACH for elements whose angles are in ACH axes (Eq. 5).
 [[nodiscard]] Status gaussMatrixAch(const OrbitalElements& el, double mu, Mat53& B_ACH) noexcept;

@@ -1,6 +1,6 @@
 #pragma once
 //! Optical SRP force model of a flat panel (paper Eqs. 1-4), attitude by pitch alpha and clock
-//! beta in ACH axes, sunlight along +x_ACH (DESIGN.md §1).
+//! beta in ACH axes, sunlight along +x_ACH (docs/design.md §1).
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"

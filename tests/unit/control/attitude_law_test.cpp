@@ -1,6 +1,6 @@
 // Oracles: a brute-force grid over (alpha, beta) (the law must be at least as good as every
 // grid point and within the grid's resolution error of the best one); limiting cases (chi = 0,
-// chi along x); the closed-form reasoning of DESIGN.md §3 (for strongly negative chi_x with
+// chi along x); the closed-form reasoning of docs/design.md §3 (for strongly negative chi_x with
 // alpha_max = 90 deg the best attitude is alpha = pi/2, where Eq. 9's stationary point would
 // increase V).
 #include <gtest/gtest.h>
@@ -93,7 +93,7 @@ TEST(SrpAttitudeLaw, StronglyNegativeChiXWithNinetyDegreesTurnsEdgeOn) {
   EXPECT_EQ(law.solve(chi, cmd), Status::kNoControlAuthority);
   EXPECT_DOUBLE_EQ(cmd.alpha, 0.5 * kPi);
   EXPECT_NEAR(cmd.jPerG0, 0.0, 1e-15);
-  // DESIGN.md §3: Eq. 9's single Newton step alone lands on an interior point that increases V.
+  // docs/design.md §3: Eq. 9's single Newton step alone lands on an interior point that increases V.
   const double k = chi.x() / std::hypot(chi.y(), chi.z());
   const double alpha0 = std::atan(0.25 * (-3.0 * k + std::sqrt(8.0 + 9.0 * k * k)));
   EXPECT_GT(law.costPerG0(chi, alpha0, cmd.beta), 0.0);

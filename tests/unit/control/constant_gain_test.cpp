@@ -1,5 +1,5 @@
 // Oracles: the closed form V = 1/2 dx^T K dx and its gradient (central differences), and the
-// unit dependence DESIGN.md §4 warns about (km vs m changes the law).
+// unit dependence docs/design.md §4 warns about (km vs m changes the law).
 #include <gtest/gtest.h>
 
 #include "srpgnc/control/constant_gain.hpp"

@@ -1,5 +1,5 @@
 // Oracle: the paper's Table 4 and the 2 km reference orbit (e_r = 0.0707, x_offset ~ 168 m),
-// reproduced to the printed digits by the paper-matching form of Eq. 21 (DESIGN.md §5), and the
+// reproduced to the printed digits by the paper-matching form of Eq. 21 (docs/design.md §5), and the
 // printed form's 2.1 % offset.
 #include <gtest/gtest.h>
 
@@ -65,7 +65,7 @@ TEST(FrozenTerminatorOrbit, OffsetAndGeometryAtTwoKilometres) {
   EXPECT_DOUBLE_EQ(d.elements.raan, 0.5 * kPi);
   // Eq. 22 against published numbers instead of the same formula: the paper's stationkeeping
   // state (reference periapsis + 5 mm/s along y_ACH) has, about the body centre, a = 2.707 km,
-  // e = 0.3107, i = 1.4807 rad (DESIGN.md §7, independent implementation; paper: 2.71, 0.311);
+  // e = 0.3107, i = 1.4807 rad (docs/design.md §7, independent implementation; paper: 2.71, 0.311);
   // the periapsis sits x_offset from the centre, so these hold only with the right x_offset.
   const FrozenOrbitParams p = bennuDesign(2.0, 1.0 / 74.0, FrozenEccentricityForm::kPaperMatching);
   const double xOffset = FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, p.g0, p.coefficientSum, 4.0);
@@ -75,7 +75,7 @@ TEST(FrozenTerminatorOrbit, OffsetAndGeometryAtTwoKilometres) {
   ASSERT_EQ(orbit::elementsFromCartesian(r + Vec3(xOffset, 0.0, 0.0), v + Vec3(0.0, 0.005, 0.0), 4.0, centre), Status::kOk);
   EXPECT_NEAR(centre.a, 2707.0, 0.5);
   EXPECT_NEAR(centre.e, 0.3107, 5e-5);
-  EXPECT_NEAR(centre.i, 1.4807, 1e-4);  // printed to 4 digits; our g0 is 0.14 % low (DESIGN.md §3): 1.48078
+  EXPECT_NEAR(centre.i, 1.4807, 1e-4);  // printed to 4 digits; our g0 is 0.14 % low (docs/design.md §3): 1.48078
   // Scaling of Eq. 22 (limiting behaviour, not the formula): x_offset is linear in g0 and in
   // C1 + C2 + C3, inversely proportional to mu, and vanishes without SRP.
   EXPECT_NEAR(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, 2.0 * p.g0, p.coefficientSum, 4.0), 2.0 * xOffset, 1e-12 * xOffset);

@@ -107,7 +107,7 @@ TEST(OrbitController, CentreOriginUsesElementsAboutTheCentre) {
   ASSERT_TRUE(ctrl.configure(p).ok());
   ControllerOutput out;
   ASSERT_EQ(ctrl.step(test::stationkeepingInput(), out), Status::kOk);
-  // DESIGN.md §7: about the centre a = 2.707 km, e = 0.3107.
+  // docs/design.md §7: about the centre a = 2.707 km, e = 0.3107.
   EXPECT_NEAR(out.elements.a, 2707.0, 1.0);
   EXPECT_NEAR(out.elements.e, 0.3107, 0.0002);
 }
@@ -230,6 +230,7 @@ TEST(OrbitController, EscapeGuardSwitchesOnTheApoapsisAndRemovesEnergyFastest) {
       continue;
     }
     EXPECT_EQ(out.mode, control::ControlMode::kEscapeGuard);
+    EXPECT_EQ(out.vDotControl, 0.0);  // one meaning, dV/dt: no V is steered in the guard
     EXPECT_NEAR(out.energy, 0.5 * v.squaredNorm() - p.mu / r.norm(), 1e-18);
     const double dEdt = v.dot(out.a_srp_ACH);
     double best = 1e300;

@@ -67,7 +67,7 @@ double maxOverTrueAnomaly(const Vec5& x, int row, bool inPlane) {
   for (int k = 0; k < 200000; ++k) {
     OrbitalElements el{x(kA), x(kE), x(kI), x(kOmega), x(kRaan), kTwoPi * k / 200000.0, 0.0};
     Mat53 B;
-    EXPECT_EQ(gaussMatrixRtn(el, kMu, B), Status::kOk);
+    EXPECT_EQ(gaussMatrixSch(el, kMu, B), Status::kOk);
     const double v = inPlane ? std::hypot(B(row, 0), B(row, 1)) : std::abs(B(row, 2));
     best = std::max(best, v);
   }

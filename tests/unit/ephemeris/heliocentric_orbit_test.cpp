@@ -57,7 +57,7 @@ TEST(HeliocentricOrbit, PerihelionDistanceMatchesHorizonsQ) {
 }
 
 TEST(HeliocentricOrbit, BennuAtPaperEpoch) {
-  // DESIGN.md §3: two-body propagation of the 2011 Horizons elements gives d = 0.8971 au at
+  // docs/design.md §3: two-body propagation of the 2011 Horizons elements gives d = 0.8971 au at
   // 2025-01-01T00:00 TDB (3 deg before perihelion).
   HeliocentricOrbit orbit;
   ASSERT_TRUE(orbit.configure(bennuHorizons2011()).ok());

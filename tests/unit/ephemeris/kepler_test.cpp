@@ -10,7 +10,7 @@
 using namespace srpgnc;
 using namespace srpgnc::ephemeris;
 
-//! Round-trip tolerance of the issue: 1e-14 rad (a few ulp of pi).
+//! Round-trip tolerance: 1e-14 rad (a few ulp of pi).
 constexpr double kRoundTripTol = 1e-14;
 
 TEST(Kepler, MeanToEccentricRoundTripOverEccentricities) {

@@ -1,4 +1,4 @@
-// Oracles: the definition of ACH (DESIGN.md §1: x = Sun->asteroid, z = orbit normal), DCM
+// Oracles: the definition of ACH (docs/design.md §1: x = Sun->asteroid, z = orbit normal), DCM
 // properties (orthonormal, det = +1), and central finite differences of the DCM for the
 // angular velocity (dC/dt = -[omega x] C with omega in the target frame).
 #include <gtest/gtest.h>

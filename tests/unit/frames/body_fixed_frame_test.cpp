@@ -1,7 +1,7 @@
 // Oracles: the IAU pole convention (the pole's RA/Dec recovered from the DCM after undoing the
 // obliquity rotation), Bennu's known obliquity to its orbit (177.5 deg, shared/data/README.md),
 // the spin angle definition W = W0 + rate t, and the limiting case that a point-mass field is
-// the same whatever the spin (DESIGN.md §1).
+// the same whatever the spin (docs/design.md §1).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Oracles: DESIGN.md §3 (independent implementation: Bennu at 2025-01-01 TDB is at 0.8971 au and
+// Oracles: docs/design.md §3 (independent implementation: Bennu at 2025-01-01 TDB is at 0.8971 au and
 // g0 = 7.651e-8 m/s^2 for sigma = 1/74; the paper prints 7.661e-8, 0.14 % higher) and the
 // error-message rules of the app layer, one test per rule.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Oracle: the CLI prints the same environment numbers as the library (DESIGN.md §3 values), and
+// Oracle: the CLI prints the same environment numbers as the library (docs/design.md §3 values), and
 // maps bad input to exit code 2 with a message naming the problem.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-// Oracle: the bad-input contract of the scenario files (issue 5, one test per rule): YAML syntax
+// Oracle: the bad-input contract of the scenario files (one test per rule): YAML syntax
 // errors give file:line:column; unknown keys are named with the nearest valid key; missing keys,
 // wrong types, out-of-range values and missing files are one-line errors naming file, key and
 // value. And: an orbit that hits the body is a recorded event, not a crash.

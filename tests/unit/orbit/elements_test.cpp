@@ -1,6 +1,6 @@
 // Oracles: round trips Cartesian -> elements -> Cartesian over random orbits; the conservation
 // laws behind the elements (vis-viva, |h| = sqrt(mu p)); the stationkeeping initial state of
-// DESIGN.md §7, whose elements about the centre an independent implementation gives as
+// docs/design.md §7, whose elements about the centre an independent implementation gives as
 // a = 2.707 km, e = 0.3107, i = 1.4807 rad; and limiting cases for each singular class.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 using namespace srpgnc;
 using namespace srpgnc::orbit;
 
-//! Round-trip tolerance of the issue: 1e-12 relative.
+//! Round-trip tolerance: 1e-12 relative (a few thousand ulp through the trigonometry).
 constexpr double kRoundTripRel = 1e-12;
 
 TEST(Elements, CartesianRoundTripOverRandomOrbits) {
@@ -57,7 +57,7 @@ TEST(Elements, VisVivaAndAngularMomentum) {
 }
 
 TEST(Elements, StationkeepingInitialStateAboutTheCentre) {
-  // Reference orbit about the shifted origin: a = 2 km, e = 0.0707, x_offset = 168 m (DESIGN.md
+  // Reference orbit about the shifted origin: a = 2 km, e = 0.0707, x_offset = 168 m (docs/design.md
   // §7; Eq. 22 gives 167.8 m with g0 = 7.651e-8 and 168.0 m with the paper's 7.661e-8, and the
   // quoted i = 1.4807 needs 167.9-168.0 m since i = atan2(a(1-e), x_offset) here); periapsis at
   // -a(1-e) z_ACH, +5 mm/s along y_ACH.
@@ -70,7 +70,7 @@ TEST(Elements, StationkeepingInitialStateAboutTheCentre) {
   EXPECT_NEAR(el.a, 2707.0, 0.5);
   EXPECT_NEAR(el.e, 0.3107, 0.00005);
   EXPECT_NEAR(el.i, 1.4807, 0.00005);
-  // Periapsis on the -z side: omega = -pi/2 (the paper's +pi/2 is a sign slip, DESIGN.md §7).
+  // Periapsis on the -z side: omega = -pi/2 (the paper's +pi/2 is a sign slip, docs/design.md §7).
   EXPECT_NEAR(el.omega, -0.5 * kPi, 1e-9);
   EXPECT_NEAR(el.raan, 0.5 * kPi, 1e-12);
   // About the shifted origin the reference itself is recovered.

@@ -46,9 +46,9 @@ TEST(GaussEquations, MatchesFiniteDifferencesOfTheElementMap) {
     ASSERT_EQ(cartesianFromElements(el, mu, r, v), Status::kOk);
     ASSERT_EQ(elementsFromCartesian(r, v, mu, el), Status::kOk);
     Mat53 B_SCH, B_ACH;
-    ASSERT_EQ(gaussMatrixRtn(el, mu, B_SCH), Status::kOk);
+    ASSERT_EQ(gaussMatrixSch(el, mu, B_SCH), Status::kOk);
     ASSERT_EQ(gaussMatrixAch(el, mu, B_ACH), Status::kOk);
-    const Mat3 dcm_SCH_X = dcmRtnFromElements(el);
+    const Mat3 dcm_SCH_X = dcmSchFromElements(el);
     const double dv = 1e-6 * v.norm();  // [m/s] step: truncation ~ dv^2, rounding ~ 1e-16/dv
     for (int axis = 0; axis < 3; ++axis) {
       const Vec3 impulse_SCH = dv * Vec3::Unit(axis);
@@ -75,11 +75,11 @@ TEST(GaussEquations, MatchesFiniteDifferencesOfTheElementMap) {
 TEST(GaussEquations, SingularElementsGiveStatusAndZeroMatrix) {
   Mat53 B;
   OrbitalElements circular{2000.0, 0.0, 1.0, 0.0, 0.0, 0.3, 0.0};
-  EXPECT_EQ(gaussMatrixRtn(circular, 4.0, B), Status::kSingularElements);
+  EXPECT_EQ(gaussMatrixSch(circular, 4.0, B), Status::kSingularElements);
   EXPECT_TRUE(B.isZero(0.0));
   OrbitalElements equatorial{2000.0, 0.1, 0.0, 0.0, 0.0, 0.3, 0.0};
   EXPECT_EQ(gaussMatrixAch(equatorial, 4.0, B), Status::kSingularElements);
   EXPECT_TRUE(B.allFinite());
   OrbitalElements hyperbolic{-2000.0, 1.3, 1.0, 0.0, 0.0, 0.3, 0.0};
-  EXPECT_EQ(gaussMatrixRtn(hyperbolic, 4.0, B), Status::kSingularElements);
+  EXPECT_EQ(gaussMatrixSch(hyperbolic, 4.0, B), Status::kSingularElements);
 }

@@ -1,4 +1,4 @@
-// Oracle: a brute-force evaluation of DESIGN.md §7's criterion over the whole sample sequence
+// Oracle: a brute-force evaluation of docs/design.md §7's criterion over the whole sample sequence
 // (every trailing one-orbit window computed from scratch, then the first run of w + 1 windows
 // inside the bounds), against the streaming ConvergenceMonitor, on synthetic element histories
 // that converge, converge and leave, and never converge.

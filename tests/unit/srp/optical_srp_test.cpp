@@ -40,7 +40,7 @@ TEST(OpticalSrp, SunFacingGivesFullForceAlongX) {
     const Vec3 g = srp.accelerationACH(0.0, beta, kD);
     EXPECT_TRUE(test::nearMixed(g, Vec3(srp.g0(kD) * srp.coefficients().sum(), 0.0, 0.0), 0.0, 1e-15));
   }
-  // DESIGN.md §3: at 0.8971 au and sigma = 1/74, g0 = 7.651e-8 m/s^2.
+  // docs/design.md §3: at 0.8971 au and sigma = 1/74, g0 = 7.651e-8 m/s^2.
   EXPECT_NEAR(srp.g0(kD), 7.651e-8, 0.0005e-8);
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-//! Orbit-mean convergence (DESIGN.md §7), judged on the elements about the reference orbit's own
+//! Orbit-mean convergence (docs/design.md §7), judged on the elements about the reference orbit's own
 //! origin whatever origin the controller uses: trailing one-orbit means of a and e within the
 //! tolerances, held for one more orbit. Streams: one sample at a time, memory of one orbit.
 #include <vector>
@@ -9,11 +9,11 @@
 
 namespace srpgnc::sim {
 
-//! [m] orbit-mean |a - a_r| bound: osculating a swings by tens of metres per orbit at 2 km (DESIGN.md §7).
+//! [m] orbit-mean |a - a_r| bound: osculating a swings by tens of metres per orbit at 2 km (docs/design.md §7).
 inline constexpr double kConvergedDa = 50.0;
-//! [-] orbit-mean |e - e_r| bound: osculating e swings by +-0.04 per orbit at 2 km (DESIGN.md §7).
+//! [-] orbit-mean |e - e_r| bound: osculating e swings by +-0.04 per orbit at 2 km (docs/design.md §7).
 inline constexpr double kConvergedDe = 0.01;
-//! [m] the strict version DESIGN.md §7 also asks for.
+//! [m] the strict version docs/design.md §7 also asks for.
 inline constexpr double kStrictDa = 10.0;
 //! [-] the strict version of the e bound.
 inline constexpr double kStrictDe = 0.005;

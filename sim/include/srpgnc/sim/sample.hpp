@@ -18,7 +18,7 @@ struct Sample {
   double alphaActual = 0.0, betaActual = 0.0;  //!< [rad] the panel's attitude (differs while slewing)
   Vec3 chi_ACH = Vec3::Zero();             //!< chi the command in force was computed from
   double V = 0.0;                          //!< Lyapunov function at the row's state (0 when singular)
-  double vDotControl = 0.0;                //!< [V/s] control part of dV/dt at the row's state, command in force
+  double vDotControl = 0.0;                //!< [V/s] control part of dV/dt at the row's state, command in force (0 in the escape guard)
   Status controllerStatus = Status::kOk;   //!< controller status at the row's state
   double dSun = 0.0;                       //!< [m]
   double g0 = 0.0;                         //!< [m/s^2]

@@ -84,7 +84,7 @@ struct SimConfig {
   Vec3 r0_ACH = Vec3::Zero();                 //!< [m] initial position about the centre, ACH axes at the epoch
   Vec3 v0_ACH = Vec3::Zero();                 //!< [m/s] initial inertial velocity, ACH axes
   //! Controller (knowledge: its own mu and srp), with the reference and x_offset. The
-  //! convergence verdict uses controller.reference about controller.xOffset (DESIGN.md §7).
+  //! convergence verdict uses controller.reference about controller.xOffset (docs/design.md §7).
   control::ControllerParams controller{};
   double controlPeriod = 300.0;               //!< [s] zero-order-hold period
   double outputCadence = 600.0;               //!< [s] sample spacing
