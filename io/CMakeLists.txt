@@ -11,6 +11,7 @@ srpgnc_add_layer(io SOURCES
     src/mesh_file.cpp
     src/sh_file.cpp
     src/shape_field.cpp
+    src/scenario_keys.cpp
     src/scenario.cpp
     src/run_outputs.cpp
     src/campaign.cpp

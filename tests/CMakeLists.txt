@@ -70,6 +70,7 @@ srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
     unit/io/mesh_file_test.cpp
     unit/io/sh_file_test.cpp
     unit/io/scenario_test.cpp
+    unit/io/scenario_keys_test.cpp
     unit/io/campaign_test.cpp
     unit/io/ccsds_test.cpp
     unit/io/input_robustness_test.cpp)

@@ -12,6 +12,7 @@
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/ground/shape_harmonics.hpp"
 #include "srpgnc/io/mesh_file.hpp"
+#include "srpgnc/io/scenario_keys.hpp"
 #include "srpgnc/io/sh_file.hpp"
 #include "srpgnc/io/yaml_reader.hpp"
 #include "srpgnc/sim/simulate.hpp"
@@ -33,34 +34,37 @@ std::string requireExistingFile(YamlMap& map, const std::string& key, const std:
   return path;
 }
 
-Range angleRange() { return Range::closed(-360.0, 360.0); }
+//! A number of `m` by its key table entry (srpgnc/io/scenario_keys.hpp), in SI.
+double num(YamlMap& m, std::string_view path) { return readNumber(m, scenarioKey(path)); }
+//! The same, `current` kept when the key is absent.
+double numOr(YamlMap& m, std::string_view path, double current) { return readNumberOr(m, scenarioKey(path), current); }
+Vec3 vec3(YamlMap& m, std::string_view path) {
+  const std::vector<double> v = readNumbers(m, scenarioKey(path), 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+bool has(YamlMap& m, std::string_view path) { return m.has(std::string(leafKey(scenarioKey(path)))); }
 
 
 OrbitSpec readOrbit(YamlMap& m) {
   OrbitSpec o;
   const std::string type = m.requireChoice("type", {"frozen_terminator", "elements"});
   o.frozen = type == "frozen_terminator";
-  o.a = kmToM(m.requireDouble("a_km", bounds::kOrbitA_km));
+  o.a = num(m, "reference.a_km");
   if (o.frozen) {
-    if (m.has("e")) o.eccentricity = m.requireDouble("e", Range{0.0, 1.0, true, true});
+    if (has(m, "reference.e")) o.eccentricity = num(m, "reference.e");
     o.form = m.optionalEnum("eq21_form", control::FrozenEccentricityForm::kPaperMatching, control::kFrozenEccentricityFormNames);
   } else {
     o.elements.a = o.a;
-    o.elements.e = m.requireDouble("e", Range{0.0, 1.0, true, true});
-    o.elements.i = degToRad(m.requireDouble("i_deg", Range{0.0, 180.0, true, true}));
-    o.elements.omega = degToRad(m.requireDouble("omega_deg", angleRange()));
-    o.elements.raan = degToRad(m.requireDouble("raan_deg", angleRange()));
-    o.elements.f = degToRad(m.optionalDouble("f_deg", 0.0, angleRange()));
+    o.elements.e = num(m, "reference.e");
+    o.elements.i = num(m, "reference.i_deg");
+    o.elements.omega = num(m, "reference.omega_deg");
+    o.elements.raan = num(m, "reference.raan_deg");
+    o.elements.f = num(m, "reference.f_deg");
     o.elements.p = orbit::semiLatusRectum(o.elements.a, o.elements.e);
-    o.xOffset = m.optionalDouble("x_offset_m", 0.0, bounds::kPosition_m);
+    o.xOffset = num(m, "reference.x_offset_m");
   }
   m.finish();
   return o;
-}
-
-Vec3 vector3(YamlMap& m, const std::string& key, const Range& range) {
-  const std::vector<double> v = m.requireVector(key, 3, range);
-  return Vec3(v[0], v[1], v[2]);
 }
 
 struct ResolvedOrbit {
@@ -100,7 +104,7 @@ void readGravity(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioF
   truth.gravity = m.requireEnum("model", sim::kGravityModelNames);
   if (truth.gravity == sim::GravityModel::kSphericalHarmonics) {
     sc.gravityFile = requireExistingFile(m, "file", baseDir);
-    sc.gravityDegree = m.requireInt("degree", 0, kMaxGravityDegree);
+    sc.gravityDegree = m.requireInt("degree", 0, kMaxGravityDegree);  // the table's range, as an integer
     truth.field = files.field(sc.gravityFile, sc.gravityDegree);
     const double muFile = truth.field.mu;
     if (std::abs(muFile - mu) > 1e-12 * mu) {
@@ -171,7 +175,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   sc.body = files.body(requireExistingFile(root, "body", baseDir));
   sim::SimConfig& cfg = sc.config;
   cfg.epoch = parseEpoch(root.requireString("epoch"), root.where("epoch"));
-  cfg.duration = daysToSeconds(root.requireDouble("duration_day", bounds::kDuration_day));
+  cfg.duration = num(root, "duration_day");
   cfg.body.mu = sc.body.mu;
   cfg.body.orbit = sc.body.orbit;
   cfg.body.rotation = sc.body.rotation;
@@ -180,29 +184,30 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   {
     YamlMap m = root.requireMap("spacecraft");
     if (m.has("sigma_m2_per_kg")) {
-      cfg.truth.srpParams.sigma = m.requireDouble("sigma_m2_per_kg", bounds::kSigma_m2PerKg);
+      cfg.truth.srpParams.sigma = num(m, "spacecraft.sigma_m2_per_kg");
       if (m.has("area_m2") || m.has("mass_kg")) m.fail("sigma_m2_per_kg", "conflicts with area_m2/mass_kg: give one or the other");
     } else {
       if (!m.has("area_m2") && !m.has("mass_kg")) {
         throw InputError(m.where("sigma_m2_per_kg") + ": give sigma_m2_per_kg, or area_m2 and mass_kg");
       }
-      cfg.truth.srpParams.sigma = m.requireDouble("area_m2", bounds::kArea_m2) / m.requireDouble("mass_kg", bounds::kMass_kg);
+      const double area = num(m, "spacecraft.area_m2");
+      cfg.truth.srpParams.sigma = area / num(m, "spacecraft.mass_kg");
     }
-    cfg.truth.srpParams.rho = m.requireDouble("rho", Range::closed(0.0, 1.0));
-    cfg.truth.srpParams.s = m.requireDouble("s", Range::closed(0.0, 1.0));
-    cfg.truth.srpParams.epsFront = m.requireDouble("eps_front", Range::closed(0.0, 1.0));
-    cfg.truth.srpParams.epsBack = m.requireDouble("eps_back", Range::closed(0.0, 1.0));
-    if (cfg.truth.srpParams.epsFront + cfg.truth.srpParams.epsBack <= 0.0) m.fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
-    cfg.truth.srpParams.lambertian = m.optionalDouble("lambertian", kLambertianCoefficient, Range::closed(0.0, 1.0));
-    const double slew_deg_s = m.optionalDouble("max_slew_rate_deg_s", 0.0, Range::closed(0.0, 180.0));
-    // [deg/s] slowest limit accepted: 1 deg a day; below it (5e-324 underflowed to "at once")
-    // no command would ever be reached.
-    constexpr double kMinSlewRate_deg_s = 1.0 / 86400.0;
-    if (slew_deg_s != 0.0 && slew_deg_s < kMinSlewRate_deg_s) {
+    srp::OpticalSrpParams& optics = cfg.truth.srpParams;
+    optics.rho = num(m, "spacecraft.rho");
+    optics.s = num(m, "spacecraft.s");
+    optics.epsFront = num(m, "spacecraft.eps_front");
+    optics.epsBack = num(m, "spacecraft.eps_back");
+    optics.lambertian = num(m, "spacecraft.lambertian");
+    // Slowest limit accepted: 1 deg a day; below it (5e-324 underflowed to "at once") no
+    // command would ever be reached. Checked on the file's value, before it can underflow.
+    const KeySpec& slew = scenarioKey("spacecraft.max_slew_rate_deg_s");
+    const double slew_deg_s = m.optionalDouble(std::string(leafKey(slew)), *slew.fallback, *slew.range);
+    if (slew_deg_s != 0.0 && slew_deg_s < 1.0 / 86400.0) {
       m.fail("max_slew_rate_deg_s", "must be 0 (no limit) or at least 1.16e-05 deg/s (1 deg a day)");
     }
-    cfg.truth.maxSlewRate = degToRad(slew_deg_s);
-    cfg.controller.alphaMax = degToRad(m.requireDouble("alpha_max_deg", bounds::kAlphaMax_deg));
+    cfg.truth.maxSlewRate = slew.toSi * slew_deg_s;
+    cfg.controller.alphaMax = num(m, "spacecraft.alpha_max_deg");
     m.finish();
   }
 
@@ -236,8 +241,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     YamlMap m = root.requireMap("initial_state");
     const std::string type = m.requireChoice("type", {"frozen_periapsis_plus_dv", "elements", "cartesian"});
     if (type == "cartesian") {
-      cfg.r0_ACH = vector3(m, "r_ach_m", bounds::kPosition_m);
-      cfg.v0_ACH = vector3(m, "v_ach_mps", bounds::kVelocity_mps);
+      cfg.r0_ACH = vec3(m, "initial_state.r_ach_m");
+      cfg.v0_ACH = vec3(m, "initial_state.v_ach_mps");
     } else {
       const bool periapsis = type == "frozen_periapsis_plus_dv";
       OrbitSpec initial;
@@ -260,8 +265,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
       }
       cfg.r0_ACH += Vec3(init.xOffset, 0.0, 0.0);
     }
-    if (m.has("dv_ach_mps")) cfg.v0_ACH += vector3(m, "dv_ach_mps", bounds::kVelocity_mps);
-    if (m.has("dr_ach_m")) cfg.r0_ACH += vector3(m, "dr_ach_m", bounds::kPosition_m);
+    if (has(m, "initial_state.dv_ach_mps")) cfg.v0_ACH += vec3(m, "initial_state.dv_ach_mps");
+    if (has(m, "initial_state.dr_ach_m")) cfg.r0_ACH += vec3(m, "initial_state.dr_ach_m");
     m.finish();
   }
 
@@ -279,29 +284,29 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     p.qlaw.angleDerivative = kDefaultAngleDerivative;
     if (sc.controller == ControllerKind::kConstant) {
       if (m.has("k")) {
-        const std::vector<double> k = m.requireVector("k", 5, bounds::kGain);
+        const std::vector<double> k = readNumbers(m, scenarioKey("controller.k"), 5);
         for (std::size_t j = 0; j < 5; ++j) p.constantGain.k[j] = k[j];
       }
       p.constantGain.aUnit = m.optionalChoice("a_unit", "km", {"km", "m"}) == "km" ? kmToM(1.0) : 1.0;
     } else {
       control::QlawParams& q = p.qlaw;
-      q.wp = m.optionalDouble("wp", q.wp, bounds::kGain);
-      if (m.has("w")) {
-        const std::vector<double> w = m.requireVector("w", 5, bounds::kGain);
+      q.wp = num(m, "controller.wp");
+      if (has(m, "controller.w")) {
+        const std::vector<double> w = readNumbers(m, scenarioKey("controller.w"), 5);
         for (std::size_t j = 0; j < 5; ++j) q.w[j] = w[j];
       }
-      q.m = m.optionalDouble("m", q.m, bounds::kShape);
-      q.n = m.optionalDouble("n", q.n, bounds::kShape);
+      q.m = num(m, "controller.m");
+      q.n = num(m, "controller.n");
       if (std::fmod(q.n, 2.0) != 0.0) m.fail("n", "must be an even number");
-      q.r = m.optionalDouble("r", q.r, bounds::kShape);
-      q.b = m.optionalDouble("b", q.b, bounds::kBlend);
-      q.rpMin = kmToM(m.optionalDouble("rp_min_km", mToKm(q.rpMin), bounds::kOrbitA_km));
-      q.k = m.optionalDouble("penalty_k", q.k, bounds::kShape0);
+      q.r = num(m, "controller.r");
+      q.b = num(m, "controller.b");
+      q.rpMin = num(m, "controller.rp_min_km");
+      q.k = num(m, "controller.penalty_k");
       q.angleDerivative = m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
       q.bestRates = m.optionalEnum("best_rates", control::BestCaseRates::kPetropoulos, control::kBestCaseRatesNames);
     }
     // 0: off (the paper's law); above the reference apoapsis, or it would fight stationkeeping.
-    p.escapeGuardApoapsis = kmToM(m.optionalDouble("escape_guard_apoapsis_km", 0.0, Range::closed(0.0, 1e4)));
+    p.escapeGuardApoapsis = num(m, "controller.escape_guard_apoapsis_km");
     const double referenceApoapsis = p.reference.a * (1.0 + p.reference.e);
     if (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= referenceApoapsis) {
       m.fail("escape_guard_apoapsis_km", "must be 0 (off) or above the reference apoapsis " +
@@ -311,28 +316,28 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
       m.fail("escape_guard_apoapsis_km", "steers the spacecraft: it needs a controller (type is none)");
     }
     if (auto band = m.optionalMap("deadband")) {
-      p.deadband.bandA = band->requireDouble("a_m", Range::positive());
-      p.deadband.bandE = band->requireDouble("e", Range::positive());
+      p.deadband.bandA = num(*band, "controller.deadband.a_m");
+      p.deadband.bandE = num(*band, "controller.deadband.e");
       band->finish();
     }
     m.finish();
   }
-  cfg.controlPeriod = root.requireDouble("control_period_s", Range{1.0, 86400.0, false, false});
+  cfg.controlPeriod = num(root, "control_period_s");
 
   // Truth that differs from what the controller knows (campaigns write these; each key optional).
   if (auto m = root.optionalMap("truth")) {
     srp::OpticalSrpParams& t = cfg.truth.srpParams;
-    t.sigma = m->optionalDouble("sigma_m2_per_kg", t.sigma, bounds::kSigma_m2PerKg);
-    t.rho = m->optionalDouble("rho", t.rho, Range::closed(0.0, 1.0));
-    t.s = m->optionalDouble("s", t.s, Range::closed(0.0, 1.0));
-    t.epsFront = m->optionalDouble("eps_front", t.epsFront, Range::closed(0.0, 1.0));
-    t.epsBack = m->optionalDouble("eps_back", t.epsBack, Range::closed(0.0, 1.0));
+    t.sigma = numOr(*m, "truth.sigma_m2_per_kg", t.sigma);
+    t.rho = numOr(*m, "truth.rho", t.rho);
+    t.s = numOr(*m, "truth.s", t.s);
+    t.epsFront = numOr(*m, "truth.eps_front", t.epsFront);
+    t.epsBack = numOr(*m, "truth.eps_back", t.epsBack);
     if (t.epsFront + t.epsBack <= 0.0) m->fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
     if (auto g = m->optionalMap("gravity")) {
       readGravity(*g, sc, baseDir, files, sc.body.mu, cfg.truth);
       g->finish();
     }
-    const double mu = m->optionalDouble("mu_m3_per_s2", cfg.body.mu, Range::closed(1e-9, 1e13));
+    const double mu = numOr(*m, "truth.mu_m3_per_s2", cfg.body.mu);
     if (mu != cfg.body.mu) {
       // The truth body is heavier or lighter: the field keeps its normalized coefficients.
       if (cfg.truth.gravity == sim::GravityModel::kPolyhedron) {
@@ -341,8 +346,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
       cfg.truth.field.mu = mu;
       cfg.body.mu = mu;
     }
-    const double c20 = m->optionalDouble("c20_scale", 1.0, Range::closed(0.0, 10.0));
-    const double c22 = m->optionalDouble("c22_scale", 1.0, Range::closed(0.0, 10.0));
+    const double c20 = num(*m, "truth.c20_scale");
+    const double c22 = num(*m, "truth.c22_scale");
     if ((c20 != 1.0 || c22 != 1.0) && cfg.truth.gravity != sim::GravityModel::kSphericalHarmonics) {
       m->fail(c20 != 1.0 ? "c20_scale" : "c22_scale", "applies to a spherical-harmonic truth field only");
     }
@@ -356,23 +361,23 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   if (auto m = root.optionalMap("errors")) {
     sim::ErrorModel& e = cfg.errors;
     e.seed = m->optionalUint64("seed", 0);
-    e.navPositionSigma = m->optionalDouble("navigation_position_sigma_m", 0.0, Range::closed(0.0, 1e4));
-    e.navVelocitySigma = m->optionalDouble("navigation_velocity_sigma_mps", 0.0, Range::closed(0.0, 10.0));
-    if (m->has("navigation_position_bias_m")) e.navPositionBias_ACH = vector3(*m, "navigation_position_bias_m", Range::closed(-1e4, 1e4));
-    if (m->has("navigation_velocity_bias_mps")) e.navVelocityBias_ACH = vector3(*m, "navigation_velocity_bias_mps", Range::closed(-10.0, 10.0));
-    e.pointingSigma = degToRad(m->optionalDouble("pointing_sigma_deg", 0.0, Range::closed(0.0, 90.0)));
-    if (m->has("pointing_bias_deg")) e.pointingBias_ACH = degToRad(1.0) * vector3(*m, "pointing_bias_deg", Range::closed(-90.0, 90.0));
+    e.navPositionSigma = num(*m, "errors.navigation_position_sigma_m");
+    e.navVelocitySigma = num(*m, "errors.navigation_velocity_sigma_mps");
+    if (has(*m, "errors.navigation_position_bias_m")) e.navPositionBias_ACH = vec3(*m, "errors.navigation_position_bias_m");
+    if (has(*m, "errors.navigation_velocity_bias_mps")) e.navVelocityBias_ACH = vec3(*m, "errors.navigation_velocity_bias_mps");
+    e.pointingSigma = num(*m, "errors.pointing_sigma_deg");
+    if (has(*m, "errors.pointing_bias_deg")) e.pointingBias_ACH = vec3(*m, "errors.pointing_bias_deg");
     m->finish();
   }
 
   if (auto m = root.optionalMap("integrator")) {
     sim::IntegratorOptions& o = cfg.integrator;
     o.method = m->optionalEnum("method", o.method, sim::kIntegratorMethodNames);
-    o.rtol = m->optionalDouble("rtol", o.rtol, Range{1e-14, 1e-3, false, false});
-    o.atolPosition = m->optionalDouble("atol_position_m", o.atolPosition, bounds::kAtol);
-    o.atolVelocity = m->optionalDouble("atol_velocity_mps", o.atolVelocity, bounds::kAtol);
-    if (m->has("fixed_step_s") || o.method == sim::IntegratorOptions::Method::kRk4) {
-      o.fixedStep = m->requireDouble("fixed_step_s", Range{1e-3, 86400.0, true, true});
+    o.rtol = num(*m, "integrator.rtol");
+    o.atolPosition = num(*m, "integrator.atol_position_m");
+    o.atolVelocity = num(*m, "integrator.atol_velocity_mps");
+    if (has(*m, "integrator.fixed_step_s") || o.method == sim::IntegratorOptions::Method::kRk4) {
+      o.fixedStep = num(*m, "integrator.fixed_step_s");
       if (o.method == sim::IntegratorOptions::Method::kCvodeAdams || o.method == sim::IntegratorOptions::Method::kCvodeBdf) {
         m->fail("fixed_step_s", "applies to the erk_* methods and rk4 only (CVODE chooses its own steps)");
       }
@@ -381,13 +386,13 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     m->finish();
   }
   if (auto m = root.optionalMap("output")) {
-    cfg.outputCadence = m->optionalDouble("cadence_s", cfg.outputCadence, Range{1.0, 1e7, false, false});
+    cfg.outputCadence = num(*m, "output.cadence_s");
     sc.writeOem = m->optionalBool("oem", false);
     sc.writeAem = m->optionalBool("aem", false);
     m->finish();
   }
   if (auto m = root.optionalMap("events")) {
-    cfg.events.escapeRadius = kmToM(m->optionalDouble("escape_radius_km", mToKm(cfg.events.escapeRadius), bounds::kEscape_km));
+    cfg.events.escapeRadius = num(*m, "events.escape_radius_km");
     cfg.events.escapeOnPositiveEnergy = m->optionalBool("escape_on_positive_energy", true);
     sc.impactRadius = m->optionalEnum("impact_radius", ImpactRadius::kCircumscribing, kImpactRadiusNames);
     m->finish();
@@ -405,17 +410,19 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   try {
     sim::checkRunnable(cfg);
   } catch (const sim::ConfigError& ex) {
-    const std::string what = ex.what();
-    if (what.rfind("events.impactRadius", 0) == 0 && cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics) {
+    // The field the simulation layer names, mapped back to the key that set it.
+    if (ex.field() == "events.impactRadius" && cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics) {
       throw InputError(sc.file + ": events.impact_radius: the impact radius " + std::to_string(cfg.events.impactRadius) +
                        " m is below the reference radius " + std::to_string(cfg.truth.field.radius) + " m of " +
                        sc.gravityFile + " (the series diverges inside it): use a field with a smaller reference radius "
                        "or the circumscribing impact radius");
     }
-    if (what.rfind("r0_ACH", 0) == 0) throw InputError(sc.file + ": initial_state: the spacecraft " + what.substr(7));
-    if (what.rfind("truth.polyhedron", 0) == 0) throw InputError(sc.gravityFile + ": the mesh " + what.substr(17));
-    if (what.rfind("events.escapeRadius", 0) == 0) throw InputError(sc.file + ": events.escape_radius_km " + what.substr(20));
-    throw InputError(sc.file + ": " + what);
+    if (ex.field() == "r0_ACH") throw InputError(sc.file + ": initial_state: the spacecraft " + ex.rule());
+    if (ex.field() == "truth.polyhedron") throw InputError(sc.gravityFile + ": the mesh " + ex.rule());
+    if (const KeySpec* key = scenarioKeyOfMember(ex.field())) {
+      throw InputError(sc.file + ": " + std::string(key->path) + " " + ex.rule(), std::string(key->path), ex.rule());
+    }
+    throw InputError(sc.file + ": " + ex.what());
   }
   return sc;
 }

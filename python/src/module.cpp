@@ -21,6 +21,7 @@
 #include "srpgnc/frames/ach_frame.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
 #include "srpgnc/io/bounds.hpp"
+#include "srpgnc/io/scenario_keys.hpp"
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/run_outputs.hpp"
@@ -323,6 +324,11 @@ Array cartesianFromElements(const Array& elements, double mu) {
 
 //! --- SRP ---------------------------------------------------------------------------------
 srp::OpticalSrpParams srpParams(const py::dict& d) {
+  // The keys, units and bounds of the scenario's spacecraft block (srpgnc/io/scenario_keys.hpp).
+  using P = srp::OpticalSrpParams;
+  static constexpr std::pair<std::string_view, double P::*> kFields[] = {
+      {"sigma_m2_per_kg", &P::sigma}, {"rho", &P::rho},         {"s", &P::s},
+      {"eps_front", &P::epsFront},    {"eps_back", &P::epsBack}, {"lambertian", &P::lambertian}};
   srp::OpticalSrpParams p;
   for (const auto& item : d) {
     const std::string key = py::str(item.first);
@@ -332,14 +338,13 @@ srp::OpticalSrpParams srpParams(const py::dict& d) {
     } catch (const py::cast_error&) {
       throw py::value_error("params['" + key + "']: value " + std::string(py::repr(item.second)) + " is not a number");
     }
-    const std::string name = "params['" + key + "']";
-    if (key == "sigma_m2_per_kg") p.sigma = checked(name.c_str(), v, io::bounds::kSigma_m2PerKg, "m^2/kg");
-    else if (key == "rho") p.rho = checked(name.c_str(), v, io::bounds::kUnit, "");
-    else if (key == "s") p.s = checked(name.c_str(), v, io::bounds::kUnit, "");
-    else if (key == "eps_front") p.epsFront = checked(name.c_str(), v, io::bounds::kUnit, "");
-    else if (key == "eps_back") p.epsBack = checked(name.c_str(), v, io::bounds::kUnit, "");
-    else if (key == "lambertian") p.lambertian = checked(name.c_str(), v, io::bounds::kUnit, "");
-    else throw py::value_error("params: unknown key '" + key + "' (sigma_m2_per_kg, rho, s, eps_front, eps_back, lambertian)");
+    const auto* field = std::find_if(std::begin(kFields), std::end(kFields), [&](const auto& f) { return f.first == key; });
+    if (field == std::end(kFields)) {
+      throw py::value_error("params: unknown key '" + key + "' (sigma_m2_per_kg, rho, s, eps_front, eps_back, lambertian)");
+    }
+    const io::KeySpec& spec = io::scenarioKey("spacecraft." + key);
+    const std::string unit = spec.unit == "-" ? "" : std::string(spec.unit);
+    p.*(field->second) = spec.toSi * checked(("params['" + key + "']").c_str(), v, *spec.range, unit.c_str());
   }
   return p;
 }

@@ -7,7 +7,7 @@ namespace srpgnc::sim {
 
 namespace {
 void require(bool ok, const std::string& field, const std::string& rule) {
-  if (!ok) throw ConfigError(field + " " + rule);
+  if (!ok) throw ConfigError(field, rule);
 }
 bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
 //! Concatenation by append (GCC 12 warns falsely on `"literal" + std::string`).

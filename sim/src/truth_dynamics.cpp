@@ -11,7 +11,7 @@ namespace srpgnc::sim {
 
 namespace {
 void require(const ParamStatus& st, const std::string& where) {
-  if (!st.ok()) throw ConfigError(where + "." + st.field + " " + st.rule);
+  if (!st.ok()) throw ConfigError(where + "." + st.field, st.rule);
 }
 }  // namespace
 

@@ -9,13 +9,13 @@ namespace srpgnc::sim {
 ZeroOrderHold::ZeroOrderHold(const SimConfig& config, TruthDynamics& dynamics)
     : config_(config), dynamics_(dynamics), rng_(config.errors.seed) {
   if (const ParamStatus st = controller_.configure(config.controller); !st.ok()) {
-    throw ConfigError(std::string("controller.") + st.field + " " + st.rule);
+    throw ConfigError(std::string("controller.") + st.field, st.rule);
   }
   const control::ControllerParams& p = config.controller;
   const double period = kTwoPi * std::sqrt(p.reference.a * p.reference.a * p.reference.a / p.mu);
   const auto perOrbit = static_cast<std::size_t>(std::max(1.0, std::round(period / config.controlPeriod)));
   if (const ParamStatus st = deadband_.configure(p.deadband, perOrbit); !st.ok()) {
-    throw ConfigError(std::string("controller.") + st.field + " " + st.rule);
+    throw ConfigError(std::string("controller.") + st.field, st.rule);
   }
 }
 

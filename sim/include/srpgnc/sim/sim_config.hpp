@@ -23,7 +23,14 @@ namespace srpgnc::sim {
 //! A configuration that cannot run, naming the field (for example "truth.gravity.field").
 class ConfigError : public std::invalid_argument {
  public:
-  explicit ConfigError(const std::string& message) : std::invalid_argument(message) {}
+  //! `field` names the SimConfig member ("events.escapeRadius"), `rule` what it broke.
+  ConfigError(std::string field, std::string rule)
+      : std::invalid_argument(field + " " + rule), field_(std::move(field)), rule_(std::move(rule)) {}
+  [[nodiscard]] const std::string& field() const noexcept { return field_; }
+  [[nodiscard]] const std::string& rule() const noexcept { return rule_; }
+
+ private:
+  std::string field_, rule_;
 };
 
 enum class GravityModel { kPointMass, kSphericalHarmonics, kPolyhedron };

@@ -1,0 +1,190 @@
+// Oracle: the key table (srpgnc/io/scenario_keys.hpp) is what the reader reads with. Every
+// number of the table, written out of its range into the S2 scenario (in the context where the
+// key applies), is refused with the table's range in the message; every default of the table is
+// the default of the struct member it sets; every key of the shipped scenarios is in the table;
+// and the key reference of scenarios/README.md is the table's rendering.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/scenario.hpp"
+#include "srpgnc/io/scenario_keys.hpp"
+#include "srpgnc/sim/sim_config.hpp"
+#include "test_support.hpp"
+
+using namespace srpgnc;
+using namespace srpgnc::io;
+
+namespace {
+
+std::string readText(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+std::string paperDir() { return (test::sourceDir() / "scenarios/paper").string(); }
+
+std::vector<std::string> split(std::string_view path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t dot = path.find('.'); dot != std::string_view::npos; dot = path.find('.', start)) {
+    parts.emplace_back(path.substr(start, dot - start));
+    start = dot + 1;
+  }
+  parts.emplace_back(path.substr(start));
+  return parts;
+}
+
+//! The S2 tree with the context in which `path` applies (a block that is absent by default, the
+//! controller or initial-state type the key belongs to).
+YAML::Node contextFor(const std::string& path) {
+  YAML::Node root = YAML::Load(readText(test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml"));
+  if (path.rfind("reference.", 0) == 0 && path != "reference.a_km") {
+    // Element keys through an initial orbit of type elements (they do not apply to a frozen design).
+    YAML::Node orbit = YAML::Load("{type: elements, a_km: 2.0, e: 0.07, i_deg: 90, omega_deg: -90, raan_deg: 90, f_deg: 0}");
+    root["initial_state"] = YAML::Load("{type: elements}");
+    root["initial_state"]["orbit"] = orbit;
+  }
+  if (path == "controller.k") root["controller"] = YAML::Load("{type: constant, element_origin: centre, k: [1, 1, 1, 1, 1]}");
+  if (path.rfind("controller.deadband.", 0) == 0) root["controller"]["deadband"] = YAML::Load("{a_m: 50, e: 0.01}");
+  if (path == "spacecraft.area_m2" || path == "spacecraft.mass_kg") {
+    root["spacecraft"].remove("sigma_m2_per_kg");
+    root["spacecraft"]["area_m2"] = 74.0;
+    root["spacecraft"]["mass_kg"] = 5476.0;
+  }
+  if (path == "initial_state.r_ach_m" || path == "initial_state.v_ach_mps") {
+    root["initial_state"] = YAML::Load("{type: cartesian, r_ach_m: [0, 0, -1900], v_ach_mps: [0, 0.05, 0]}");
+  }
+  return root;
+}
+
+//! A value of `spec` outside its range, in the file's unit.
+double outside(const KeySpec& spec) {
+  const Range& r = *spec.range;
+  if (std::isfinite(r.hi)) return r.hi * 2.0 + 1.0;
+  return r.lo - 1.0;
+}
+
+const std::set<std::string> kIntegerKeys = {"gravity.degree", "integrator.max_steps"};
+
+}  // namespace
+
+TEST(ScenarioKeys, EveryNumberOutsideTheTablesRangeIsRefusedWithThatRange) {
+  int checked = 0;
+  for (const KeySpec& spec : scenarioKeys()) {
+    if (!spec.range) continue;
+    const std::string path(spec.path);
+    YAML::Node root = contextFor(path);
+    std::vector<std::string> parts = split(path);
+    if (parts[0] == "reference" && path != "reference.a_km") parts = {"initial_state", "orbit", parts[1]};
+    // Walk to the parent map (created where absent: truth, errors, integrator, ...).
+    std::vector<YAML::Node> chain = {root};
+    for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+      YAML::Node child = chain.back()[parts[k]];
+      if (!child.IsMap()) chain.back()[parts[k]] = YAML::Load("{}");
+      chain.push_back(chain.back()[parts[k]]);
+    }
+    const double bad = outside(spec);
+    if (spec.unit == "list" || path.find("_ach_") != std::string::npos || path.find("bias") != std::string::npos) {
+      const std::size_t n = spec.unit == "list" ? 5 : 3;
+      YAML::Node list(YAML::NodeType::Sequence);
+      for (std::size_t k = 0; k < n; ++k) list.push_back(k == 1 ? bad : (spec.range->contains(0.0) ? 0.0 : spec.range->lo));
+      chain.back()[parts.back()] = list;
+    } else {
+      chain.back()[parts.back()] = bad;
+    }
+    std::ostringstream text;
+    text << root;
+    std::string message = "(no error)";
+    try {
+      (void)parseScenario(text.str(), "keys.yaml", paperDir());
+    } catch (const InputError& ex) {
+      message = ex.what();
+    }
+    std::string expected = spec.range->describe();
+    if (kIntegerKeys.count(path) != 0) {
+      expected = "an integer in [" + std::to_string(static_cast<long>(spec.range->lo)) + ", " +
+                 std::to_string(static_cast<long>(spec.range->hi)) + "]";
+    }
+    EXPECT_NE(message.find(std::string(leafKey(spec))), std::string::npos) << path << ": " << message;
+    EXPECT_NE(message.find("must be " + expected), std::string::npos) << path << " = " << bad << ": " << message;
+    ++checked;
+  }
+  EXPECT_GE(checked, 50);
+  std::printf("%d numeric keys refused outside their table range\n", checked);
+}
+
+TEST(ScenarioKeys, TableDefaultsAreTheDefaultsOfTheMembersTheySet) {
+  // Oracle: the structs' own default member values (what an absent block leaves in place).
+  const control::QlawParams q;
+  const sim::IntegratorOptions o;
+  const sim::SimConfig c;
+  const srp::OpticalSrpParams optics;
+  const std::map<std::string, double> members = {
+      {"controller.wp", q.wp},           {"controller.m", q.m},
+      {"controller.n", q.n},             {"controller.r", q.r},
+      {"controller.b", q.b},             {"controller.rp_min_km", q.rpMin},
+      {"controller.penalty_k", q.k},     {"integrator.rtol", o.rtol},
+      {"integrator.atol_position_m", o.atolPosition}, {"integrator.atol_velocity_mps", o.atolVelocity},
+      {"integrator.max_steps", static_cast<double>(o.maxSteps)}, {"output.cadence_s", c.outputCadence},
+      {"events.escape_radius_km", c.events.escapeRadius}, {"spacecraft.lambertian", optics.lambertian},
+      {"errors.navigation_position_sigma_m", c.errors.navPositionSigma},
+      {"errors.navigation_velocity_sigma_mps", c.errors.navVelocitySigma},
+      {"errors.pointing_sigma_deg", c.errors.pointingSigma}};
+  for (const auto& [path, member] : members) {
+    const KeySpec& spec = scenarioKey(path);
+    ASSERT_TRUE(spec.fallback.has_value()) << path;
+    EXPECT_EQ(spec.toSi * *spec.fallback, member) << path;
+  }
+  // Every entry with a fallback is either checked above or has no struct default to match.
+  int withFallback = 0;
+  for (const KeySpec& spec : scenarioKeys()) withFallback += spec.fallback ? 1 : 0;
+  EXPECT_EQ(withFallback, static_cast<int>(members.size()) + 6);  // + f_deg, x_offset_m, slew, guard, c20, c22 (0 or 1 by meaning)
+}
+
+TEST(ScenarioKeys, EveryKeyOfTheShippedScenariosIsInTheTable) {
+  int files = 0, keys = 0;
+  for (const char* folder : {"scenarios/paper", "scenarios/examples"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(test::sourceDir() / folder)) {
+      if (entry.path().extension() != ".yaml") continue;
+      ++files;
+      const std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& map, const std::string& prefix) {
+        for (const auto& kv : map) {
+          std::string path = prefix + kv.first.as<std::string>();
+          if (path.rfind("initial_state.orbit.", 0) == 0) path = "reference." + path.substr(20);
+          if (path.rfind("truth.gravity.", 0) == 0) path = "gravity." + path.substr(14);
+          EXPECT_NO_THROW((void)scenarioKey(path)) << entry.path() << ": " << path;
+          ++keys;
+          if (kv.second.IsMap()) walk(kv.second, path + ".");
+        }
+      };
+      walk(YAML::LoadFile(entry.path().string()), "");
+    }
+  }
+  EXPECT_GE(files, 10);
+  std::printf("%d keys of %d shipped scenarios, all in the table\n", keys, files);
+}
+
+TEST(ScenarioKeys, ReferenceInTheReadmeIsTheTable) {
+  const std::filesystem::path readme = test::sourceDir() / "scenarios/README.md";
+  std::string text = readText(readme);
+  const std::string begin = "<!-- scenario keys: begin -->\n", end = "<!-- scenario keys: end -->";
+  const std::size_t b = text.find(begin), e = text.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  const std::string generated = keyReferenceMarkdown();
+  const std::string current = text.substr(b + begin.size(), e - b - begin.size());
+  if (current != generated && std::getenv("SRPGNC_REGEN_DOCS") != nullptr) {
+    text.replace(b + begin.size(), e - b - begin.size(), generated);
+    std::ofstream(readme) << text;
+    std::printf("rewrote the key reference of %s\n", readme.string().c_str());
+    return;
+  }
+  EXPECT_EQ(current, generated) << "run SRPGNC_REGEN_DOCS=1 build/bin/test_io --gtest_filter=ScenarioKeys.* and read the diff";
+}
