@@ -2,8 +2,7 @@
 # the SUNDIALS integrators CVODE and ARKODE). No YAML, no files.
 find_package(SUNDIALS 6.4 REQUIRED)
 srpgnc_add_layer(sim SOURCES
-    src/cvode_integrator.cpp
-    src/erk_integrator.cpp
+    src/sundials_integrator.cpp
     src/sim_config.cpp
     src/events.cpp
     src/truth_dynamics.cpp

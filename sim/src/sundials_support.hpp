@@ -1,7 +1,11 @@
 #pragma once
-// Private to srpgnc::sim: what the CVODE and ARKODE drivers share (SUNDIALS 6.4): the context
-// and vector owners, the flag check that names the call and frees the flag name, and the C
-// callbacks that forward to the std::function right-hand side and root functions.
+// Private to srpgnc::sim: the SUNDIALS 6.4 interface of the driver (sundials_integrator.cpp):
+// the real type, the context and vector owners, the flag check that names the call and frees
+// the flag name, and the C callbacks that forward to the std::function right-hand side and root
+// functions. SUNDIALS 7 changes what the driver uses in these places only (docs/runner.md):
+// `Real` (realtype -> sunrealtype), SUNContext_Create's first argument (SUN_COMM_NULL), the
+// error handler (CVodeSetErrHandlerFn / ERKStepSetErrHandlerFn removed: SUNContext_PushErrHandler
+// with a new signature), and the ERKStep calls, deprecated for the ARKode* ones in 7.1.
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
@@ -12,6 +16,8 @@
 #include "srpgnc/sim/integrator.hpp"
 
 namespace srpgnc::sim::detail {
+
+using Real = realtype;  //!< SUNDIALS 7: sunrealtype
 
 //! Throw NumericalError for a negative flag; flagName is CVodeGetReturnFlagName or
 //! ERKStepGetReturnFlagName, whose malloc'd string is freed here.
@@ -36,13 +42,13 @@ struct Problem {
   int nRoots = 0;
   std::string lastError;
 
-  static int rhsCallback(realtype t, N_Vector yv, N_Vector ydot, void* user) {
+  static int rhsCallback(Real t, N_Vector yv, N_Vector ydot, void* user) {
     auto* self = static_cast<Problem*>(user);
     State6 in, out;
-    const realtype* yd = N_VGetArrayPointer(yv);
+    const Real* yd = N_VGetArrayPointer(yv);
     for (std::size_t k = 0; k < 6; ++k) in[k] = yd[k];
     const int status = self->rhs(t, in, out);
-    realtype* od = N_VGetArrayPointer(ydot);
+    Real* od = N_VGetArrayPointer(ydot);
     for (std::size_t k = 0; k < 6; ++k) {
       if (!std::isfinite(out[k])) return -1;  // a NaN derivative is unrecoverable
       od[k] = out[k];
@@ -50,10 +56,10 @@ struct Problem {
     return status;
   }
 
-  static int rootCallback(realtype t, N_Vector yv, realtype* gout, void* user) {
+  static int rootCallback(Real t, N_Vector yv, Real* gout, void* user) {
     auto* self = static_cast<Problem*>(user);
     State6 in;
-    const realtype* yd = N_VGetArrayPointer(yv);
+    const Real* yd = N_VGetArrayPointer(yv);
     for (std::size_t k = 0; k < 6; ++k) in[k] = yd[k];
     self->roots(t, in, gout);
     return 0;
@@ -78,7 +84,7 @@ struct Vectors {
     // a chain of pairwise sums): the solvers' vectors are cloned from y and inherit them.
     check(N_VEnableFusedOps_Serial(y, SUNTRUE), "N_VEnableFusedOps_Serial", flagName);
     atol = checkPtr(N_VNew_Serial(6, ctx), "N_VNew_Serial");
-    realtype* a = N_VGetArrayPointer(atol);
+    Real* a = N_VGetArrayPointer(atol);
     for (int k = 0; k < 3; ++k) {
       a[k] = options.atolPosition;
       a[k + 3] = options.atolVelocity;
@@ -93,11 +99,11 @@ struct Vectors {
   Vectors& operator=(const Vectors&) = delete;
 
   void set(const State6& v) {
-    realtype* d = N_VGetArrayPointer(y);
+    Real* d = N_VGetArrayPointer(y);
     for (std::size_t k = 0; k < 6; ++k) d[k] = v[k];
   }
   void get(State6& v) const {
-    const realtype* d = N_VGetArrayPointer(y);
+    const Real* d = N_VGetArrayPointer(y);
     for (std::size_t k = 0; k < 6; ++k) v[k] = d[k];
   }
 };
