@@ -438,12 +438,42 @@ CaseResult runCase(const CampaignSpec& c, long k, ScenarioFiles& files, const st
 
 // --- Outputs ----------------------------------------------------------------------------------
 
+namespace {
+// clang-format off
+const std::array kCaseColumns = {
+    CaseColumn{"t_converged_day", "day", "start of the convergence window (docs/design.md §7); empty when not converged", [](const CaseResult& r) { return r.tConverged_day >= 0.0 ? r.tConverged_day : std::nan(""); }},
+    CaseColumn{"final_da_m", "m", "final one-orbit mean error of a about the reference origin", [](const CaseResult& r) { return r.finalMeanErrors(0); }},
+    CaseColumn{"final_de", "-", "the same for e", [](const CaseResult& r) { return r.finalMeanErrors(1); }},
+    CaseColumn{"final_di_rad", "rad", "the same for i", [](const CaseResult& r) { return r.finalMeanErrors(2); }},
+    CaseColumn{"final_domega_rad", "rad", "the same for omega", [](const CaseResult& r) { return r.finalMeanErrors(3); }},
+    CaseColumn{"final_draan_rad", "rad", "the same for the node", [](const CaseResult& r) { return r.finalMeanErrors(4); }},
+    CaseColumn{"r_min_m", "m", "smallest distance from the centre", [](const CaseResult& r) { return r.rMin; }},
+    CaseColumn{"r_max_m", "m", "largest distance from the centre", [](const CaseResult& r) { return r.rMax; }},
+    CaseColumn{"alpha_at_limit_fraction", "-", "fraction of control updates with the pitch at alpha_max", [](const CaseResult& r) { return r.alphaAtLimit; }},
+    CaseColumn{"wall_s", "s", "the case's wall time (the one column that differs between identical runs)", [](const CaseResult& r) { return r.wall; }, 4},
+};
+// clang-format on
+}  // namespace
+
+std::span<const CaseColumn> caseNumberColumns() noexcept { return kCaseColumns; }
+
+std::string caseColumnsMarkdown() {
+  std::string out = "| column | unit | meaning |\n| --- | --- | --- |\n";
+  out += "| `case` | - | the case number K (its draws depend on the seed and K only) |\n";
+  out += "| the drawn values | their keys' units | one named column per dispersed value (for insertion errors also the magnitude and the ACH azimuth/elevation) |\n";
+  out += "| `outcome` | - | `converged`, `bound_not_converged`, `escape`, `impact`, `numerical_failure`, `invalid_draw` (the draws made a scenario the reader refuses; the message names the key and value) |\n";
+  for (const CaseColumn& c : kCaseColumns) {
+    out += "| `" + std::string(c.name) + "` | " + std::string(c.unit) + " | " + std::string(c.meaning) + " |\n";
+  }
+  return out + "| `message` | - | the failure, quoted |\n";
+}
+
 std::string casesHeader(const CampaignSpec& c) {
   std::string h = "case";
   for (const std::string& col : drawColumns(c)) h += "," + col;
-  h += ",outcome,t_converged_day,final_da_m,final_de,final_di_rad,final_domega_rad,final_draan_rad,r_min_m,r_max_m,"
-       "alpha_at_limit_fraction,wall_s,message\n";
-  return h;
+  h += ",outcome";
+  for (const CaseColumn& col : kCaseColumns) h += "," + std::string(col.name);
+  return h + ",message\n";
 }
 
 std::string caseRow(const CaseResult& r) {
@@ -451,12 +481,17 @@ std::string caseRow(const CaseResult& r) {
   std::string row = std::to_string(r.k);
   for (double v : r.draws) row += "," + cell(v);
   row += std::string(",") + nameOf(kCaseOutcomeNames, r.outcome);
-  row += "," + (r.tConverged_day >= 0.0 ? num(r.tConverged_day) : std::string());
-  for (int j = 0; j < 5; ++j) row += "," + cell(r.finalMeanErrors(j));
-  row += "," + cell(r.rMin) + "," + cell(r.rMax) + "," + cell(r.alphaAtLimit);
-  char wall[32];
-  std::snprintf(wall, sizeof wall, "%.4f", r.wall);
-  row += std::string(",") + wall + ",";
+  for (const CaseColumn& col : kCaseColumns) {
+    const double v = col.value(r);
+    if (col.decimals >= 0 && std::isfinite(v)) {
+      char fixed[32];
+      std::snprintf(fixed, sizeof fixed, "%.*f", col.decimals, v);
+      row += std::string(",") + fixed;
+    } else {
+      row += "," + cell(v);
+    }
+  }
+  row += ",";
   // The message as one CSV field: quoted, inner quotes doubled, control characters dropped.
   if (!r.message.empty()) {
     std::string m = "\"";

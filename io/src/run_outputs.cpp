@@ -26,33 +26,79 @@ Json elementsJson(const orbit::OrbitalElements& el) {
   return {{"a_m", el.a}, {"e", el.e}, {"i_rad", el.i}, {"omega_rad", el.omega}, {"raan_rad", el.raan}};
 }
 
+// clang-format off
+const std::array kTrajectoryColumns = {
+    TrajectoryColumn{"t_s", "s", "time since the epoch", [](const sim::Sample& s) { return s.t; }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"x_ACH_m", "m", "position about the body centre, ACH axes: x", [](const sim::Sample& s) { return s.r_SA_ACH.x(); }, nullptr, 1e-3, 0.0},
+    TrajectoryColumn{"y_ACH_m", "m", "y", [](const sim::Sample& s) { return s.r_SA_ACH.y(); }, nullptr, 1e-3, 0.0},
+    TrajectoryColumn{"z_ACH_m", "m", "z", [](const sim::Sample& s) { return s.r_SA_ACH.z(); }, nullptr, 1e-3, 0.0},
+    TrajectoryColumn{"vx_ACH_mps", "m/s", "inertial velocity in ACH axes: x", [](const sim::Sample& s) { return s.v_SA_ACH.x(); }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"vy_ACH_mps", "m/s", "y", [](const sim::Sample& s) { return s.v_SA_ACH.y(); }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"vz_ACH_mps", "m/s", "z", [](const sim::Sample& s) { return s.v_SA_ACH.z(); }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"a_m", "m", "osculating semi-major axis the controller uses (about its origin, ACH axes)", [](const sim::Sample& s) { return s.elements.a; }, nullptr, 1e-3, 0.0},
+    TrajectoryColumn{"e", "-", "its eccentricity", [](const sim::Sample& s) { return s.elements.e; }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"i_rad", "rad", "its inclination", [](const sim::Sample& s) { return s.elements.i; }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"omega_rad", "rad", "its argument of periapsis", [](const sim::Sample& s) { return s.elements.omega; }, nullptr, 1e-8, 0.0},
+    TrajectoryColumn{"raan_rad", "rad", "its node", [](const sim::Sample& s) { return s.elements.raan; }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"alpha_rad", "rad", "attitude command in force up to the row's time (zero-order hold): pitch; at a control update, the command that ends there (the new one is in the next row; docs/outputs.md)", [](const sim::Sample& s) { return s.alpha; }, nullptr, 1e-7, 0.0},
+    TrajectoryColumn{"beta_rad", "rad", "clock angle of that command", [](const sim::Sample& s) { return s.beta; }, nullptr, 1e-7, 0.0},
+    TrajectoryColumn{"V", "gain-dependent (Q-law: s^2)", "Lyapunov function at the row's state (0 when the elements are singular)", [](const sim::Sample& s) { return s.V; }, nullptr, 0.0, 1e-6},
+    TrajectoryColumn{"chi_x", "V s^2/m", "the chi that command was computed from, x (so alpha, beta, chi belong together)", [](const sim::Sample& s) { return s.chi_ACH.x(); }, nullptr, 0.0, 1e-6},
+    TrajectoryColumn{"chi_y", "V s^2/m", "chi, y", [](const sim::Sample& s) { return s.chi_ACH.y(); }, nullptr, 0.0, 1e-6},
+    TrajectoryColumn{"chi_z", "V s^2/m", "chi, z", [](const sim::Sample& s) { return s.chi_ACH.z(); }, nullptr, 0.0, 1e-6},
+    TrajectoryColumn{"d_sun_m", "m", "Sun distance", [](const sim::Sample& s) { return s.dSun; }, nullptr, 1.0, 0.0},
+    TrajectoryColumn{"g0_mps2", "m/s^2", "sigma P(d)", [](const sim::Sample& s) { return s.g0; }, nullptr, 1e-18, 0.0},
+    TrajectoryColumn{"t_day", "day", "time since the epoch", [](const sim::Sample& s) { return secondsToDays(s.t); }, nullptr, 1e-12, 0.0},
+    TrajectoryColumn{"f_rad", "rad", "true anomaly of the controller's elements", [](const sim::Sample& s) { return s.elements.f; }, nullptr, 1e-8, 0.0},
+    TrajectoryColumn{"r_m", "m", "distance from the centre", [](const sim::Sample& s) { return s.r_SA_ACH.norm(); }, nullptr, 1e-3, 0.0},
+    TrajectoryColumn{"energy_m2ps2", "m^2/s^2", "osculating two-body energy about the centre", [](const sim::Sample& s) { return s.energy; }, nullptr, 1e-12, 0.0},
+    TrajectoryColumn{"vdot_control", "V/s", "control part of dV/dt at the row's state under the command in force (0 while `control_mode` is the escape guard, which steers no V)", [](const sim::Sample& s) { return s.vDotControl; }, nullptr, 0.0, 1e-6},
+    TrajectoryColumn{"a_ref_m", "m", "osculating a of r - x_offset x_ACH (the reference orbit's own origin), ACH axes: what convergence is judged on", [](const sim::Sample& s) { return s.elementsRef.a; }, nullptr, 1e-3, 0.0},
+    TrajectoryColumn{"e_ref", "-", "e about the reference origin", [](const sim::Sample& s) { return s.elementsRef.e; }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"i_ref_rad", "rad", "i about the reference origin", [](const sim::Sample& s) { return s.elementsRef.i; }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"omega_ref_rad", "rad", "omega about the reference origin", [](const sim::Sample& s) { return s.elementsRef.omega; }, nullptr, 1e-8, 0.0},
+    TrajectoryColumn{"raan_ref_rad", "rad", "node about the reference origin", [](const sim::Sample& s) { return s.elementsRef.raan; }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"alpha_actual_rad", "rad", "pitch of the panel the truth SRP force follows: the command in force, except while slewing (`spacecraft.max_slew_rate_deg_s`) or with pointing errors", [](const sim::Sample& s) { return s.alphaActual; }, nullptr, 1e-7, 0.0},
+    TrajectoryColumn{"beta_actual_rad", "rad", "clock angle of the panel", [](const sim::Sample& s) { return s.betaActual; }, nullptr, 1e-7, 0.0},
+    TrajectoryColumn{"elements_status", "-", "`ok`, `near_circular`, `near_equatorial`, `hyperbolic`, ... (the controller's elements)", nullptr, [](const sim::Sample& s) { return toString(s.elementsStatus); }},
+    TrajectoryColumn{"control_mode", "-", "what the command in force was chosen for: `lyapunov` (the Q-law / constant-gain law), `escape_guard` (`controller.escape_guard_apoapsis_km`) or `deadband` (`controller.deadband`)", nullptr, [](const sim::Sample& s) { return nameOf(control::kControlModeNames, s.mode); }},
+};
+// clang-format on
+
 }  // namespace
 
+std::span<const TrajectoryColumn> trajectoryColumnTable() noexcept { return kTrajectoryColumns; }
+
+std::string trajectoryReferenceMarkdown() {
+  std::string out = "| column | unit | meaning |\n| --- | --- | --- |\n";
+  for (const TrajectoryColumn& c : kTrajectoryColumns) {
+    out += "| `" + std::string(c.name) + "` | " + std::string(c.unit) + " | " + std::string(c.meaning) + " |\n";
+  }
+  return out;
+}
+
 std::array<const char*, kTrajectoryTextColumns> trajectoryText(const sim::Sample& s) {
-  return {toString(s.elementsStatus), nameOf(control::kControlModeNames, s.mode)};
+  std::array<const char*, kTrajectoryTextColumns> out{};
+  for (std::size_t k = 0; k < kTrajectoryTextColumns; ++k) out[k] = kTrajectoryColumns[kTrajectoryColumns.size() - kTrajectoryTextColumns + k].text(s);
+  return out;
 }
 
 const std::vector<std::string>& trajectoryColumns() {
-  static const std::vector<std::string> kColumns = {
-      "t_s",          "x_ACH_m",       "y_ACH_m",       "z_ACH_m",     "vx_ACH_mps",      "vy_ACH_mps",
-      "vz_ACH_mps",   "a_m",           "e",             "i_rad",       "omega_rad",       "raan_rad",
-      "alpha_rad",    "beta_rad",      "V",             "chi_x",       "chi_y",           "chi_z",
-      "d_sun_m",      "g0_mps2",       "t_day",         "f_rad",       "r_m",             "energy_m2ps2",
-      "vdot_control", "a_ref_m",       "e_ref",         "i_ref_rad",   "omega_ref_rad",   "raan_ref_rad",
-      "alpha_actual_rad", "beta_actual_rad",
-      "elements_status", "control_mode"};
-  return kColumns;
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> names;
+    for (const TrajectoryColumn& c : kTrajectoryColumns) names.emplace_back(c.name);
+    return names;
+  }();
+  return kNames;
 }
 
 std::vector<double> trajectoryRow(const sim::Sample& s) {
-  const orbit::OrbitalElements& el = s.elements;
-  const orbit::OrbitalElements& ref = s.elementsRef;
-  return {s.t,          s.r_SA_ACH.x(), s.r_SA_ACH.y(), s.r_SA_ACH.z(), s.v_SA_ACH.x(),        s.v_SA_ACH.y(),
-          s.v_SA_ACH.z(), el.a,         el.e,           el.i,           el.omega,              el.raan,
-          s.alpha,      s.beta,         s.V,            s.chi_ACH.x(),  s.chi_ACH.y(),         s.chi_ACH.z(),
-          s.dSun,       s.g0,           secondsToDays(s.t), el.f,       s.r_SA_ACH.norm(),     s.energy,
-          s.vDotControl, ref.a,         ref.e,          ref.i,          ref.omega,             ref.raan,
-          s.alphaActual, s.betaActual};
+  std::vector<double> row;
+  row.reserve(kTrajectoryColumns.size() - kTrajectoryTextColumns);
+  for (const TrajectoryColumn& c : kTrajectoryColumns) {
+    if (c.value != nullptr) row.push_back(c.value(s));
+  }
+  return row;
 }
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path)
@@ -66,7 +112,9 @@ TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path)
 void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   char buf[64];
   line_.clear();
-  for (const double v : trajectoryRow(s)) {
+  for (const TrajectoryColumn& c : kTrajectoryColumns) {
+    if (c.value == nullptr) continue;
+    const double v = c.value(s);
     // std::to_chars, shortest form that reads back to the same double (Ryu: ~5x faster than a
     // fixed precision, and exact). Values are finite: the loop stops with a non_finite_state
     // event before such a sample.

@@ -201,19 +201,23 @@ py::tuple runCampaign(const std::string& file, long cases, int jobs) {
   py::dict out;
   py::array_t<long> k = newVector<long>(n);
   Array draws = newArray(n, static_cast<py::ssize_t>(drawNames.size()));
-  Array numbers = newArray(n, 10);  // t_converged_day, da..draan, r_min, r_max, alpha_at_limit, wall
+  const auto columns = io::caseNumberColumns();  // the cases.csv columns after `outcome`
+  std::vector<std::string> numberNames;
+  for (const io::CaseColumn& col : columns) numberNames.emplace_back(col.name);
+  Array numbers = newArray(n, static_cast<py::ssize_t>(columns.size()));
   std::vector<std::string> outcome, message;
   for (std::size_t c = 0; c < n; ++c) {
     const io::CaseResult& r = results[c];
     k.mutable_at(static_cast<py::ssize_t>(c)) = r.k;
     for (std::size_t j = 0; j < drawNames.size(); ++j) draws.mutable_at(static_cast<py::ssize_t>(c), static_cast<py::ssize_t>(j)) = r.draws[j];
-    const double v[10] = {r.tConverged_day >= 0.0 ? r.tConverged_day : std::nan(""), r.finalMeanErrors(0), r.finalMeanErrors(1),
-                          r.finalMeanErrors(2), r.finalMeanErrors(3), r.finalMeanErrors(4), r.rMin, r.rMax, r.alphaAtLimit, r.wall};
-    for (py::ssize_t j = 0; j < 10; ++j) numbers.mutable_at(static_cast<py::ssize_t>(c), j) = v[j];
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+      numbers.mutable_at(static_cast<py::ssize_t>(c), static_cast<py::ssize_t>(j)) = columns[j].value(r);
+    }
     outcome.push_back(nameOf(io::kCaseOutcomeNames, r.outcome));
     message.push_back(r.message);
   }
-  return py::make_tuple(k, drawNames, draws, numbers, outcome, message, io::campaignJson(spec, results, wall, jobs));
+  return py::make_tuple(k, drawNames, draws, numberNames, numbers, outcome, message,
+                        io::campaignJson(spec, results, wall, jobs));
 }
 
 //! --- gravity -----------------------------------------------------------------------------

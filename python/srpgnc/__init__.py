@@ -108,14 +108,12 @@ class CampaignResult:
     ``r_min_m``, ``r_max_m``, ``alpha_at_limit_fraction``, ``wall_s``, ``message``; ``summary`` is
     campaign.json as a dict."""
 
-    def __init__(self, k, draw_names, draws, numbers, outcome, message, summary_json):
+    def __init__(self, k, draw_names, draws, number_names, numbers, outcome, message, summary_json):
         self.cases: dict[str, np.ndarray] = {"case": np.asarray(k)}
         for j, name in enumerate(draw_names):
             self.cases[name] = draws[:, j]
         self.cases["outcome"] = np.array(outcome, dtype=object)
-        for j, name in enumerate(["t_converged_day", "final_da_m", "final_de", "final_di_rad",
-                                  "final_domega_rad", "final_draan_rad", "r_min_m", "r_max_m",
-                                  "alpha_at_limit_fraction", "wall_s"]):
+        for j, name in enumerate(number_names):  # the cases.csv columns after outcome, from the C++ table
             self.cases[name] = numbers[:, j]
         self.cases["message"] = np.array(message, dtype=object)
         self.summary: dict[str, Any] = json.loads(summary_json)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "srpgnc/io/run_outputs.hpp"
@@ -41,20 +42,22 @@ TEST(Golden, S2TwoDayTrajectoryMatchesTheCommittedOne) {
   const auto fresh = readCsv(out.string());
   ASSERT_EQ(golden.size(), fresh.size());
   ASSERT_EQ(golden[0], fresh[0]);  // same columns
-  // Per-column tolerances: [m], [m/s], [-], [rad]; the run is deterministic, the tolerances
-  // absorb compiler and libm differences only. Every column has one: a column without a
-  // tolerance fails the test. V, chi and vdot_control are the controller's own signals (V spans
-  // 1e9..1e12 here, so relative), elements_status is text and must match exactly.
-  const std::map<std::string, double> absTol = {
-      {"t_s", 1e-9},        {"x_ACH_m", 1e-3},    {"y_ACH_m", 1e-3},   {"z_ACH_m", 1e-3},   {"vx_ACH_mps", 1e-9},
-      {"vy_ACH_mps", 1e-9}, {"vz_ACH_mps", 1e-9}, {"a_m", 1e-3},       {"e", 1e-9},         {"i_rad", 1e-9},
-      {"omega_rad", 1e-8},  {"raan_rad", 1e-9},   {"alpha_rad", 1e-7}, {"beta_rad", 1e-7},  {"d_sun_m", 1.0},
-      {"g0_mps2", 1e-18},   {"t_day", 1e-12},     {"f_rad", 1e-8},     {"r_m", 1e-3},       {"energy_m2ps2", 1e-12},
-      {"a_ref_m", 1e-3},    {"e_ref", 1e-9},      {"i_ref_rad", 1e-9}, {"omega_ref_rad", 1e-8}, {"raan_ref_rad", 1e-9},
-      {"alpha_actual_rad", 1e-7}, {"beta_actual_rad", 1e-7}};
-  const auto isText = [](const std::string& c) { return c == "elements_status" || c == "control_mode"; };
-  const std::map<std::string, double> relTol = {{"V", 1e-6}, {"chi_x", 1e-6}, {"chi_y", 1e-6}, {"chi_z", 1e-6},
-                                                {"vdot_control", 1e-6}};
+  // Per-column tolerances from the column table (io::trajectoryColumnTable(): [m], [m/s], [-],
+  // [rad]); the run is deterministic, the tolerances absorb compiler and libm differences only.
+  // Every number column has exactly one: absolute, or relative to the column's largest magnitude
+  // for the controller's own signals (V spans 1e9..1e12 here; chi has components that are
+  // rounding noise next to the others). Text columns must match exactly.
+  std::map<std::string, double> absTol, relTol;
+  std::set<std::string> textColumns;
+  for (const TrajectoryColumn& c : trajectoryColumnTable()) {
+    if (c.value == nullptr) {
+      textColumns.insert(std::string(c.name));
+      continue;
+    }
+    EXPECT_TRUE((c.goldenAbs > 0.0) != (c.goldenRel > 0.0)) << "column " << c.name << " needs one tolerance";
+    (c.goldenAbs > 0.0 ? absTol : relTol)[std::string(c.name)] = c.goldenAbs > 0.0 ? c.goldenAbs : c.goldenRel;
+  }
+  const auto isText = [&](const std::string& c) { return textColumns.count(c) != 0; };
   for (const std::string& column : golden[0]) {
     EXPECT_TRUE(absTol.count(column) + relTol.count(column) == 1 || isText(column))
         << "column " << column << " has no tolerance";

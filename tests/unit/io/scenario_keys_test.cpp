@@ -15,7 +15,10 @@
 
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/scenario.hpp"
+#include "srpgnc/io/campaign.hpp"
+#include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/io/scenario_keys.hpp"
+#include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/sim/sim_config.hpp"
 #include "test_support.hpp"
 
@@ -171,20 +174,95 @@ TEST(ScenarioKeys, EveryKeyOfTheShippedScenariosIsInTheTable) {
   std::printf("%d keys of %d shipped scenarios, all in the table\n", keys, files);
 }
 
-TEST(ScenarioKeys, ReferenceInTheReadmeIsTheTable) {
-  const std::filesystem::path readme = test::sourceDir() / "scenarios/README.md";
+namespace {
+//! The block of scenarios/README.md between `<!-- NAME: begin -->` and `<!-- NAME: end -->`
+//! against `generated`; SRPGNC_REGEN_DOCS=1 rewrites it instead.
+void expectReadmeBlock(const std::string& name, const std::string& generated, const char* file = "scenarios/README.md") {
+  const std::filesystem::path readme = test::sourceDir() / file;
   std::string text = readText(readme);
-  const std::string begin = "<!-- scenario keys: begin -->\n", end = "<!-- scenario keys: end -->";
+  const std::string begin = "<!-- " + name + ": begin -->\n", end = "<!-- " + name + ": end -->";
   const std::size_t b = text.find(begin), e = text.find(end);
-  ASSERT_NE(b, std::string::npos);
-  ASSERT_NE(e, std::string::npos);
-  const std::string generated = keyReferenceMarkdown();
+  ASSERT_NE(b, std::string::npos) << name;
+  ASSERT_NE(e, std::string::npos) << name;
   const std::string current = text.substr(b + begin.size(), e - b - begin.size());
   if (current != generated && std::getenv("SRPGNC_REGEN_DOCS") != nullptr) {
     text.replace(b + begin.size(), e - b - begin.size(), generated);
     std::ofstream(readme) << text;
-    std::printf("rewrote the key reference of %s\n", readme.string().c_str());
+    std::printf("rewrote the %s block of %s\n", name.c_str(), readme.string().c_str());
     return;
   }
-  EXPECT_EQ(current, generated) << "run SRPGNC_REGEN_DOCS=1 build/bin/test_io --gtest_filter=ScenarioKeys.* and read the diff";
+  EXPECT_EQ(current, generated) << "run SRPGNC_REGEN_DOCS=1 build/bin/test_io --gtest_filter='ScenarioKeys.*:OutputColumns.*' and read the diff";
+}
+}  // namespace
+
+TEST(ScenarioKeys, ReferenceInTheReadmeIsTheTable) { expectReadmeBlock("scenario keys", keyReferenceMarkdown()); }
+
+TEST(OutputColumns, TrajectoryReferenceInTheReadmeIsTheTable) {
+  expectReadmeBlock("trajectory.csv columns", trajectoryReferenceMarkdown());
+}
+
+TEST(OutputColumns, CasesReferenceInTheCampaignDocsIsTheTable) {
+  expectReadmeBlock("cases.csv columns", caseColumnsMarkdown(), "docs/campaigns.md");
+}
+
+TEST(OutputColumns, CasesRowsFollowTheTable) {
+  // Oracle: the column table. A result with every field set writes a header whose columns after
+  // `outcome` are the table's names and a row whose cells read back as the table's values.
+  CampaignSpec spec;
+  CaseResult r;
+  r.k = 7;
+  r.outcome = CaseOutcome::kConverged;
+  r.tConverged_day = 12.25;
+  r.finalMeanErrors << 3.5, 0.004, 1e-3, -2e-3, 5e-4;
+  r.rMin = 1850.5;
+  r.rMax = 3790.25;
+  r.alphaAtLimit = 0.375;
+  r.wall = 0.125;
+  std::vector<std::string> names, cells;
+  std::string cell, header = casesHeader(spec), row = caseRow(r);
+  for (std::stringstream ss(header.substr(0, header.size() - 1)); std::getline(ss, cell, ',');) names.push_back(cell);
+  for (std::stringstream ss(row.substr(0, row.size() - 1)); std::getline(ss, cell, ',');) cells.push_back(cell);
+  const auto table = caseNumberColumns();
+  ASSERT_EQ(names.size(), table.size() + 3);  // case, outcome, the table, message (no draws here)
+  ASSERT_EQ(names[1], "outcome");
+  EXPECT_EQ(names.back(), "message");
+  for (std::size_t j = 0; j < table.size(); ++j) {
+    EXPECT_EQ(names[2 + j], table[j].name);
+    EXPECT_EQ(std::stod(cells[2 + j]), table[j].value(r)) << table[j].name;
+  }
+}
+
+TEST(OutputColumns, TheWriterTheRowAndThePythonColumnsFollowTheTable) {
+  // Oracle: the column table. A simulated sample written by TrajectoryCsvWriter reads back as
+  // the table's names in its header and, cell by cell, the table's value functions (shortest
+  // round-trip form: exact) and text functions.
+  const Scenario sc = parseScenario(test::s2ScenarioText(0.05), "s2.yaml", paperDir());
+  const auto path = std::filesystem::temp_directory_path() / "srpgnc_columns_test.csv";
+  sim::SimConfig config = sc.config;
+  config.keepSamples = true;
+  TrajectoryCsvWriter writer(path.string());
+  const sim::SimResult r = sim::simulate(config, writer);
+  writer.close();
+  ASSERT_FALSE(r.samples.empty());
+  std::ifstream in(path);
+  std::string header, row, cell;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::vector<std::string> names, cells;
+  for (std::stringstream ss(header); std::getline(ss, cell, ',');) names.push_back(cell);
+  for (std::stringstream ss(row); std::getline(ss, cell, ',');) cells.push_back(cell);
+  const auto table = trajectoryColumnTable();
+  ASSERT_EQ(names.size(), table.size());
+  ASSERT_EQ(cells.size(), table.size());
+  const sim::Sample& first = r.samples.front();
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    EXPECT_EQ(names[k], table[k].name);
+    if (table[k].value != nullptr) {
+      EXPECT_EQ(std::stod(cells[k]), table[k].value(first)) << table[k].name;
+    } else {
+      EXPECT_EQ(cells[k], table[k].text(first)) << table[k].name;
+    }
+  }
+  EXPECT_EQ(trajectoryRow(first).size() + kTrajectoryTextColumns, table.size());
+  std::filesystem::remove(path);
 }

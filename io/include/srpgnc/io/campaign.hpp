@@ -10,7 +10,9 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "srpgnc/io/scenario.hpp"
@@ -112,6 +114,20 @@ struct CaseResult {
 //! failure of the case is its outcome (a row with the message), except an OutputError writing
 //! the trajectory, which is thrown: an output error never changes a case's outcome.
 [[nodiscard]] CaseResult runCase(const CampaignSpec& spec, long k, ScenarioFiles& files, const std::string& trajectoryPath = "");
+
+//! A number column of cases.csv after `outcome`, described once: caseRow, casesHeader, the
+//! Python arrays (srpgnc.campaign) and docs/campaigns.md take them from caseNumberColumns().
+//! Before them: `case`, the drawn values, `outcome`; after them: `message`.
+struct CaseColumn {
+  std::string_view name;     //!< header
+  std::string_view unit;     //!< "day", "m", "-", ...
+  std::string_view meaning;  //!< one line
+  double (*value)(const CaseResult&) = nullptr;  //!< NaN: an empty cell
+  int decimals = -1;         //!< -1: shortest round-trip form; else fixed decimals (wall_s)
+};
+[[nodiscard]] std::span<const CaseColumn> caseNumberColumns() noexcept;
+//! The cases.csv column table of docs/campaigns.md, generated from caseNumberColumns().
+[[nodiscard]] std::string caseColumnsMarkdown();
 
 //! cases.csv: the header, and one row of a result (the row ends with a newline).
 [[nodiscard]] std::string casesHeader(const CampaignSpec& spec);

@@ -3,7 +3,9 @@
 //! (columns documented in scenarios/README.md), and summary.json.
 #include <array>
 #include <fstream>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "srpgnc/io/scenario.hpp"
@@ -11,10 +13,25 @@
 
 namespace srpgnc::io {
 
-//! Column names of trajectory.csv, in order: the numbers, then kTrajectoryTextColumns of text.
-[[nodiscard]] const std::vector<std::string>& trajectoryColumns();
+//! One column of trajectory.csv, described once: the writer, the Python arrays, the golden test
+//! and the column reference of scenarios/README.md all take it from trajectoryColumnTable().
+struct TrajectoryColumn {
+  std::string_view name;                        //!< CSV header
+  std::string_view unit;                        //!< "m", "rad", "-", ...
+  std::string_view meaning;                     //!< one line
+  double (*value)(const sim::Sample&) = nullptr;       //!< a number column
+  const char* (*text)(const sim::Sample&) = nullptr;   //!< or a text column (after the numbers)
+  double goldenAbs = 0.0;  //!< golden-file tolerance [unit], or
+  double goldenRel = 0.0;  //!< relative to the column's largest magnitude (signals spanning decades)
+};
+//! Every column in file order: the numbers, then kTrajectoryTextColumns of text.
+[[nodiscard]] std::span<const TrajectoryColumn> trajectoryColumnTable() noexcept;
 inline constexpr std::size_t kTrajectoryTextColumns = 2;  //!< elements_status, control_mode
+//! The "## trajectory.csv" table of scenarios/README.md, generated from the column table.
+[[nodiscard]] std::string trajectoryReferenceMarkdown();
 
+//! Column names of trajectory.csv, in order (the table's names).
+[[nodiscard]] const std::vector<std::string>& trajectoryColumns();
 //! The numbers of one row, in the order of trajectoryColumns() (the text columns not among them).
 [[nodiscard]] std::vector<double> trajectoryRow(const sim::Sample& s);
 //! The text columns of one row.
