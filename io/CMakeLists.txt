@@ -15,6 +15,7 @@ srpgnc_add_layer(io SOURCES
     src/scenario.cpp
     src/run_outputs.cpp
     src/campaign.cpp
+    src/campaign_runner.cpp
     src/ccsds.cpp)
 target_link_libraries(srpgnc_io PUBLIC srpgnc::sim yaml-cpp)
 # Used in .cpp files only, header only: consumers of the installed package need nothing of it.

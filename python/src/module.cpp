@@ -6,13 +6,10 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "srpgnc/control/orbit_controller.hpp"
@@ -23,6 +20,7 @@
 #include "srpgnc/io/bounds.hpp"
 #include "srpgnc/io/scenario_keys.hpp"
 #include "srpgnc/io/campaign.hpp"
+#include "srpgnc/io/campaign_runner.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/io/scenario.hpp"
@@ -168,34 +166,15 @@ py::tuple runScenario(const std::string& pathOrText, bool isText, const std::str
 py::tuple runCampaign(const std::string& file, long cases, int jobs) {
   io::CampaignSpec spec = io::loadCampaign(file);
   if (cases > 0) spec.cases = std::min(spec.cases, cases);
-  std::vector<io::CaseResult> results(static_cast<std::size_t>(spec.cases));
-  double wall = 0.0;
+  io::CampaignRun run;
   {
-    py::gil_scoped_release release;
-    io::ScenarioFiles files;
-    std::atomic<long> next{0};
-    std::mutex errorMutex;
-    std::string error;
-    const auto start = std::chrono::steady_clock::now();
-    const auto worker = [&] {
-      for (long k; (k = next++) < spec.cases;) {
-        try {
-          results[static_cast<std::size_t>(k)] = io::runCase(spec, k, files);
-        } catch (const std::exception& ex) {
-          const std::lock_guard<std::mutex> lock(errorMutex);
-          if (error.empty()) error = ex.what();
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 0; w < jobs; ++w) pool.emplace_back(worker);
-    for (std::thread& th : pool) th.join();
-    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!error.empty()) {
-      py::gil_scoped_acquire acquire;
-      throw py::value_error(error);
-    }
+    py::gil_scoped_release release;  // the one campaign runner of the CLI, in memory (no files)
+    io::CampaignRunOptions options;
+    options.jobs = jobs;
+    run = io::runCampaign(spec, options);
   }
+  const std::vector<io::CaseResult>& results = run.results;
+  const double wall = run.wall;
   const std::vector<std::string> drawNames = io::drawColumns(spec);
   const std::size_t n = results.size();
   py::dict out;
