@@ -17,10 +17,6 @@ def cone_accelerations(spacecraft, d, alpha_max_deg, n_alpha, n_beta):
 def orbit_velocities(a, e, i, omega, raan, mu, n=360):
     """[m/s] the velocities (n, 3) of an elliptic orbit at n equal steps of mean anomaly (equal
     time steps: their mean is the orbit average)."""
-    M = np.linspace(0, 2 * np.pi, n, endpoint=False)
-    E = M.copy()
-    for _ in range(30):  # Kepler's equation
-        E = E - (E - e * np.sin(E) - M) / (1 - e * np.cos(E))
-    f = 2 * np.arctan2(np.sqrt(1 + e) * np.sin(E / 2), np.sqrt(1 - e) * np.cos(E / 2))
+    f = srpgnc.true_anomaly_from_mean(np.linspace(0, 2 * np.pi, n, endpoint=False), e)
     elements = np.column_stack([np.full_like(f, v) for v in (a, e, i, omega, raan)] + [f])
     return srpgnc.cartesian_from_elements(elements, mu)[:, 3:]

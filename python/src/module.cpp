@@ -19,6 +19,7 @@
 #include "srpgnc/gravity/sh_gravity.hpp"
 #include "srpgnc/io/bounds.hpp"
 #include "srpgnc/io/scenario_keys.hpp"
+#include "srpgnc/ephemeris/kepler.hpp"
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/campaign_runner.hpp"
 #include "srpgnc/io/input_error.hpp"
@@ -305,6 +306,21 @@ Array cartesianFromElements(const Array& elements, double mu) {
   return out;
 }
 
+//! [rad] true anomalies of mean anomalies M [rad] on an ellipse of eccentricity e in [0, 1)
+//! (the library's Kepler solver, srpgnc/ephemeris/kepler.hpp).
+py::array_t<double> trueAnomalyFromMean(const Array& meanAnomaly, double e) {
+  checked("e", e, io::Range{0.0, 1.0, false, true}, "");
+  const std::size_t n = static_cast<std::size_t>(meanAnomaly.size());
+  py::array_t<double> out = newVector(n);
+  const double* m = meanAnomaly.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(m[k])) throw py::value_error("mean_anomaly: row " + std::to_string(k) + ": must be finite (rad)");
+    out.mutable_at(static_cast<py::ssize_t>(k)) =
+        ephemeris::trueAnomalyFromEccentric(ephemeris::eccentricAnomalyFromMean(m[k], e), e);
+  }
+  return out;
+}
+
 //! --- SRP ---------------------------------------------------------------------------------
 srp::OpticalSrpParams srpParams(const py::dict& d) {
   // The keys, units and bounds of the scenario's spacecraft block (srpgnc/io/scenario_keys.hpp).
@@ -507,6 +523,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("cartesian_from_elements", &cartesianFromElements, py::arg("elements"), py::arg("mu"));
   m.def("optical_srp_acceleration", &opticalSrpAcceleration, py::arg("alpha"), py::arg("beta"), py::arg("d"), py::arg("params"));
   m.def("frozen_terminator_orbit", &frozenTerminatorOrbit, py::arg("scenario"), py::arg("is_text"), py::arg("base_dir"));
+  m.def("true_anomaly_from_mean", &trueAnomalyFromMean, py::arg("mean_anomaly"), py::arg("e"));
   m.def("solar_pressure", [](double d) { return srp::solarPressure(checked("d", d, io::bounds::kSunDistance_m, "m")); }, py::arg("d"));
   py::class_<PyShGravity>(m, "ShGravity")
       .def(py::init<const std::string&, int>(), py::arg("path"), py::arg("degree"))

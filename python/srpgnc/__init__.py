@@ -218,6 +218,13 @@ def cartesian_from_elements(elements, mu: float) -> np.ndarray:
     return out.reshape(elements.shape)
 
 
+def true_anomaly_from_mean(mean_anomaly, e: float) -> np.ndarray:
+    """[rad] true anomalies of mean anomalies [rad] (any shape) on an ellipse of eccentricity e in
+    [0, 1): the library's Kepler solver (Danby's start, Halley steps)."""
+    m = np.asarray(mean_anomaly, dtype=float)
+    return _core.true_anomaly_from_mean(np.ascontiguousarray(m.ravel()), float(e)).reshape(m.shape)
+
+
 def optical_srp_acceleration(alpha, beta, d, params: Mapping[str, float]) -> np.ndarray:
     """[m/s^2] SRP acceleration in ACH (paper Eq. 3) of a flat panel at pitch alpha in [0, pi/2]
     [rad], clock beta [rad] and Sun distance d [m] (arrays broadcast to one shape N -> (N, 3)).

@@ -138,3 +138,17 @@ def test_the_gil_is_released_during_a_multi_point_evaluation():
         spins += 1
     worker.join()
     assert spins > 10_000, spins  # about a million on two cores
+
+
+def test_true_anomaly_from_mean_solves_keplers_equation():
+    # Oracle: Kepler's equation itself. E from f by the half-angle formula, then E - e sin E must
+    # give back M (mod 2 pi) for every eccentricity and anomaly of a grid.
+    m = np.linspace(-3 * np.pi, 3 * np.pi, 241)
+    for e in (0.0, 0.0707, 0.3107, 0.9, 0.99):
+        f = srpgnc.true_anomaly_from_mean(m, e)
+        assert f.shape == m.shape
+        big_e = 2 * np.arctan(np.sqrt((1 - e) / (1 + e)) * np.tan(f / 2))
+        residual = np.angle(np.exp(1j * (big_e - e * np.sin(big_e) - m)))
+        assert np.max(np.abs(residual)) < 1e-12, (e, np.max(np.abs(residual)))
+    with pytest.raises(ValueError, match="e"):
+        srpgnc.true_anomaly_from_mean(m, 1.0)

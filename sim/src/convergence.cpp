@@ -3,21 +3,14 @@
 #include <cmath>
 
 #include "srpgnc/core/constants.hpp"
+#include "srpgnc/orbit/elements.hpp"
 #include "srpgnc/orbit/gauss_equations.hpp"
 
 namespace srpgnc::sim {
 
-namespace {
-Vec5 asVector(const orbit::OrbitalElements& e) {
-  Vec5 x;
-  x << e.a, e.e, e.i, e.omega, e.raan;
-  return x;
-}
-}  // namespace
-
 ConvergenceMonitor::ConvergenceMonitor(const orbit::OrbitalElements& reference, double mu, double cadence)
-    : xRef_(asVector(reference)) {
-  result_.period = kTwoPi * std::sqrt(reference.a * reference.a * reference.a / mu);
+    : xRef_(orbit::slowElements(reference)) {
+  result_.period = orbit::orbitalPeriod(reference.a, mu);
   const long w = std::lround(result_.period / cadence);
   window_ = w >= 1 ? static_cast<std::size_t>(w) : 1;
   ring_.assign(window_, Vec5::Zero());
@@ -40,7 +33,7 @@ void ConvergenceMonitor::judge(Criterion& c, double t, double meanA, double mean
 }
 
 void ConvergenceMonitor::add(double t, const orbit::OrbitalElements& elementsRef) {
-  const Vec5 err = orbit::wrappedElementErrors(asVector(elementsRef), xRef_);
+  const Vec5 err = orbit::wrappedElementErrors(orbit::slowElements(elementsRef), xRef_);
   sum_ += err - ring_[next_];
   ring_[next_] = err;
   next_ = (next_ + 1) % window_;

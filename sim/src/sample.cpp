@@ -28,7 +28,7 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
                       : -now.chi_ACH.dot(dynamics.srp().accelerationACH(held.alpha, held.beta, d));
   s.dSun = d;
   s.g0 = now.g0;
-  s.energy = 0.5 * s.v_SA_ACH.squaredNorm() - dynamics.mu() / s.r_SA_ACH.norm();
+  s.energy = orbit::twoBodyEnergy(s.r_SA_ACH, s.v_SA_ACH, dynamics.mu());
   return s;
 }
 

@@ -12,7 +12,7 @@ ZeroOrderHold::ZeroOrderHold(const SimConfig& config, TruthDynamics& dynamics)
     throw ConfigError(std::string("controller.") + st.field, st.rule);
   }
   const control::ControllerParams& p = config.controller;
-  const double period = kTwoPi * std::sqrt(p.reference.a * p.reference.a * p.reference.a / p.mu);
+  const double period = orbit::orbitalPeriod(p.reference.a, p.mu);
   const auto perOrbit = static_cast<std::size_t>(std::max(1.0, std::round(period / config.controlPeriod)));
   if (const ParamStatus st = deadband_.configure(p.deadband, perOrbit); !st.ok()) {
     throw ConfigError(std::string("controller.") + st.field, st.rule);

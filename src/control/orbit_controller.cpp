@@ -70,8 +70,7 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
 
   out.elementsStatus = elementsFromCartesian(out.r_SA_ACH - controllerOrigin_ACH(params_), out.v_SA_ACH, params_.mu, out.elements);
   if (out.elementsStatus == Status::kNonFinite) return Status::kNonFinite;
-  const double r = out.r_SA_ACH.norm();
-  out.energy = 0.5 * out.v_SA_ACH.squaredNorm() - params_.mu / r;
+  out.energy = orbit::twoBodyEnergy(out.r_SA_ACH, out.v_SA_ACH, params_.mu);
 
   // Escape guard: unbound, or apoapsis r_a = -mu/E - r_p... written without elements as
   // r_a = a (1 + e) with a = -mu / (2E), e from the angular momentum (h^2 = mu a (1 - e^2)).
@@ -99,7 +98,7 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   }
 
   GainInput gi;
-  gi.x << out.elements.a, out.elements.e, out.elements.i, out.elements.omega, out.elements.raan;
+  gi.x = orbit::slowElements(out.elements);
   gi.xRef = xRef_;
   gi.g0 = out.g0;
   gi.mu = params_.mu;

@@ -76,24 +76,11 @@ Status QlawGain::rates(const Vec5& x, double g0, double mu, double b, QlawRates&
   return Status::kOk;
 }
 
-namespace {
-OrbitalElements elementsAt(const Vec5& x, double f) noexcept {
-  OrbitalElements el;
-  el.a = x(kA);
-  el.e = x(kE);
-  el.i = x(kI);
-  el.omega = x(kOmega);
-  el.raan = x(kRaan);
-  el.f = f;
-  el.p = el.a * (1.0 - el.e * el.e);
-  return el;
-}
-}  // namespace
 
 double QlawGain::srpRatePerG0(int j, const Vec5& x, double direction, double mu, Vec3* best3) const noexcept {
   const auto rateAt = [&](double f) {
     Mat53 B;
-    if (gaussMatrixAch(elementsAt(x, f), mu, B) != Status::kOk) return -1e300;
+    if (gaussMatrixAch(orbit::elementsOf(x, f), mu, B) != Status::kOk) return -1e300;
     const Vec3 chi = direction * B.row(j).transpose();
     AttitudeCommand cmd;
     if (law_.solve(chi, cmd) == Status::kNonFinite) return -1e300;
@@ -135,7 +122,7 @@ double QlawGain::srpRatePerG0(int j, const Vec5& x, double direction, double mu,
   if (best3 != nullptr) {
     Mat53 B;
     AttitudeCommand cmd;
-    if (gaussMatrixAch(elementsAt(x, fb), mu, B) == Status::kOk) (void)law_.solve(direction * B.row(j).transpose(), cmd);
+    if (gaussMatrixAch(orbit::elementsOf(x, fb), mu, B) == Status::kOk) (void)law_.solve(direction * B.row(j).transpose(), cmd);
     *best3 = Vec3(fb, cmd.alpha, cmd.beta);
   }
   return best;
@@ -162,7 +149,7 @@ Status QlawGain::srpRates(const Vec5& x, const Vec5& d, double g0, double mu, Ql
       Vec5 xs = x;
       xs(j) += dx;
       Mat53 B;
-      if (gaussMatrixAch(elementsAt(xs, arg(0)), mu, B) != Status::kOk) return 0.0;
+      if (gaussMatrixAch(orbit::elementsOf(xs, arg(0)), mu, B) != Status::kOk) return 0.0;
       return -g0 * law_.costPerG0(direction * B.row(j).transpose(), arg(1), arg(2));
     };
     out.dXdotMaxDx(j) = (held(h) - held(-h)) / (2.0 * h);

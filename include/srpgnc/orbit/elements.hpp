@@ -1,6 +1,9 @@
 #pragma once
 //! Osculating Keplerian elements <-> Cartesian state about a point (docs/design.md §2). The frame of
 //! the angles is the frame of the Cartesian vectors (ACH axes in the controller).
+#include <cmath>
+
+#include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"
 
@@ -37,6 +40,34 @@ struct OrbitalElements {
 
 //! Semi-latus rectum from a and e (for building elements by hand).
 [[nodiscard]] inline double semiLatusRectum(double a, double e) noexcept { return a * (1.0 - e * e); }
+
+//! [s] Keplerian period 2 pi sqrt(a^3 / mu) of an ellipse, a [m] > 0, mu [m^3/s^2].
+[[nodiscard]] inline double orbitalPeriod(double a, double mu) noexcept { return kTwoPi * std::sqrt(a * a * a / mu); }
+
+//! [m^2/s^2] two-body energy v^2/2 - mu/r of (r, v) [m, m/s] about the point of mu.
+[[nodiscard]] inline double twoBodyEnergy(const Vec3& r, const Vec3& v, double mu) noexcept {
+  return 0.5 * v.squaredNorm() - mu / r.norm();
+}
+
+//! The five slow elements (a, e, i, omega, raan) the Gauss equations, gains and convergence
+//! monitors work on, in that order.
+[[nodiscard]] inline Vec5 slowElements(const OrbitalElements& el) noexcept {
+  Vec5 x;
+  x << el.a, el.e, el.i, el.omega, el.raan;
+  return x;
+}
+//! Elements from the five slow ones and a true anomaly f [rad] (p = a(1 - e^2)).
+[[nodiscard]] inline OrbitalElements elementsOf(const Vec5& x, double f) noexcept {
+  OrbitalElements el;
+  el.a = x(0);
+  el.e = x(1);
+  el.i = x(2);
+  el.omega = x(3);
+  el.raan = x(4);
+  el.f = f;
+  el.p = semiLatusRectum(el.a, el.e);
+  return el;
+}
 
 //! [-] DCM from the frame of the elements to the orbit's SCH frame (r, theta = h x r, h):
 //! dcm_SCH_X = R3(omega + f) R1(i) R3(raan).
