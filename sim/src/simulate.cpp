@@ -163,6 +163,31 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
     }
     return true;
   };
+  // The integration from t to the control tick tTick, the samples on the way recorded, stopping
+  // at the slew end tSlewEnd (a kink of the force inside the period) and restarting past it.
+  enum class Reached { kTick, kRoot, kStopped };  // kStopped: a sample stopped the run (non-finite)
+  const auto advanceToTick = [&](double tTick, double tSlewEnd) {
+    for (;;) {
+      const bool slewing = tSlewEnd > t && tSlewEnd < tTick && !sameTime(t, tSlewEnd);
+      const double tStop = slewing ? tSlewEnd : tTick;
+      const double tFrom = t;
+      const State6 yFrom = y;
+      const bool root = integrator->advance(tStop, tStop, t, y) == Integrator::Outcome::kRoot;
+      if (!recordInterior(tFrom, yFrom, t)) return Reached::kStopped;
+      if (root) {
+        for (int k = 0; k < events.count(); ++k) {
+          if (integrator->rootsFound()[static_cast<std::size_t>(k)] != 0) {
+            SampleRecorder::addEvent(res, observer, {events.kind(k), t, ""});
+          }
+        }
+        (void)recorder.record(t, y, false);
+        return Reached::kRoot;
+      }
+      if (sameTime(t, recorder.nextOutputTime()) && !recorder.record(t, y, true)) return Reached::kStopped;
+      if (sameTime(t, tTick)) return Reached::kTick;
+      if (slewing && sameTime(t, tSlewEnd)) integrator->reset(t, y);  // the slew ended: restart past the kink
+    }
+  };
   try {
     integrator->reset(t, y);
     hold.update(t, y);
@@ -173,29 +198,7 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
       const double tTick = std::min(static_cast<double>(tick) * config.controlPeriod, config.duration);
       dynamics.beginSegment(t, tTick);
       const double tSegment = t;
-      const double tSlewEnd = dynamics.slewEnd();  // a kink of the force inside the period: stop there
-      while (!stopped) {  // up to the tick
-        const bool slewing = tSlewEnd > t && tSlewEnd < tTick && !sameTime(t, tSlewEnd);
-        const double tStop = slewing ? tSlewEnd : tTick;
-        const double tFrom = t;
-        const State6 yFrom = y;
-        const bool root = integrator->advance(tStop, tStop, t, y) == Integrator::Outcome::kRoot;
-        stopped = !recordInterior(tFrom, yFrom, t);
-        if (stopped) break;
-        if (root) {
-          for (int k = 0; k < events.count(); ++k) {
-            if (integrator->rootsFound()[static_cast<std::size_t>(k)] != 0) {
-              SampleRecorder::addEvent(res, observer, {events.kind(k), t, ""});
-            }
-          }
-          (void)recorder.record(t, y, false);
-          stopped = true;
-        } else if (sameTime(t, recorder.nextOutputTime())) {
-          stopped = !recorder.record(t, y, true);
-        }
-        if (root || sameTime(t, tTick)) break;
-        if (slewing && sameTime(t, tSlewEnd)) integrator->reset(t, y);  // the slew ended: restart past the kink
-      }
+      stopped = advanceToTick(tTick, dynamics.slewEnd()) != Reached::kTick;
       emitSlewKnots(dynamics, tSegment, t, observer);
       emitAttitude(dynamics, observer, t, !stopped && t < config.duration && !sameTime(t, config.duration));
       if (stopped || t >= config.duration || sameTime(t, config.duration)) break;
