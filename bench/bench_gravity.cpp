@@ -69,9 +69,8 @@ static void BM_Polyhedron(benchmark::State& state) {
     benchmark::DoNotOptimize(a);
   }
   state.counters["faces"] = static_cast<double>(m.faces.size());
-  state.counters["ns_per_face"] = benchmark::Counter(static_cast<double>(m.faces.size()),
-                                                     benchmark::Counter::kIsIterationInvariantRate |
-                                                         benchmark::Counter::kInvert);
+  state.counters["ns_per_face"] = benchmark::Counter(
+      static_cast<double>(m.faces.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Polyhedron)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->Unit(benchmark::kMicrosecond);
 

@@ -77,7 +77,8 @@ State6 plainLoop(const sim::SimConfig& c, long& rhsEvals) {
 }  // namespace
 
 static void BM_S2_35day_16x16_plain_loop(benchmark::State& state) {
-  const io::Scenario sc = io::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/s2_stationkeeping_qlaw.yaml");
+  const io::Scenario sc =
+      io::loadScenario(std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper/s2_stationkeeping_qlaw.yaml");
   sim::SimConfig reference = sc.config;
   reference.keepSamples = true;
   const sim::SimResult r = sim::simulate(reference);

@@ -50,8 +50,8 @@ int main() {
               res.wallSeconds, res.sampleCount, res.solver.rhsEvals, res.events.size());
   std::printf("V: %.4e -> %.4e; r in [%.0f, %.0f] m\n", tracker.first, tracker.last, res.rMin, res.rMax);
   const sim::Convergence& conv = res.convergence;
-  std::printf("converged (orbit mean about the reference origin): %s, window start %.1f d\n", conv.converged ? "yes" : "no",
-              secondsToDays(conv.tConverged));
+  std::printf("converged (orbit mean about the reference origin): %s, window start %.1f d\n",
+              conv.converged ? "yes" : "no", secondsToDays(conv.tConverged));
   // What stationkeeping promises: bound, and converged within the run.
   const bool ok = res.events.empty() && !res.failed() && conv.converged;
   std::printf("closed loop: %s\n", ok ? "ok" : "WRONG");

@@ -10,8 +10,8 @@ int main() {
   using namespace srpgnc;
   // 1. The reference: a frozen terminator orbit designed at the epoch (Eqs. 21-22).
   control::FrozenReferenceDesign design;
-  design.a = 2000.0;   // [m]
-  design.e = 0.0707;   // the paper's tabulated e_r
+  design.a = 2000.0;  // [m]
+  design.e = 0.0707;  // the paper's tabulated e_r
   design.epoch = example::paperEpoch();
   design.bodyOrbit = example::bennuOrbit();
   control::ControllerParams params;

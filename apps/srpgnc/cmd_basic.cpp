@@ -56,9 +56,10 @@ int commandEphemeris(const EphemerisOptions& o) {
                 ach.dcm_ACH_N(k, 2));
   }
   const Vec3 pole_ACH = ach.dcm_ACH_N * spin.pole_N();
-  std::printf("pole in ACH       (% .9f, % .9f, % .9f), obliquity %.3f deg\n", pole_ACH.x(), pole_ACH.y(),
-              pole_ACH.z(), radToDeg(std::acos(pole_ACH.z())));
-  std::printf("spin rate         %.9e rad/s (T = %.5f h)\n", body.rotation.spinRate, secondsToHours(body.rotationPeriod));
+  std::printf("pole in ACH       (% .9f, % .9f, % .9f), obliquity %.3f deg\n", pole_ACH.x(), pole_ACH.y(), pole_ACH.z(),
+              radToDeg(std::acos(pole_ACH.z())));
+  std::printf("spin rate         %.9e rad/s (T = %.5f h)\n", body.rotation.spinRate,
+              secondsToHours(body.rotationPeriod));
   return 0;
 }
 

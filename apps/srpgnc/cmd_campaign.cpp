@@ -95,7 +95,8 @@ int commandCampaign(const CampaignOptions& o) {
   }
 #else
   if (launchedByMpi()) {
-    throw InputError("this srpgnc was built without MPI (libopenmpi-dev): run campaigns with --jobs N instead of mpirun");
+    throw InputError(
+        "this srpgnc was built without MPI (libopenmpi-dev): run campaigns with --jobs N instead of mpirun");
   }
 #endif
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
@@ -116,11 +117,15 @@ int commandCampaign(const CampaignOptions& o) {
   run.stopRequested = [] { return gCampaignStop != 0; };
   if (bar) {
     run.onCase = [](const CaseResult&, const CampaignProgress& p) {
-      const auto count = [&](CaseOutcome c) { const auto it = p.outcomes.find(c); return it == p.outcomes.end() ? 0L : it->second; };
+      const auto count = [&](CaseOutcome c) {
+        const auto it = p.outcomes.find(c);
+        return it == p.outcomes.end() ? 0L : it->second;
+      };
       const double eta = p.elapsed / static_cast<double>(p.done) * static_cast<double>(p.pending - p.done);
-      std::fprintf(stderr, "\r%zu/%zu cases  converged %ld  bound %ld  escape %ld  impact %ld  failed %ld  ETA %.0f s   ", p.done,
-                   p.pending, count(CaseOutcome::kConverged), count(CaseOutcome::kBoundNotConverged),
-                   count(CaseOutcome::kEscape), count(CaseOutcome::kImpact), count(CaseOutcome::kNumericalFailure), eta);
+      std::fprintf(
+          stderr, "\r%zu/%zu cases  converged %ld  bound %ld  escape %ld  impact %ld  failed %ld  ETA %.0f s   ",
+          p.done, p.pending, count(CaseOutcome::kConverged), count(CaseOutcome::kBoundNotConverged),
+          count(CaseOutcome::kEscape), count(CaseOutcome::kImpact), count(CaseOutcome::kNumericalFailure), eta);
     };
   }
 #ifdef SRPGNC_HAVE_MPI
@@ -152,8 +157,8 @@ int commandCampaign(const CampaignOptions& o) {
   run.onStart = [&](const CampaignProgress& p) {
     for (const std::string& d : p.damaged) std::fprintf(stderr, "srpgnc: warning: %s\n", d.c_str());
     if (quiet) return;
-    std::printf("srpgnc campaign: %s (%ld cases, %zu to run, %d workers) -> %s\n", spec.name.c_str(), spec.cases, p.pending,
-                workers, outDir.c_str());
+    std::printf("srpgnc campaign: %s (%ld cases, %zu to run, %d workers) -> %s\n", spec.name.c_str(), spec.cases,
+                p.pending, workers, outDir.c_str());
     std::fflush(stdout);
   };
   CampaignRun result = runCampaign(spec, run);

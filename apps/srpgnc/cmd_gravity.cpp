@@ -45,12 +45,15 @@ int commandGravityFromShape(const GravityFromShapeOptions& o) {
               mu / (6.67430e-11 * field.mass.volume));
   std::printf("centre of mass    (%.4f, %.4f, %.4f) m from the mesh origin (subtracted)\n", field.mass.centroid.x(),
               field.mass.centroid.y(), field.mass.centroid.z());
-  std::printf("inertia / mass    diag (%.2f, %.2f, %.2f) m^2, products xy %.3g xz %.3g yz %.3g m^2 (%.2e of the smallest moment)\n",
-              I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2),
-              std::max({std::abs(I(0, 1)), std::abs(I(0, 2)), std::abs(I(1, 2))}) / I.diagonal().minCoeff());
+  std::printf(
+      "inertia / mass    diag (%.2f, %.2f, %.2f) m^2, products xy %.3g xz %.3g yz %.3g m^2 (%.2e of the smallest "
+      "moment)\n",
+      I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2),
+      std::max({std::abs(I(0, 1)), std::abs(I(0, 2)), std::abs(I(1, 2))}) / I.diagonal().minCoeff());
   std::printf("max vertex radius %.4f m about the centre of mass; reference radius %.4f m%s\n", field.maxVertexRadius,
               c.radius, autoRadius ? " (auto: rounded up to the metre)" : "");
-  std::printf("C20 %.9e  C22 %.9e  S22 %.9e  C40 %.9e\n", c.c(2, 0), c.c(2, 2), c.s(2, 2), c.degree >= 4 ? c.c(4, 0) : 0.0);
+  std::printf("C20 %.9e  C22 %.9e  S22 %.9e  C40 %.9e\n", c.c(2, 0), c.c(2, 2), c.s(2, 2),
+              c.degree >= 4 ? c.c(4, 0) : 0.0);
   std::printf("wrote             %s (degree %d)\n", o.out.c_str(), c.degree);
   return 0;
 }

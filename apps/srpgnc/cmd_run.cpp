@@ -27,7 +27,8 @@ extern "C" void onStopSignal(int signal) { gStopSignal = signal; }
 //! The CSV writer, the CCSDS files when asked for, and a progress bar on a TTY.
 class RunObserver final : public sim::SimObserver {
  public:
-  RunObserver(const io::Scenario& sc, const std::string& outDir, bool bar) : csv_(outDir + "/trajectory.csv"), bar_(bar) {
+  RunObserver(const io::Scenario& sc, const std::string& outDir, bool bar)
+      : csv_(outDir + "/trajectory.csv"), bar_(bar) {
     if (sc.writeOem || sc.writeAem) ccsds_ = std::make_unique<io::CcsdsWriter>(sc, outDir, sc.writeOem, sc.writeAem);
   }
   void onSample(const sim::Sample& s) override {
@@ -66,23 +67,26 @@ class RunObserver final : public sim::SimObserver {
 int commandRun(const RunOptions& o) {
   const bool quiet = o.quiet;
   // The embedded S2 resolves its files (body, field) in the data folder of this installation.
-  io::Scenario sc = !o.scenario
-                        ? io::parseScenario(kDefaultScenarioText, "(embedded default: scenarios/paper/s2_stationkeeping_qlaw.yaml)",
-                                            dataDir() + "/scenarios/paper")
-                        : io::loadScenario(*o.scenario);
+  io::Scenario sc = !o.scenario ? io::parseScenario(kDefaultScenarioText,
+                                                    "(embedded default: scenarios/paper/s2_stationkeeping_qlaw.yaml)",
+                                                    dataDir() + "/scenarios/paper")
+                                : io::loadScenario(*o.scenario);
   sc.config.keepSamples = false;  // streamed to trajectory.csv
   const std::string outDir = o.outDir.empty() ? "runs/" + sc.name : o.outDir;
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(outDir, ec);
   if (ec || !fs::is_directory(outDir)) {
-    throw OutputError(outDir + ": cannot create the output folder" + (ec ? " (" + ec.message() + ")" : " (not a folder)"));
+    throw OutputError(outDir + ": cannot create the output folder" +
+                      (ec ? " (" + ec.message() + ")" : " (not a folder)"));
   }
   // An older run's files must never pass for this run's: remove them first (each is written
   // under a temporary name and renamed when complete).
   for (const char* stale : {"trajectory.csv", "summary.json", "trajectory.oem", "attitude.aem"}) {
     fs::remove(fs::path(outDir) / stale, ec);
-    if (ec) throw OutputError((fs::path(outDir) / stale).string() + ": cannot remove the previous run's file (" + ec.message() + ")");
+    if (ec)
+      throw OutputError((fs::path(outDir) / stale).string() + ": cannot remove the previous run's file (" +
+                        ec.message() + ")");
   }
   gStopSignal = 0;
   std::signal(SIGINT, onStopSignal);
@@ -100,18 +104,21 @@ int commandRun(const RunOptions& o) {
     std::printf("  simulated %.3f d in %.3f s (%ld RHS evaluations, %ld steps, %ld control updates)\n",
                 secondsToDays(result.tEnd), result.wallSeconds, result.solver.rhsEvals, result.solver.steps,
                 result.control.updates);
-    for (const sim::Event& e : result.events) std::printf("  event: %s at %.3f d\n", sim::toString(e.kind), secondsToDays(e.t));
+    for (const sim::Event& e : result.events)
+      std::printf("  event: %s at %.3f d\n", sim::toString(e.kind), secondsToDays(e.t));
     if (c.converged) {
-      std::printf("  converged (orbit mean, about the reference origin) at %.2f d; strict: %s\n", secondsToDays(c.tConverged),
+      std::printf("  converged (orbit mean, about the reference origin) at %.2f d; strict: %s\n",
+                  secondsToDays(c.tConverged),
                   c.strictConverged ? (std::to_string(secondsToDays(c.tStrictConverged)) + " d").c_str() : "no");
     } else {
       std::printf("  not converged (orbit-mean criterion)\n");
     }
     if (c.finalMeanAvailable) {
-      std::printf("  final one-orbit mean errors: da = %.1f m, de = %.4f\n", c.finalMeanErrors(0), c.finalMeanErrors(1));
+      std::printf("  final one-orbit mean errors: da = %.1f m, de = %.4f\n", c.finalMeanErrors(0),
+                  c.finalMeanErrors(1));
     }
-    std::printf("  wrote %s/trajectory.csv%s%s and %s/summary.json\n", outDir.c_str(), sc.writeOem ? ", trajectory.oem" : "",
-                sc.writeAem ? ", attitude.aem" : "", outDir.c_str());
+    std::printf("  wrote %s/trajectory.csv%s%s and %s/summary.json\n", outDir.c_str(),
+                sc.writeOem ? ", trajectory.oem" : "", sc.writeAem ? ", attitude.aem" : "", outDir.c_str());
   }
   if (result.failed()) {
     std::fprintf(stderr, "srpgnc: %s\n", result.failureMessage().c_str());

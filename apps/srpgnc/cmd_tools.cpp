@@ -23,7 +23,8 @@ int commandValidate(const std::string& file) {
   YamlMap doc = YamlMap::loadFile(file);
   if (doc.has("cases") || doc.has("base")) {
     const CampaignSpec spec = loadCampaign(file);
-    std::printf("%s: valid campaign '%s' (%ld cases of %s)\n", file.c_str(), spec.name.c_str(), spec.cases, spec.baseFile.c_str());
+    std::printf("%s: valid campaign '%s' (%ld cases of %s)\n", file.c_str(), spec.name.c_str(), spec.cases,
+                spec.baseFile.c_str());
   } else {
     const Scenario sc = loadScenario(file);
     std::printf("%s: valid scenario '%s' (%.3f d)\n", file.c_str(), sc.name.c_str(), sc.config.duration / 86400.0);
@@ -54,8 +55,8 @@ int commandPlot(const std::string& dirName) {
   int status = 0;
   waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw OutputError(dir.string() + ": " + tool + " failed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                      "; it needs python3-matplotlib)");
+    throw OutputError(dir.string() + ": " + tool + " failed (exit " +
+                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "; it needs python3-matplotlib)");
   }
   return 0;
 }

@@ -13,7 +13,7 @@ using namespace srpgnc::io;  // the CLI is the I/O layer's front end
 
 struct RunOptions {
   std::optional<std::string> scenario;  //!< none: the embedded paper S2 (an empty path is an error)
-  std::string outDir;    //!< empty: runs/<scenario name>
+  std::string outDir;                   //!< empty: runs/<scenario name>
   bool quiet = false;
 };
 

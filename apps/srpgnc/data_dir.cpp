@@ -21,7 +21,8 @@ std::string dataDir() {
     const fs::path installed = exe.parent_path().parent_path() / "share" / "srpgnc";
     if (fs::is_directory(installed / "scenarios")) return installed.string();
     // Still in the build tree it was built in: the source tree.
-    if (fs::equivalent(exe.parent_path(), fs::path(SRPGNC_BUILD_BIN_DIR), ec) && fs::is_directory(fs::path(SRPGNC_SOURCE_TREE) / "scenarios")) {
+    if (fs::equivalent(exe.parent_path(), fs::path(SRPGNC_BUILD_BIN_DIR), ec) &&
+        fs::is_directory(fs::path(SRPGNC_SOURCE_TREE) / "scenarios")) {
       return SRPGNC_SOURCE_TREE;
     }
   }

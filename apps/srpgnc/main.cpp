@@ -37,7 +37,11 @@ constexpr const char* kExitCodes =
 //! An optional<int> option with a range, whose absence stays visible.
 CLI::Option* addOptionalInt(CLI::App* app, const std::string& name, std::optional<int>& value, int lo, int hi,
                             const std::string& what) {
-  return app->add_option_function<int>(name, [&value](const int& v) { value = v; }, what)->check(CLI::Range(lo, hi))->type_name("N");
+  return app
+      ->add_option_function<int>(
+          name, [&value](const int& v) { value = v; }, what)
+      ->check(CLI::Range(lo, hi))
+      ->type_name("N");
 }
 
 }  // namespace
@@ -55,28 +59,37 @@ int main(int argc, char** argv) {
   app.add_flag("--version", showVersion, "print the version and the dependency versions, then exit");
 
   RunOptions run;
-  CLI::App* runCmd = app.add_subcommand("run", "run a scenario (no file: the embedded paper S2, its files from the data folder)");
+  CLI::App* runCmd =
+      app.add_subcommand("run", "run a scenario (no file: the embedded paper S2, its files from the data folder)");
   runCmd->add_option("SCENARIO", run.scenario, "scenario YAML (scenarios/README.md)")->type_name("FILE");
-  runCmd->add_option("--out", run.outDir, "output folder for trajectory.csv and summary.json (default runs/<name>)")->type_name("DIR");
+  runCmd->add_option("--out", run.outDir, "output folder for trajectory.csv and summary.json (default runs/<name>)")
+      ->type_name("DIR");
   runCmd->add_flag("--quiet", run.quiet, "no progress bar, no report");
 
   CampaignOptions camp;
-  CLI::App* campCmd = app.add_subcommand("campaign", "a Monte Carlo campaign (docs/campaigns.md); under mpirun, one case at a time per rank");
+  CLI::App* campCmd = app.add_subcommand(
+      "campaign", "a Monte Carlo campaign (docs/campaigns.md); under mpirun, one case at a time per rank");
   campCmd->add_option("CAMPAIGN", camp.campaign, "campaign YAML")->required()->type_name("FILE");
-  campCmd->add_option("--out", camp.outDir, "output folder for cases.csv and campaign.json (default runs/<name>)")->type_name("DIR");
-  addOptionalInt(campCmd, "--jobs", camp.jobs, 1, 1024, "worker threads (default: one per core; 1 per rank under mpirun)");
+  campCmd->add_option("--out", camp.outDir, "output folder for cases.csv and campaign.json (default runs/<name>)")
+      ->type_name("DIR");
+  addOptionalInt(campCmd, "--jobs", camp.jobs, 1, 1024,
+                 "worker threads (default: one per core; 1 per rank under mpirun)");
   addOptionalInt(campCmd, "--cases", camp.cases, 1, 10000000, "run the first N cases only (the draws are unchanged)");
   campCmd->add_flag("--resume", camp.resume, "keep the finished cases of an interrupted campaign in the folder");
   campCmd->add_flag("--quiet", camp.quiet, "no progress bar, no report");
   addOptionalInt(campCmd, "--export-case", camp.exportCase, 0, 2147483647, "write case K as a scenario YAML and exit");
 
   std::string validateFile;
-  CLI::App* validateCmd = app.add_subcommand("validate", "every check of a run or campaign, nothing simulated; exit 0 or 2");
+  CLI::App* validateCmd =
+      app.add_subcommand("validate", "every check of a run or campaign, nothing simulated; exit 0 or 2");
   validateCmd->add_option("FILE", validateFile, "scenario or campaign YAML")->required()->type_name("FILE");
 
   std::string plotDir;
-  CLI::App* plotCmd = app.add_subcommand("plot", "the plots of a run or campaign folder (the installed plot tools, /usr/bin/python3)");
-  plotCmd->add_option("DIR", plotDir, "a run folder (trajectory.csv) or a campaign folder (cases.csv)")->required()->type_name("DIR");
+  CLI::App* plotCmd =
+      app.add_subcommand("plot", "the plots of a run or campaign folder (the installed plot tools, /usr/bin/python3)");
+  plotCmd->add_option("DIR", plotDir, "a run folder (trajectory.csv) or a campaign folder (cases.csv)")
+      ->required()
+      ->type_name("DIR");
 
   EphemerisOptions eph;
   CLI::App* ephCmd = app.add_subcommand("ephemeris", "Sun distance, P(d), g0 and the ACH axes of a body at an epoch");
@@ -89,10 +102,22 @@ int main(int argc, char** argv) {
   GravityFromShapeOptions grav;
   CLI::App* gravCmd = app.add_subcommand("gravity-from-shape", "constant-density spherical harmonics of a shape model");
   gravCmd->add_option("SHAPE", grav.shape, "shape model (.obj or ICQ .tab)")->required()->type_name("FILE");
-  gravCmd->add_option("--degree", grav.degree, "degree and order of the field")->required()->type_name("N")->check(CLI::Range(0, srpgnc::kMaxGravityDegree));
-  gravCmd->add_option("--mu", grav.mu_m3PerS2, "gravitational parameter (m^3/s^2)")->required()->type_name("MU")->check(CLI::PositiveNumber);
-  gravCmd->add_option("--ref-radius-m", grav.refRadius, "reference radius (m), or 'auto' (the largest vertex radius rounded up)")->required()->type_name("R|auto");
-  gravCmd->add_option("--out", grav.out, "coefficient file to write (docs/gravity_file_format.md)")->required()->type_name("FILE");
+  gravCmd->add_option("--degree", grav.degree, "degree and order of the field")
+      ->required()
+      ->type_name("N")
+      ->check(CLI::Range(0, srpgnc::kMaxGravityDegree));
+  gravCmd->add_option("--mu", grav.mu_m3PerS2, "gravitational parameter (m^3/s^2)")
+      ->required()
+      ->type_name("MU")
+      ->check(CLI::PositiveNumber);
+  gravCmd
+      ->add_option("--ref-radius-m", grav.refRadius,
+                   "reference radius (m), or 'auto' (the largest vertex radius rounded up)")
+      ->required()
+      ->type_name("R|auto");
+  gravCmd->add_option("--out", grav.out, "coefficient file to write (docs/gravity_file_format.md)")
+      ->required()
+      ->type_name("FILE");
 
   CLI::App* versionCmd = app.add_subcommand("version", "the version and the dependency versions (also --version)");
 

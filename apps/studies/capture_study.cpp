@@ -52,14 +52,18 @@ int main(int argc, char** argv) {
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--cases" && k + 1 < argc) cases = std::atoi(argv[++k]);
-    else if (a == "--seed" && k + 1 < argc) seed = static_cast<unsigned>(std::atoi(argv[++k]));
-    else if (a == "--threads" && k + 1 < argc) threads = static_cast<unsigned>(std::atoi(argv[++k]));
+    if (a == "--cases" && k + 1 < argc)
+      cases = std::atoi(argv[++k]);
+    else if (a == "--seed" && k + 1 < argc)
+      seed = static_cast<unsigned>(std::atoi(argv[++k]));
+    else if (a == "--threads" && k + 1 < argc)
+      threads = static_cast<unsigned>(std::atoi(argv[++k]));
     else if (a == "--dv-mmps" && k + 1 < argc) {
       dvs.clear();
       std::stringstream ss(argv[++k]);
       for (std::string v; std::getline(ss, v, ',');) dvs.push_back(std::stod(v));
-    } else file = a;
+    } else
+      file = a;
   }
   const io::Scenario base = io::loadScenario(file);
   const std::vector<Vec3> dirs = isotropicDirections(cases, seed);
@@ -71,7 +75,8 @@ int main(int argc, char** argv) {
   const Vec3 dvBase = base.config.v0_ACH;
   std::printf("%s, %d isotropic directions (seed %u), %.0f d, %u threads\n", file.c_str(), cases, seed,
               secondsToDays(base.config.duration), threads);
-  std::printf("| derivative | origin | dv [mm/s] | captured | escaped | median t_conv [d] |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| derivative | origin | dv [mm/s] | captured | escaped | median t_conv [d] |\n|---|---|---|---|---|---|\n");
   for (const Variant& v : variants) {
     for (const double dv : dvs) {
       std::vector<Outcome> out(static_cast<std::size_t>(cases));
@@ -102,10 +107,12 @@ int main(int argc, char** argv) {
         if (o.escaped) ++esc;
       }
       std::sort(times.begin(), times.end());
-      const double median = times.empty() ? NAN
-                                          : (times.size() % 2 ? times[times.size() / 2]
-                                                              : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]));
-      std::printf("| %s | %s | %.0f | %zu/%d | %d | %.1f |\n", nameOf(control::kAngleDistanceDerivativeNames, v.derivative),
+      const double median = times.empty()
+                                ? NAN
+                                : (times.size() % 2 ? times[times.size() / 2]
+                                                    : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]));
+      std::printf("| %s | %s | %.0f | %zu/%d | %d | %.1f |\n",
+                  nameOf(control::kAngleDistanceDerivativeNames, v.derivative),
                   nameOf(control::kElementOriginNames, v.origin), dv, times.size(), cases, esc, median);
       std::fflush(stdout);
     }

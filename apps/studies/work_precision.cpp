@@ -22,7 +22,9 @@ namespace {
 class CommandRecorder final : public sim::SimObserver {
  public:
   std::vector<std::array<double, 2>> commands;
-  void onControlUpdate(double, const control::ControllerOutput& out) override { commands.push_back({out.alpha, out.beta}); }
+  void onControlUpdate(double, const control::ControllerOutput& out) override {
+    commands.push_back({out.alpha, out.beta});
+  }
 };
 
 sim::IntegratorOptions options(Method m, double rtol, double fixedStep = 0.0) {
@@ -63,8 +65,10 @@ int main(int argc, char** argv) {
   std::string file = "scenarios/paper/s2_stationkeeping_qlaw.yaml", csvPath = "work_precision.csv";
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--csv" && k + 1 < argc) csvPath = argv[++k];
-    else file = a;
+    if (a == "--csv" && k + 1 < argc)
+      csvPath = argv[++k];
+    else
+      file = a;
   }
   const io::Scenario sc = io::loadScenario(file);
   sim::SimConfig base = sc.config;
@@ -85,12 +89,14 @@ int main(int argc, char** argv) {
   std::fprintf(csv, "method,rtol,fixed_step_s,rhs_evals,wall_s,error_m\n");
   std::printf("\nOpen-loop replay, final position error at %.0f d:\n\n", secondsToDays(base.duration));
   std::printf("| method | rtol / step | RHS evaluations | wall [s] | error [m] |\n|---|---|---|---|---|\n");
-  const Method adaptive[] = {Method::kCvodeAdams, Method::kCvodeBdf, Method::kErkDp54, Method::kErkVerner65, Method::kErkFehlberg78};
+  const Method adaptive[] = {Method::kCvodeAdams, Method::kCvodeBdf, Method::kErkDp54, Method::kErkVerner65,
+                             Method::kErkFehlberg78};
   for (const Method m : adaptive) {
     for (const double rtol : {1e-8, 1e-9, 1e-10, 1e-11, 1e-12}) {
       const Run r = run(open, options(m, rtol));
       const double err = r.ok ? (r.r - ref.r).norm() : NAN;
-      std::printf("| %s | %.0e | %ld | %.3f | %.2e |\n", nameOf(sim::kIntegratorMethodNames, m), rtol, r.rhs, r.wall, err);
+      std::printf("| %s | %.0e | %ld | %.3f | %.2e |\n", nameOf(sim::kIntegratorMethodNames, m), rtol, r.rhs, r.wall,
+                  err);
       std::fprintf(csv, "%s,%g,0,%ld,%g,%g\n", nameOf(sim::kIntegratorMethodNames, m), rtol, r.rhs, r.wall, err);
       std::fflush(stdout);
     }
@@ -105,7 +111,8 @@ int main(int argc, char** argv) {
   // 3. Closed loop: each method at the default tolerances against the closed-loop reference.
   const Run closedRef = run(base, options(Method::kErkFehlberg78, 1e-10, 15.0));
   std::printf("\nClosed loop at rtol 1e-10 (atol 1e-7 m, 1e-12 m/s) against fehlberg78 at 15 s:\n\n");
-  std::printf("| method | RHS evaluations | wall [s] | final position difference [m] | t_conv [d] |\n|---|---|---|---|---|\n");
+  std::printf(
+      "| method | RHS evaluations | wall [s] | final position difference [m] | t_conv [d] |\n|---|---|---|---|---|\n");
   for (const Method m : adaptive) {
     const Run r = run(base, options(m, 1e-10));
     std::printf("| %s | %ld | %.3f | %.2e | %.2f |\n", nameOf(sim::kIntegratorMethodNames, m), r.rhs, r.wall,

@@ -49,7 +49,8 @@ MeshCheck PolyhedronModel::check(std::span<const Vec3> vertices, std::span<const
       // Name the first face that uses the vertex.
       for (std::size_t f = 0; f < faces.size(); ++f) {
         for (std::int32_t idx : faces[f]) {
-          if (static_cast<std::size_t>(idx) == i) return {Status::kNonFinite, "non-finite vertex", static_cast<std::int64_t>(f)};
+          if (static_cast<std::size_t>(idx) == i)
+            return {Status::kNonFinite, "non-finite vertex", static_cast<std::int64_t>(f)};
         }
       }
       return {Status::kNonFinite, "non-finite vertex", -1};
@@ -91,7 +92,8 @@ MeshCheck PolyhedronModel::check(std::span<const Vec3> vertices, std::span<const
     std::size_t j = k;
     const auto key = std::minmax(edges[k].from, edges[k].to);
     while (j < edges.size() && std::minmax(edges[j].from, edges[j].to) == key) ++j;
-    if (j - k != 2) return {Status::kInvalidParameter, "open or non-manifold (an edge without exactly 2 faces)", edges[k].face};
+    if (j - k != 2)
+      return {Status::kInvalidParameter, "open or non-manifold (an edge without exactly 2 faces)", edges[k].face};
     if (edges[k].from == edges[k + 1].from) {
       ++conflicts[static_cast<std::size_t>(edges[k].face)];
       ++conflicts[static_cast<std::size_t>(edges[k + 1].face)];
@@ -106,8 +108,9 @@ MeshCheck PolyhedronModel::check(std::span<const Vec3> vertices, std::span<const
   }
   double signedVolume = 0.0;
   for (const Face& f : faces) {
-    signedVolume += gravity::signedTetrahedronVolume(unit[static_cast<std::size_t>(f[0])], unit[static_cast<std::size_t>(f[1])],
-                                                     unit[static_cast<std::size_t>(f[2])]);
+    signedVolume +=
+        gravity::signedTetrahedronVolume(unit[static_cast<std::size_t>(f[0])], unit[static_cast<std::size_t>(f[1])],
+                                         unit[static_cast<std::size_t>(f[2])]);
   }
   if (!(signedVolume > 0.0)) return {Status::kInvalidParameter, "faces point inward (negative volume)", 0};
   return {};

@@ -25,7 +25,7 @@ GaussLegendre10 gaussLegendre10() noexcept {
       x -= step;
       if (std::abs(step) < 1e-16) break;
     }
-    g.x[i] = 0.5 * (1.0 - x);  // map [-1, 1] -> [0, 1]
+    g.x[i] = 0.5 * (1.0 - x);                  // map [-1, 1] -> [0, 1]
     g.w[i] = 1.0 / ((1.0 - x * x) * dp * dp);  // = (2/((1-x^2) P'^2)) / 2
   }
   return g;

@@ -54,7 +54,8 @@ void absolutePaths(YAML::Node doc, const std::string& dir) {
   }
 }
 
-std::optional<Distribution> readDistribution(YamlMap& parent, const std::string& key, const Range& range, double defaultMean) {
+std::optional<Distribution> readDistribution(YamlMap& parent, const std::string& key, const Range& range,
+                                             double defaultMean) {
   if (!parent.has(key)) return std::nullopt;
   std::optional<YamlMap> m = parent.optionalMap(key);
   Distribution d;
@@ -112,9 +113,12 @@ Vec3 CaseRng::isotropic() noexcept {
 
 double Distribution::draw(CaseRng& rng) const noexcept {
   switch (kind) {
-    case Kind::kFixed: return value;
-    case Kind::kNormal: return value + sigma * rng.normal();
-    case Kind::kUniform: return lo + (hi - lo) * rng.uniform();
+    case Kind::kFixed:
+      return value;
+    case Kind::kNormal:
+      return value + sigma * rng.normal();
+    case Kind::kUniform:
+      return lo + (hi - lo) * rng.uniform();
   }
   return value;
 }
@@ -174,12 +178,14 @@ CampaignSpec loadCampaign(const std::string& file) {
     // the base (its own file and line; an inline base is the campaign file's).
     if (ex.keyPath().empty()) throw;
     if (const std::string at = positionOfKey(overridesDocument, ex.keyPath()); !at.empty()) {
-      throw InputError(file + ":" + at + " key 'overrides." + ex.keyPath() + "': " + ex.detail(), ex.keyPath(), ex.detail());
+      throw InputError(file + ":" + at + " key 'overrides." + ex.keyPath() + "': " + ex.detail(), ex.keyPath(),
+                       ex.detail());
     }
     const bool inlineBase = !baseDocument.IsDefined() || baseDocument.IsNull();
     const YAML::Node& base = inlineBase ? root.node()["base"] : baseDocument;
     if (const std::string at = positionOfKey(base, ex.keyPath()); !at.empty()) {
-      throw InputError((inlineBase ? file : c.baseFile) + ":" + at + " key '" + (inlineBase ? "base." : "") + ex.keyPath() + "': " + ex.detail(),
+      throw InputError((inlineBase ? file : c.baseFile) + ":" + at + " key '" + (inlineBase ? "base." : "") +
+                           ex.keyPath() + "': " + ex.detail(),
                        ex.keyPath(), ex.detail());
     }
     throw;
@@ -202,7 +208,8 @@ CampaignSpec loadCampaign(const std::string& file) {
       if (c.dvDirection == CampaignSpec::Direction::kPerAxis) {
         const std::vector<double> s = m->requireVector("dv_sigma_mmps", 3, Range::closed(0.0, 1e4));
         c.dvAxisSigma_mmps = Vec3(s[0], s[1], s[2]);
-        if (c.dvMagnitude_mmps) m->fail("dv_magnitude_mmps", "does not apply to direction: per_axis (give dv_sigma_mmps)");
+        if (c.dvMagnitude_mmps)
+          m->fail("dv_magnitude_mmps", "does not apply to direction: per_axis (give dv_sigma_mmps)");
       } else if (!c.dvMagnitude_mmps) {
         m->fail("direction", "isotropic needs dv_magnitude_mmps");
       }
@@ -240,7 +247,8 @@ CampaignSpec loadCampaign(const std::string& file) {
       m->finish();
     }
     c.epochOffset_day = readDistribution(*d, "epoch_offset_day", Range::closed(-3650.0, 3650.0), 0.0);
-    c.controlPeriod_s = readDistribution(*d, "control_period_s", Range::closed(1.0, 86400.0), c.nominal.config.controlPeriod);
+    c.controlPeriod_s =
+        readDistribution(*d, "control_period_s", Range::closed(1.0, 86400.0), c.nominal.config.controlPeriod);
     d->finish();
   }
   root.finish();
@@ -256,7 +264,8 @@ CampaignSpec loadCampaign(const std::string& file) {
 std::vector<std::string> drawColumns(const CampaignSpec& c) {
   std::vector<std::string> cols;
   if (c.dvMagnitude_mmps || c.dvDirection == CampaignSpec::Direction::kPerAxis) {
-    for (const char* n : {"dv_x_mmps", "dv_y_mmps", "dv_z_mmps", "dv_mmps", "dv_azimuth_deg", "dv_elevation_deg"}) cols.emplace_back(n);
+    for (const char* n : {"dv_x_mmps", "dv_y_mmps", "dv_z_mmps", "dv_mmps", "dv_azimuth_deg", "dv_elevation_deg"})
+      cols.emplace_back(n);
   }
   if (c.positionSigma_m > 0.0) {
     for (const char* n : {"dr_x_m", "dr_y_m", "dr_z_m"}) cols.emplace_back(n);
@@ -320,7 +329,8 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
   }
   // A per-axis normal vector of the case: written into `node`, and as three columns
   // PREFIX{x,y,z}SUFFIX.
-  const auto vectorValue = [&](CaseRng& rng, double sigma, YAML::Node node, const std::string& prefix, const std::string& suffix) {
+  const auto vectorValue = [&](CaseRng& rng, double sigma, YAML::Node node, const std::string& prefix,
+                               const std::string& suffix) {
     const Vec3 v = sigma * Vec3(rng.normal(), rng.normal(), rng.normal());
     node = vec(v);
     put(prefix + "x" + suffix, v.x());
@@ -353,12 +363,14 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
     e["seed"] = std::to_string(nav.next() >> 11);  // < 2^53: exact as a YAML number
     if (c.navPositionSigma_m > 0.0) e["navigation_position_sigma_m"] = num(c.navPositionSigma_m);
     if (c.navVelocitySigma_mps > 0.0) e["navigation_velocity_sigma_mps"] = num(c.navVelocitySigma_mps);
-    if (c.navPositionBiasSigma_m > 0.0) vectorValue(nav, c.navPositionBiasSigma_m, e["navigation_position_bias_m"], "nav_bias_", "_m");
+    if (c.navPositionBiasSigma_m > 0.0)
+      vectorValue(nav, c.navPositionBiasSigma_m, e["navigation_position_bias_m"], "nav_bias_", "_m");
     if (c.navVelocityBiasSigma_mps > 0.0) {
       vectorValue(nav, c.navVelocityBiasSigma_mps, e["navigation_velocity_bias_mps"], "nav_bias_v", "_mps");
     }
     if (c.pointingSigma_deg > 0.0) e["pointing_sigma_deg"] = num(c.pointingSigma_deg);
-    if (c.pointingBiasSigma_deg > 0.0) vectorValue(nav, c.pointingBiasSigma_deg, e["pointing_bias_deg"], "pointing_bias_", "_deg");
+    if (c.pointingBiasSigma_deg > 0.0)
+      vectorValue(nav, c.pointingBiasSigma_deg, e["pointing_bias_deg"], "pointing_bias_", "_deg");
   }
   if (c.epochOffset_day) {
     const double offset = std::round(daysToSeconds(c.epochOffset_day->draw(timing)));  // whole seconds: exact in text
@@ -460,8 +472,12 @@ std::span<const CaseColumn> caseNumberColumns() noexcept { return kCaseColumns; 
 std::string caseColumnsMarkdown() {
   std::string out = "| column | unit | meaning |\n| --- | --- | --- |\n";
   out += "| `case` | - | the case number K (its draws depend on the seed and K only) |\n";
-  out += "| the drawn values | their keys' units | one named column per dispersed value (for insertion errors also the magnitude and the ACH azimuth/elevation) |\n";
-  out += "| `outcome` | - | `converged`, `bound_not_converged`, `escape`, `impact`, `numerical_failure`, `invalid_draw` (the draws made a scenario the reader refuses; the message names the key and value) |\n";
+  out +=
+      "| the drawn values | their keys' units | one named column per dispersed value (for insertion errors also the "
+      "magnitude and the ACH azimuth/elevation) |\n";
+  out +=
+      "| `outcome` | - | `converged`, `bound_not_converged`, `escape`, `impact`, `numerical_failure`, `invalid_draw` "
+      "(the draws made a scenario the reader refuses; the message names the key and value) |\n";
   for (const CaseColumn& c : kCaseColumns) {
     out += "| `" + std::string(c.name) + "` | " + std::string(c.unit) + " | " + std::string(c.meaning) + " |\n";
   }
@@ -496,8 +512,10 @@ std::string caseRow(const CaseResult& r) {
   if (!r.message.empty()) {
     std::string m = "\"";
     for (char ch : r.message) {
-      if (ch == '"') m += "\"\"";
-      else if (static_cast<unsigned char>(ch) >= 0x20) m += ch;
+      if (ch == '"')
+        m += "\"\"";
+      else if (static_cast<unsigned char>(ch) >= 0x20)
+        m += ch;
     }
     row += m + "\"";
   }
@@ -530,7 +548,8 @@ std::string journalHeader(const CampaignSpec& spec) {
 
 std::string journalLine(const std::string& row) { return row + "|" + sha256Hex(row).substr(0, kRowDigestHex) + "\n"; }
 
-std::map<long, std::string> readJournal(const std::string& path, const CampaignSpec& spec, std::vector<std::string>& damaged) {
+std::map<long, std::string> readJournal(const std::string& path, const CampaignSpec& spec,
+                                        std::vector<std::string>& damaged) {
   std::map<long, std::string> rows;
   std::error_code ec;
   if (!fs::exists(path, ec)) return rows;
@@ -549,8 +568,9 @@ std::map<long, std::string> readJournal(const std::string& path, const CampaignS
     for (const auto& [name, digest] : spec.inputDigests) {
       if (found[name] != digest.substr(0, kInputDigestHex)) changed += (changed.empty() ? "" : ", ") + name;
     }
-    throw InputError(path + ":1: the journal was written for other inputs (changed: " + (changed.empty() ? "the header" : changed) +
-                     "); its cases would not be this campaign's: run without --resume to start afresh");
+    throw InputError(
+        path + ":1: the journal was written for other inputs (changed: " + (changed.empty() ? "the header" : changed) +
+        "); its cases would not be this campaign's: run without --resume to start afresh");
   }
   std::getline(in, line);  // the cases.csv header
   const std::size_t draws = drawColumns(spec).size();
@@ -563,7 +583,8 @@ std::map<long, std::string> readJournal(const std::string& path, const CampaignS
     const bool intact = complete && bar != std::string::npos && line.size() - bar - 1 == kRowDigestHex &&
                         sha256Hex(line.substr(0, bar)).substr(0, kRowDigestHex) == line.substr(bar + 1);
     if (!intact || !parseCaseRow(line.substr(0, bar), draws, k) || k < 0 || k >= spec.cases) {
-      if (!line.empty()) damaged.push_back(path + ":" + std::to_string(lineNo) + ": damaged or cut journal line: its case runs again");
+      if (!line.empty())
+        damaged.push_back(path + ":" + std::to_string(lineNo) + ": damaged or cut journal line: its case runs again");
       continue;
     }
     rows[k] = line.substr(0, bar);
@@ -586,7 +607,8 @@ void wilsonInterval(long k, long n, double& lo, double& hi) noexcept {
   hi = std::min(1.0, centre + half);
 }
 
-std::string campaignJson(const CampaignSpec& c, const std::vector<CaseResult>& results, double wallSeconds, int workers) {
+std::string campaignJson(const CampaignSpec& c, const std::vector<CaseResult>& results, double wallSeconds,
+                         int workers) {
   std::map<CaseOutcome, long> counts;
   std::vector<double> times;
   for (const CaseResult& r : results) {
@@ -612,7 +634,8 @@ std::string campaignJson(const CampaignSpec& c, const std::vector<CaseResult>& r
       const double f = x - static_cast<double>(i);
       return i + 1 < times.size() ? times[i] * (1.0 - f) + times[i + 1] * f : times[i];
     };
-    quantiles = {{"p05", q(0.05)}, {"p25", q(0.25)}, {"median", q(0.5)}, {"p75", q(0.75)}, {"p95", q(0.95)}, {"max", times.back()}};
+    quantiles = {{"p05", q(0.05)}, {"p25", q(0.25)}, {"median", q(0.5)},
+                 {"p75", q(0.75)}, {"p95", q(0.95)}, {"max", times.back()}};
   }
   Json j;
   j["campaign"] = c.name;

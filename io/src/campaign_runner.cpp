@@ -56,7 +56,8 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
     // Resume: the intact rows of the journal, written for the same inputs, are done; a damaged
     // line's case runs again (readJournal).
     if (o.resume) {
-      for (const auto& [k, line] : readJournal(journal.string(), spec, run.damaged)) known[k] = {resultOfRow(line, nDraws), line};
+      for (const auto& [k, line] : readJournal(journal.string(), spec, run.damaged))
+        known[k] = {resultOfRow(line, nDraws), line};
     }
     std::error_code ec;
     for (const char* name : {"cases.csv", "campaign.json"}) fs::remove(fs::path(o.outDir) / name, ec);
@@ -91,7 +92,8 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
     if (toFiles) {
       out << journalLine(row);
       out.flush();
-      if (!out && !outputFailed.exchange(true)) outputError = journal.string() + ": write failed (" + std::strerror(errno) + ")";
+      if (!out && !outputFailed.exchange(true))
+        outputError = journal.string() + ": write failed (" + std::strerror(errno) + ")";
     }
     ++progress.done;
     ++progress.outcomes[r.outcome];
@@ -146,7 +148,8 @@ void writeCampaignOutputs(const CampaignSpec& spec, const CampaignRun& run, cons
   std::string text = casesHeader(spec);
   for (const std::string& row : run.rows) text += row + "\n";
   writeFileAtomically((fs::path(outDir) / "cases.csv").string(), text);
-  writeFileAtomically((fs::path(outDir) / "campaign.json").string(), campaignJson(spec, run.results, run.wall, workers));
+  writeFileAtomically((fs::path(outDir) / "campaign.json").string(),
+                      campaignJson(spec, run.results, run.wall, workers));
   std::error_code ec;
   fs::remove(fs::path(outDir) / "cases.partial.csv", ec);
 }

@@ -42,7 +42,9 @@ std::string ccsdsTime(time::Epoch e) {
 }
 
 //! " (FILE)" for a scenario read from a file; the embedded default's name is already in parentheses.
-std::string fileNote(const std::string& file) { return file.empty() || file.front() == '(' ? " " + file : " (" + file + ")"; }
+std::string fileNote(const std::string& file) {
+  return file.empty() || file.front() == '(' ? " " + file : " (" + file + ")";
+}
 
 std::string creationDateUtc() {
   const std::time_t now = std::time(nullptr);
@@ -149,7 +151,8 @@ void CcsdsWriter::close() {
     pending_ = false;
     aemRow(tPending_, qPending_);
   }
-  if ((oem_ && samples_ == 0) || (aem_ && aemRows_ == 0)) throw OutputError(dir_ + ": no sample to write to the CCSDS files");
+  if ((oem_ && samples_ == 0) || (aem_ && aemRows_ == 0))
+    throw OutputError(dir_ + ": no sample to write to the CCSDS files");
   const time::Epoch& epoch0 = scenario_.config.epoch;
   const std::string object = kvnName(scenario_.name), centre = kvnName(scenario_.body.name);
   const std::string header = "CREATION_DATE = " + creationDateUtc() + "\nORIGINATOR = SRPGNC " + kVersionString + "\n";
@@ -159,8 +162,8 @@ void CcsdsWriter::close() {
   if (oem_) {
     const std::string start = ccsdsTime(epoch0.plusSeconds(tFirst_)), stop = ccsdsTime(epoch0.plusSeconds(tLast_));
     std::string t = "CCSDS_OEM_VERS = 2.0\n";
-    t += "COMMENT srpgnc run '" + scenario_.name + "'" + fileNote(scenario_.file) + ": spacecraft relative to " + scenario_.body.name +
-         "'s centre of mass\n";
+    t += "COMMENT srpgnc run '" + scenario_.name + "'" + fileNote(scenario_.file) + ": spacecraft relative to " +
+         scenario_.body.name + "'s centre of mass\n";
     t += header + "\nMETA_START\n";
     t += "OBJECT_NAME = " + object + "\nOBJECT_ID = " + object + "\nCENTER_NAME = " + centre + "\n";
     t += "REF_FRAME = EME2000\nTIME_SYSTEM = TDB\nSTART_TIME = " + start + "\nSTOP_TIME = " + stop + "\n";
@@ -169,7 +172,8 @@ void CcsdsWriter::close() {
     writeFileAtomically(dir_ + "/trajectory.oem", t + oemData_);
   }
   if (aem_) {
-    const std::string start = ccsdsTime(epoch0.plusSeconds(tAemFirst_)), stop = ccsdsTime(epoch0.plusSeconds(tAemLast_));
+    const std::string start = ccsdsTime(epoch0.plusSeconds(tAemFirst_)),
+                      stop = ccsdsTime(epoch0.plusSeconds(tAemLast_));
     std::string t = "CCSDS_AEM_VERS = 1.0\n";
     t += "COMMENT srpgnc run '" + scenario_.name + "'" + fileNote(scenario_.file) +
          ": attitude of the SRP panel frame P (z_P = panel normal n, x_P = dn/dalpha, y_P = z_P x x_P)\n";
@@ -177,7 +181,8 @@ void CcsdsWriter::close() {
     t += "OBJECT_NAME = " + object + "\nOBJECT_ID = " + object + "\nCENTER_NAME = " + centre + "\n";
     t += "REF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = A2B\nTIME_SYSTEM = TDB\n";
     t += "START_TIME = " + start + "\nSTOP_TIME = " + stop + "\n";
-    t += "ATTITUDE_TYPE = QUATERNION\nQUATERNION_TYPE = LAST\nINTERPOLATION_METHOD = LINEAR\nINTERPOLATION_DEGREE = 1\nMETA_STOP\n\n";
+    t += "ATTITUDE_TYPE = QUATERNION\nQUATERNION_TYPE = LAST\nINTERPOLATION_METHOD = LINEAR\nINTERPOLATION_DEGREE = "
+         "1\nMETA_STOP\n\n";
     t += "DATA_START\n" + frameNote +
          "COMMENT SC_BODY_1 is the panel frame P. The rows are the flown attitude: each command from its\n"
          "COMMENT update (a row at the update time) to the next (a row 1 ms before it), and a slew as rows\n"

@@ -45,9 +45,10 @@ time::Epoch parseEpoch(const std::string& text, const std::string& context) {
   while (pos < text.size() && isSpace(text[pos])) ++pos;
   const bool negative = literal(text, pos, '-');
   int year = 0, month = 0, day = 0, hour = 0, minute = 0, whole = 0;
-  if (!digits(text, pos, 4, year) || !literal(text, pos, '-') || !digits(text, pos, 2, month) || !literal(text, pos, '-') ||
-      !digits(text, pos, 2, day) || !literal(text, pos, 'T') || !digits(text, pos, 2, hour) || !literal(text, pos, ':') ||
-      !digits(text, pos, 2, minute) || !literal(text, pos, ':') || !digits(text, pos, 2, whole)) {
+  if (!digits(text, pos, 4, year) || !literal(text, pos, '-') || !digits(text, pos, 2, month) ||
+      !literal(text, pos, '-') || !digits(text, pos, 2, day) || !literal(text, pos, 'T') ||
+      !digits(text, pos, 2, hour) || !literal(text, pos, ':') || !digits(text, pos, 2, minute) ||
+      !literal(text, pos, ':') || !digits(text, pos, 2, whole)) {
     return fail();
   }
   double second = whole;
@@ -65,7 +66,8 @@ time::Epoch parseEpoch(const std::string& text, const std::string& context) {
   while (pos < text.size() && isSpace(text[pos])) ++pos;
   if (scale.empty() || pos != text.size()) return fail();
   if (scale != "TDB") {
-    throw InputError(context + ": value '" + shown + "': time scale '" + scale + "' is not supported; srpgnc uses TDB only");
+    throw InputError(context + ": value '" + shown + "': time scale '" + scale +
+                     "' is not supported; srpgnc uses TDB only");
   }
   if (negative) year = -year;
   if (month < 1 || month > 12 || day < 1 || day > time::daysInMonth(year, month) || hour > 23 || minute > 59 ||

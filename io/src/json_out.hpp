@@ -11,8 +11,6 @@ namespace srpgnc::io {
 
 using Json = nlohmann::ordered_json;
 
-inline std::string dumpJson(const Json& doc) {
-  return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
-}
+inline std::string dumpJson(const Json& doc) { return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
 
 }  // namespace srpgnc::io

@@ -95,7 +95,8 @@ Mesh parseMesh(std::istream& in, const std::string& file, double unitMetres) {
         countFaces = static_cast<long>(nfCount);
         continue;
       } else {
-        throw InputError(file + ": unknown mesh format (expected OBJ/PDS 'v'/'f' lines or an 'NV NF' count header) at line " +
+        throw InputError(file +
+                         ": unknown mesh format (expected OBJ/PDS 'v'/'f' lines or an 'NV NF' count header) at line " +
                          std::to_string(lineNo) + ": '" + t + "'");
       }
     }
@@ -111,7 +112,8 @@ Mesh parseMesh(std::istream& in, const std::string& file, double unitMetres) {
     }
     if (rawVertices.size() >= static_cast<std::size_t>(kMaxMeshElements) ||
         rawFaces.size() >= static_cast<std::size_t>(kMaxMeshElements)) {
-      throw InputError(where + ": more than " + std::to_string(static_cast<long>(kMaxMeshElements)) + " vertices or faces");
+      throw InputError(where + ": more than " + std::to_string(static_cast<long>(kMaxMeshElements)) +
+                       " vertices or faces");
     }
     if (tok[0] == "v") {
       if (tok.size() < 4) throw InputError(where + ": vertex needs 3 coordinates: '" + t + "'");

@@ -79,7 +79,8 @@ std::string trajectoryReferenceMarkdown() {
 
 std::array<const char*, kTrajectoryTextColumns> trajectoryText(const sim::Sample& s) {
   std::array<const char*, kTrajectoryTextColumns> out{};
-  for (std::size_t k = 0; k < kTrajectoryTextColumns; ++k) out[k] = kTrajectoryColumns[kTrajectoryColumns.size() - kTrajectoryTextColumns + k].text(s);
+  for (std::size_t k = 0; k < kTrajectoryTextColumns; ++k)
+    out[k] = kTrajectoryColumns[kTrajectoryColumns.size() - kTrajectoryTextColumns + k].text(s);
   return out;
 }
 
@@ -140,7 +141,8 @@ void closeAndRename(std::ofstream& out, const std::string& partial, const std::s
   if (!flushed || !out) {
     std::remove(partial.c_str());
     const int err = errno;
-    throw OutputError(path + ": write failed (" + (err != 0 ? std::string(std::strerror(err)) : "disk full or file too large?") + ")");
+    throw OutputError(path + ": write failed (" +
+                      (err != 0 ? std::string(std::strerror(err)) : "disk full or file too large?") + ")");
   }
   if (std::rename(partial.c_str(), path.c_str()) != 0) {
     throw OutputError(path + ": cannot rename " + partial + " (" + std::strerror(errno) + ")");
@@ -236,7 +238,8 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
   j["converged_strict"] = c.strictConverged;
   j["t_converged_strict_day"] = dayOrNull(c.strictConverged, c.tStrictConverged);
   j["convergence_criterion"] =
-      "elements about the reference orbit's own origin (r - x_offset x_ACH); trailing one-orbit mean |a - a_r| < 50 m and "
+      "elements about the reference orbit's own origin (r - x_offset x_ACH); trailing one-orbit mean |a - a_r| < 50 m "
+      "and "
       "|e - e_r| < 0.01 held for one more orbit (strict: 10 m, 0.005); t_converged_day is the first window's start, "
       "t_converged_confirmed_day = that + 2 orbits";
   j["final_mean_errors"] = finalErrorsJson(c);

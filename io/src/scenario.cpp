@@ -30,7 +30,8 @@ std::string resolvePath(const std::string& baseDir, const std::string& path) {
 
 std::string requireExistingFile(YamlMap& map, const std::string& key, const std::string& baseDir) {
   const std::string path = resolvePath(baseDir, map.requireString(key));
-  if (const std::string problem = inputFileProblem(path); !problem.empty()) map.fail(key, "names a file that " + problem + " (" + path + ")");
+  if (const std::string problem = inputFileProblem(path); !problem.empty())
+    map.fail(key, "names a file that " + problem + " (" + path + ")");
   return path;
 }
 
@@ -44,7 +45,6 @@ Vec3 vec3(YamlMap& m, std::string_view path) {
 }
 bool has(YamlMap& m, std::string_view path) { return m.has(std::string(leafKey(scenarioKey(path)))); }
 
-
 OrbitSpec readOrbit(YamlMap& m) {
   OrbitSpec o;
   const std::string type = m.requireChoice("type", {"frozen_terminator", "elements"});
@@ -52,7 +52,8 @@ OrbitSpec readOrbit(YamlMap& m) {
   o.a = num(m, "reference.a_km");
   if (o.frozen) {
     if (has(m, "reference.e")) o.eccentricity = num(m, "reference.e");
-    o.form = m.optionalEnum("eq21_form", control::FrozenEccentricityForm::kPaperMatching, control::kFrozenEccentricityFormNames);
+    o.form = m.optionalEnum("eq21_form", control::FrozenEccentricityForm::kPaperMatching,
+                            control::kFrozenEccentricityFormNames);
   } else {
     o.elements.a = o.a;
     o.elements.e = num(m, "reference.e");
@@ -90,7 +91,8 @@ ResolvedOrbit resolveOrbit(const OrbitSpec& spec, const Scenario& sc, YamlMap& m
   d.bodyOrbit = sc.body.orbit;
   control::ControllerParams scratch;
   control::FrozenReference ref;
-  if (const ParamStatus st = control::designFrozenReference(d, sc.body.mu, sc.config.truth.srpParams, scratch, ref); !st.ok()) {
+  if (const ParamStatus st = control::designFrozenReference(d, sc.body.mu, sc.config.truth.srpParams, scratch, ref);
+      !st.ok()) {
     map.fail(key, std::string("frozen orbit design failed: ") + st.field + " " + st.rule);
   }
   out.elements = ref.elements;
@@ -100,7 +102,8 @@ ResolvedOrbit resolveOrbit(const OrbitSpec& spec, const Scenario& sc, YamlMap& m
 }
 
 //! A gravity block (model and file) into `truth`, with the files read through `files`.
-void readGravity(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioFiles& files, double mu, sim::TruthModel& truth) {
+void readGravity(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioFiles& files, double mu,
+                 sim::TruthModel& truth) {
   truth.gravity = m.requireEnum("model", sim::kGravityModelNames);
   if (truth.gravity == sim::GravityModel::kSphericalHarmonics) {
     sc.gravityFile = requireExistingFile(m, "file", baseDir);
@@ -108,8 +111,8 @@ void readGravity(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioF
     truth.field = files.field(sc.gravityFile, sc.gravityDegree);
     const double muFile = truth.field.mu;
     if (std::abs(muFile - mu) > 1e-12 * mu) {
-      m.fail("file", "has mu = " + std::to_string(muFile) + " m^3/s^2 but the body file has " + std::to_string(mu) + " (" +
-                         sc.body.file + ")");
+      m.fail("file", "has mu = " + std::to_string(muFile) + " m^3/s^2 but the body file has " + std::to_string(mu) +
+                         " (" + sc.body.file + ")");
     }
   } else if (truth.gravity == sim::GravityModel::kPolyhedron) {
     sc.gravityFile = requireExistingFile(m, "shape_file", baseDir);
@@ -134,7 +137,8 @@ gravity::ShCoefficients<kMaxGravityDegree> ScenarioFiles::field(const std::strin
   return it->second;
 }
 
-std::shared_ptr<const ground::PolyhedronModel> ScenarioFiles::polyhedron(const std::string& path, double mu, const std::string& where) {
+std::shared_ptr<const ground::PolyhedronModel> ScenarioFiles::polyhedron(const std::string& path, double mu,
+                                                                         const std::string& where) {
   const std::lock_guard<std::mutex> lock(mutex_);
   const auto key = std::make_pair(path, mu);
   if (auto it = polyhedra_.find(key); it != polyhedra_.end()) return it->second;
@@ -154,8 +158,10 @@ std::string requireOutputName(YamlMap& root) {
   std::string name = root.requireString("name");
   // The name becomes a folder (runs/<name>): a plain file name, never a path.
   if (name.empty() || name.size() > 100 || name[0] == '.' || name[0] == '-' ||
-      name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos) {
-    root.fail("name", "must be 1-100 characters of A-Z a-z 0-9 . _ - not starting with . or - (it names the output folder)");
+      name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") !=
+          std::string::npos) {
+    root.fail("name",
+              "must be 1-100 characters of A-Z a-z 0-9 . _ - not starting with . or - (it names the output folder)");
   }
   return name;
 }
@@ -185,7 +191,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     YamlMap m = root.requireMap("spacecraft");
     if (m.has("sigma_m2_per_kg")) {
       cfg.truth.srpParams.sigma = num(m, "spacecraft.sigma_m2_per_kg");
-      if (m.has("area_m2") || m.has("mass_kg")) m.fail("sigma_m2_per_kg", "conflicts with area_m2/mass_kg: give one or the other");
+      if (m.has("area_m2") || m.has("mass_kg"))
+        m.fail("sigma_m2_per_kg", "conflicts with area_m2/mass_kg: give one or the other");
     } else {
       if (!m.has("area_m2") && !m.has("mass_kg")) {
         throw InputError(m.where("sigma_m2_per_kg") + ": give sigma_m2_per_kg, or area_m2 and mass_kg");
@@ -249,7 +256,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
       if (m.has("orbit")) {
         YamlMap o = m.requireMap("orbit");
         initial = readOrbit(o);
-        if (periapsis && !initial.frozen) m.fail("orbit", "must be a frozen_terminator orbit for type frozen_periapsis_plus_dv");
+        if (periapsis && !initial.frozen)
+          m.fail("orbit", "must be a frozen_terminator orbit for type frozen_periapsis_plus_dv");
         if (!periapsis && initial.frozen) m.fail("orbit", "must be of type elements for type elements");
       } else if (periapsis) {
         initial = sc.reference;  // the reference orbit's periapsis
@@ -302,15 +310,16 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
       q.b = num(m, "controller.b");
       q.rpMin = num(m, "controller.rp_min_km");
       q.k = num(m, "controller.penalty_k");
-      q.angleDerivative = m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
+      q.angleDerivative =
+          m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
       q.bestRates = m.optionalEnum("best_rates", control::BestCaseRates::kPetropoulos, control::kBestCaseRatesNames);
     }
     // 0: off (the paper's law); above the reference apoapsis, or it would fight stationkeeping.
     p.escapeGuardApoapsis = num(m, "controller.escape_guard_apoapsis_km");
     const double referenceApoapsis = p.reference.a * (1.0 + p.reference.e);
     if (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= referenceApoapsis) {
-      m.fail("escape_guard_apoapsis_km", "must be 0 (off) or above the reference apoapsis " +
-                                             std::to_string(mToKm(referenceApoapsis)) + " km");
+      m.fail("escape_guard_apoapsis_km",
+             "must be 0 (off) or above the reference apoapsis " + std::to_string(mToKm(referenceApoapsis)) + " km");
     }
     if (p.escapeGuardApoapsis > 0.0 && sc.controller == ControllerKind::kNone) {
       m.fail("escape_guard_apoapsis_km", "steers the spacecraft: it needs a controller (type is none)");
@@ -363,8 +372,10 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     e.seed = m->optionalUint64("seed", 0);
     e.navPositionSigma = num(*m, "errors.navigation_position_sigma_m");
     e.navVelocitySigma = num(*m, "errors.navigation_velocity_sigma_mps");
-    if (has(*m, "errors.navigation_position_bias_m")) e.navPositionBias_ACH = vec3(*m, "errors.navigation_position_bias_m");
-    if (has(*m, "errors.navigation_velocity_bias_mps")) e.navVelocityBias_ACH = vec3(*m, "errors.navigation_velocity_bias_mps");
+    if (has(*m, "errors.navigation_position_bias_m"))
+      e.navPositionBias_ACH = vec3(*m, "errors.navigation_position_bias_m");
+    if (has(*m, "errors.navigation_velocity_bias_mps"))
+      e.navVelocityBias_ACH = vec3(*m, "errors.navigation_velocity_bias_mps");
     e.pointingSigma = num(*m, "errors.pointing_sigma_deg");
     if (has(*m, "errors.pointing_bias_deg")) e.pointingBias_ACH = vec3(*m, "errors.pointing_bias_deg");
     m->finish();
@@ -378,7 +389,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     o.atolVelocity = num(*m, "integrator.atol_velocity_mps");
     if (has(*m, "integrator.fixed_step_s") || o.method == sim::IntegratorOptions::Method::kRk4) {
       o.fixedStep = num(*m, "integrator.fixed_step_s");
-      if (o.method == sim::IntegratorOptions::Method::kCvodeAdams || o.method == sim::IntegratorOptions::Method::kCvodeBdf) {
+      if (o.method == sim::IntegratorOptions::Method::kCvodeAdams ||
+          o.method == sim::IntegratorOptions::Method::kCvodeBdf) {
         m->fail("fixed_step_s", "applies to the erk_* methods and rk4 only (CVODE chooses its own steps)");
       }
     }
@@ -412,9 +424,10 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   } catch (const sim::ConfigError& ex) {
     // The field the simulation layer names, mapped back to the key that set it.
     if (ex.field() == "events.impactRadius" && cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics) {
-      throw InputError(sc.file + ": events.impact_radius: the impact radius " + std::to_string(cfg.events.impactRadius) +
-                       " m is below the reference radius " + std::to_string(cfg.truth.field.radius) + " m of " +
-                       sc.gravityFile + " (the series diverges inside it): use a field with a smaller reference radius "
+      throw InputError(sc.file + ": events.impact_radius: the impact radius " +
+                       std::to_string(cfg.events.impactRadius) + " m is below the reference radius " +
+                       std::to_string(cfg.truth.field.radius) + " m of " + sc.gravityFile +
+                       " (the series diverges inside it): use a field with a smaller reference radius "
                        "or the circumscribing impact radius");
     }
     if (ex.field() == "r0_ACH") throw InputError(sc.file + ": initial_state: the spacecraft " + ex.rule());

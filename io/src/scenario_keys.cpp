@@ -175,8 +175,8 @@ std::vector<double> readNumbers(YamlMap& map, const KeySpec& spec, std::size_t n
 std::string keyReferenceMarkdown() {
   std::string out = "| key | unit | required / default | meaning |\n| --- | --- | --- | --- |\n";
   for (const KeySpec& k : kKeys) {
-    out += "| `" + std::string(k.path) + "` | " + std::string(k.unit) + " | " + std::string(k.presence) + markdownRange(k) +
-           " | " + std::string(k.doc) + " |\n";
+    out += "| `" + std::string(k.path) + "` | " + std::string(k.unit) + " | " + std::string(k.presence) +
+           markdownRange(k) + " | " + std::string(k.doc) + " |\n";
   }
   return out;
 }

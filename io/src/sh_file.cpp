@@ -74,7 +74,8 @@ ShFile readShFile(const std::string& path, int degree) {
       continue;
     }
     if (!columns) {
-      if (line != "n,m,C,S") throw InputError(path + ":" + std::to_string(lineNo) + ": expected the column line 'n,m,C,S'");
+      if (line != "n,m,C,S")
+        throw InputError(path + ":" + std::to_string(lineNo) + ": expected the column line 'n,m,C,S'");
       columns = true;
       continue;
     }
@@ -93,7 +94,8 @@ ShFile readShFile(const std::string& path, int degree) {
         throw InputError(path + ":" + std::to_string(lineNo) + ": '" + cell + "' is not a finite number");
       }
     }
-    if (k != 4 || std::getline(ss, cell, ',')) throw InputError(path + ":" + std::to_string(lineNo) + ": expected 4 columns n,m,C,S");
+    if (k != 4 || std::getline(ss, cell, ','))
+      throw InputError(path + ":" + std::to_string(lineNo) + ": expected 4 columns n,m,C,S");
     rows.push_back(v);
     rowLines.push_back(lineNo);
   }
@@ -102,7 +104,8 @@ ShFile readShFile(const std::string& path, int degree) {
     throw InputError(path + ": not an srpgnc coefficient file (missing '# format = " + std::string(kFormat) + "')");
   }
   if (f.header["normalization"] != kNormalization) {
-    throw InputError(path + ": header 'normalization': value '" + f.header["normalization"] + "' is not " + kNormalization);
+    throw InputError(path + ": header 'normalization': value '" + f.header["normalization"] + "' is not " +
+                     kNormalization);
   }
   // The header's degree sizes a table below: an integer within the largest degree a file of
   // this format may hold, checked before anything is allocated.
@@ -114,10 +117,12 @@ ShFile readShFile(const std::string& path, int degree) {
   f.fileDegree = static_cast<int>(degreeValue);
   const int want = degree < 0 ? f.fileDegree : degree;
   if (want > kMaxGravityDegree) {
-    throw InputError(path + ": degree " + std::to_string(want) + " exceeds the capacity " + std::to_string(kMaxGravityDegree));
+    throw InputError(path + ": degree " + std::to_string(want) + " exceeds the capacity " +
+                     std::to_string(kMaxGravityDegree));
   }
   if (want > f.fileDegree) {
-    throw InputError(path + ": degree " + std::to_string(want) + " requested, the file has degree " + std::to_string(f.fileDegree));
+    throw InputError(path + ": degree " + std::to_string(want) + " requested, the file has degree " +
+                     std::to_string(f.fileDegree));
   }
   ShCoefficients16& c = f.coefficients;
   c.mu = headerNumber(f, "mu_m3_per_s2", path);
@@ -125,8 +130,9 @@ ShFile readShFile(const std::string& path, int degree) {
   c.degree = want;
   if (!(c.mu > 0.0)) throw InputError(path + ": header 'mu_m3_per_s2' must be > 0");
   if (!(c.radius >= kMinReferenceRadius && c.radius <= kMaxReferenceRadius)) {
-    throw InputError(path + ": header 'reference_radius_m': value '" + f.header["reference_radius_m"] + "' must be in [" +
-                     std::to_string(kMinReferenceRadius) + ", " + std::to_string(kMaxReferenceRadius) + "] m");
+    throw InputError(path + ": header 'reference_radius_m': value '" + f.header["reference_radius_m"] +
+                     "' must be in [" + std::to_string(kMinReferenceRadius) + ", " +
+                     std::to_string(kMaxReferenceRadius) + "] m");
   }
   std::vector<int> count(static_cast<std::size_t>((f.fileDegree + 1) * (f.fileDegree + 1)), 0);
   for (std::size_t r = 0; r < rows.size(); ++r) {

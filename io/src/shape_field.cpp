@@ -32,21 +32,24 @@ ShapeField computeShapeField(const std::string& meshFile, int degree, double mu,
   ShapeField out;
   out.mesh = loadMesh(meshFile);
   out.mass = ground::massProperties(out.mesh.vertices, out.mesh.faces);
-  for (const Vec3& v : out.mesh.vertices) out.maxVertexRadius = std::max(out.maxVertexRadius, (v - out.mass.centroid).norm());
+  for (const Vec3& v : out.mesh.vertices)
+    out.maxVertexRadius = std::max(out.maxVertexRadius, (v - out.mass.centroid).norm());
   const double radius = refRadius > 0.0 ? refRadius : std::ceil(out.maxVertexRadius);
-  if (ground::shCoefficientsFromPolyhedron<kMaxGravityDegree>(out.mesh.vertices, out.mesh.faces, out.mass.centroid, degree,
-                                                              radius, mu, out.coefficients) != Status::kOk) {
+  if (ground::shCoefficientsFromPolyhedron<kMaxGravityDegree>(out.mesh.vertices, out.mesh.faces, out.mass.centroid,
+                                                              degree, radius, mu, out.coefficients) != Status::kOk) {
     throw InputError(meshFile + ": cannot compute the coefficients (degree " + std::to_string(degree) + ", radius " +
                      std::to_string(radius) + " m)");
   }
   const Mat3& I = out.mass.inertiaPerMass;
   out.header["source_mesh"] = std::filesystem::path(meshFile).filename().string();
   out.header["source_sha256"] = sha256OfFile(meshFile);
-  out.header["source_vertices_faces"] = std::to_string(out.mesh.vertices.size()) + " " + std::to_string(out.mesh.faces.size()) +
-                                       " (" + std::to_string(out.mesh.mergedVertices) + " duplicates merged)";
+  out.header["source_vertices_faces"] = std::to_string(out.mesh.vertices.size()) + " " +
+                                        std::to_string(out.mesh.faces.size()) + " (" +
+                                        std::to_string(out.mesh.mergedVertices) + " duplicates merged)";
   out.header["density_model"] = "constant";
   out.header["frame"] = "mesh axes; origin at the constant-density centre of mass";
-  out.header["centre_of_mass_offset_m"] = fmt("%.6f %.6f %.6f", out.mass.centroid.x(), out.mass.centroid.y(), out.mass.centroid.z());
+  out.header["centre_of_mass_offset_m"] =
+      fmt("%.6f %.6f %.6f", out.mass.centroid.x(), out.mass.centroid.y(), out.mass.centroid.z());
   out.header["volume_m3"] = fmt("%.9e", out.mass.volume);
   out.header["inertia_per_mass_diag_m2"] = fmt("%.6f %.6f %.6f", I(0, 0), I(1, 1), I(2, 2));
   out.header["inertia_per_mass_xy_xz_yz_m2"] = fmt("%.6f %.6f %.6f", I(0, 1), I(0, 2), I(1, 2));

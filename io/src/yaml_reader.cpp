@@ -149,16 +149,20 @@ std::size_t flowDepth(const std::string& text, std::size_t& at) {
 
 //! Duplicate keys (yaml-cpp keeps both and answers with the first) and non-scalar keys, anywhere.
 void checkKeys(const YAML::Node& node, const std::string& name, int depth) {
-  if (depth > kMaxYamlDepth) throw InputError(name + ":" + markText(node.Mark()) + " nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  if (depth > kMaxYamlDepth)
+    throw InputError(name + ":" + markText(node.Mark()) + " nested deeper than " + std::to_string(kMaxYamlDepth) +
+                     " levels");
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& entry : node) {
       if (!entry.first.IsScalar()) {
-        throw InputError(name + ":" + markText(entry.first.Mark()) + " a key must be a plain name, not a list or a map");
+        throw InputError(name + ":" + markText(entry.first.Mark()) +
+                         " a key must be a plain name, not a list or a map");
       }
       const std::string key = entry.first.Scalar();
       if (!seen.insert(key).second) {
-        throw InputError(name + ":" + markText(entry.first.Mark()) + " duplicate key '" + key + "' (each key may appear once)");
+        throw InputError(name + ":" + markText(entry.first.Mark()) + " duplicate key '" + key +
+                         "' (each key may appear once)");
       }
       checkKeys(entry.second, name, depth + 1);
     }
@@ -177,14 +181,19 @@ class RefuseAnchors final : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { check(mark, anchor); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
-    throw InputError(name_ + ":" + markText(mark) + " a YAML alias ('*'): anchors and aliases are not accepted; write the value out");
+    throw InputError(name_ + ":" + markText(mark) +
+                     " a YAML alias ('*'): anchors and aliases are not accepted; write the value out");
   }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override { check(mark, anchor); }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override {
+    check(mark, anchor);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
     check(mark, anchor);
   }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
     check(mark, anchor);
   }
   void OnMapEnd() override {}
@@ -192,7 +201,8 @@ class RefuseAnchors final : public YAML::EventHandler {
  private:
   void check(const YAML::Mark& mark, YAML::anchor_t anchor) const {
     if (anchor != YAML::NullAnchor) {
-      throw InputError(name_ + ":" + markText(mark) + " a YAML anchor ('&'): anchors and aliases are not accepted; write the value out");
+      throw InputError(name_ + ":" + markText(mark) +
+                       " a YAML anchor ('&'): anchors and aliases are not accepted; write the value out");
     }
   }
   const std::string& name_;
@@ -206,13 +216,11 @@ YamlMap YamlMap::loadString(const std::string& text, const std::string& name) {
                      std::to_string(kMaxYamlBytes) + ")");
   }
   if (const std::size_t bad = firstInvalidUtf8(text); bad != std::string::npos) {
-    throw InputError(name + ":" + positionOf(text, bad) + " invalid UTF-8 (byte 0x" +
-                     [&] {
-                       char hex[3];
-                       std::snprintf(hex, sizeof hex, "%02X", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
-                       return std::string(hex);
-                     }() +
-                     ")");
+    throw InputError(name + ":" + positionOf(text, bad) + " invalid UTF-8 (byte 0x" + [&] {
+      char hex[3];
+      std::snprintf(hex, sizeof hex, "%02X", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+      return std::string(hex);
+    }() + ")");
   }
   std::size_t deepAt = 0;
   if (flowDepth(text, deepAt) > static_cast<std::size_t>(kMaxYamlDepth)) {
@@ -231,7 +239,8 @@ YamlMap YamlMap::loadString(const std::string& text, const std::string& name) {
     throw InputError(name + ":" + markText(ex.mark) + " YAML syntax error: " + ex.msg);
   }
   if (documents.size() > 1) {
-    throw InputError(name + ":" + markText(documents[1].Mark()) + " a second YAML document ('---'): one document per file");
+    throw InputError(name + ":" + markText(documents[1].Mark()) +
+                     " a second YAML document ('---'): one document per file");
   }
   if (documents.empty() || !documents[0].IsMap()) throw InputError(name + ": the document must be a YAML map of keys");
   checkKeys(documents[0], name, 0);

@@ -41,7 +41,8 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 //! reader's bounds, io/bounds.hpp).
 double checked(const char* name, double v, const io::Range& range, const char* unit) {
   if (!std::isfinite(v) || !range.contains(v)) {
-    throw py::value_error(std::string(name) + ": value " + std::to_string(v) + " must be " + range.describe() + " " + unit);
+    throw py::value_error(std::string(name) + ": value " + std::to_string(v) + " must be " + range.describe() + " " +
+                          unit);
   }
   return v;
 }
@@ -77,9 +78,7 @@ std::size_t rowsOf(const Array& a, py::ssize_t width, const char* name) {
                         std::to_string(width) + ",)");
 }
 
-Array newArray(std::size_t n, py::ssize_t width) {
-  return Array({static_cast<py::ssize_t>(n), width});
-}
+Array newArray(std::size_t n, py::ssize_t width) { return Array({static_cast<py::ssize_t>(n), width}); }
 
 //! A new 1-D array of n elements. Always through the shape constructor, whose strides come from
 //! sizeof(T): pybind11 before 2.12 computes the strides of its count constructor from the
@@ -189,7 +188,8 @@ py::tuple runCampaign(const std::string& file, long cases, int jobs) {
   for (std::size_t c = 0; c < n; ++c) {
     const io::CaseResult& r = results[c];
     k.mutable_at(static_cast<py::ssize_t>(c)) = r.k;
-    for (std::size_t j = 0; j < drawNames.size(); ++j) draws.mutable_at(static_cast<py::ssize_t>(c), static_cast<py::ssize_t>(j)) = r.draws[j];
+    for (std::size_t j = 0; j < drawNames.size(); ++j)
+      draws.mutable_at(static_cast<py::ssize_t>(c), static_cast<py::ssize_t>(j)) = r.draws[j];
     for (std::size_t j = 0; j < columns.size(); ++j) {
       numbers.mutable_at(static_cast<py::ssize_t>(c), static_cast<py::ssize_t>(j)) = columns[j].value(r);
     }
@@ -205,7 +205,8 @@ class PyShGravity {
  public:
   PyShGravity(const std::string& path, int degree) {
     if (degree < 0 || degree > kMaxGravityDegree) {
-      throw py::value_error("degree: value " + std::to_string(degree) + " must be in [0, " + std::to_string(kMaxGravityDegree) + "]");
+      throw py::value_error("degree: value " + std::to_string(degree) + " must be in [0, " +
+                            std::to_string(kMaxGravityDegree) + "]");
     }
     const io::ShFile file = io::readShFile(path, degree);
     if (const ParamStatus st = field_.configure(file.coefficients); !st.ok()) {
@@ -286,23 +287,24 @@ Array cartesianFromElements(const Array& elements, double mu) {
   checked("mu", mu, io::bounds::kMu_m3ps2, "m^3/s^2");
   Array out = newArray(rowsOf(elements, 6, "elements"), 6);
   double* o = out.mutable_data();
-  forEachRow<6>(elements, "elements", " (needs a(1 - e^2) > 0, e >= 0, 1 + e cos f > 0)", [&](std::size_t k, const double* x) {
-    orbit::OrbitalElements el;
-    el.a = x[0];
-    el.e = x[1];
-    el.i = x[2];
-    el.omega = x[3];
-    el.raan = x[4];
-    el.f = x[5];
-    el.p = orbit::semiLatusRectum(el.a, el.e);
-    Vec3 r = Vec3::Zero(), v = Vec3::Zero();
-    const bool finite = std::isfinite(el.p) && std::isfinite(el.i) && std::isfinite(el.omega) && std::isfinite(el.raan) &&
-                        std::isfinite(el.f);
-    const Status st = finite ? orbit::cartesianFromElements(el, mu, r, v) : Status::kNonFinite;
-    const double row[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
-    std::copy(row, row + 6, o + 6 * k);
-    return st;
-  });
+  forEachRow<6>(elements, "elements", " (needs a(1 - e^2) > 0, e >= 0, 1 + e cos f > 0)",
+                [&](std::size_t k, const double* x) {
+                  orbit::OrbitalElements el;
+                  el.a = x[0];
+                  el.e = x[1];
+                  el.i = x[2];
+                  el.omega = x[3];
+                  el.raan = x[4];
+                  el.f = x[5];
+                  el.p = orbit::semiLatusRectum(el.a, el.e);
+                  Vec3 r = Vec3::Zero(), v = Vec3::Zero();
+                  const bool finite = std::isfinite(el.p) && std::isfinite(el.i) && std::isfinite(el.omega) &&
+                                      std::isfinite(el.raan) && std::isfinite(el.f);
+                  const Status st = finite ? orbit::cartesianFromElements(el, mu, r, v) : Status::kNonFinite;
+                  const double row[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+                  std::copy(row, row + 6, o + 6 * k);
+                  return st;
+                });
   return out;
 }
 
@@ -314,7 +316,8 @@ py::array_t<double> trueAnomalyFromMean(const Array& meanAnomaly, double e) {
   py::array_t<double> out = newVector(n);
   const double* m = meanAnomaly.data();
   for (std::size_t k = 0; k < n; ++k) {
-    if (!std::isfinite(m[k])) throw py::value_error("mean_anomaly: row " + std::to_string(k) + ": must be finite (rad)");
+    if (!std::isfinite(m[k]))
+      throw py::value_error("mean_anomaly: row " + std::to_string(k) + ": must be finite (rad)");
     out.mutable_at(static_cast<py::ssize_t>(k)) =
         ephemeris::trueAnomalyFromEccentric(ephemeris::eccentricAnomalyFromMean(m[k], e), e);
   }
@@ -326,7 +329,7 @@ srp::OpticalSrpParams srpParams(const py::dict& d) {
   // The keys, units and bounds of the scenario's spacecraft block (srpgnc/io/scenario_keys.hpp).
   using P = srp::OpticalSrpParams;
   static constexpr std::pair<std::string_view, double P::*> kFields[] = {
-      {"sigma_m2_per_kg", &P::sigma}, {"rho", &P::rho},         {"s", &P::s},
+      {"sigma_m2_per_kg", &P::sigma}, {"rho", &P::rho},          {"s", &P::s},
       {"eps_front", &P::epsFront},    {"eps_back", &P::epsBack}, {"lambertian", &P::lambertian}};
   srp::OpticalSrpParams p;
   for (const auto& item : d) {
@@ -337,9 +340,11 @@ srp::OpticalSrpParams srpParams(const py::dict& d) {
     } catch (const py::cast_error&) {
       throw py::value_error("params['" + key + "']: value " + std::string(py::repr(item.second)) + " is not a number");
     }
-    const auto* field = std::find_if(std::begin(kFields), std::end(kFields), [&](const auto& f) { return f.first == key; });
+    const auto* field =
+        std::find_if(std::begin(kFields), std::end(kFields), [&](const auto& f) { return f.first == key; });
     if (field == std::end(kFields)) {
-      throw py::value_error("params: unknown key '" + key + "' (sigma_m2_per_kg, rho, s, eps_front, eps_back, lambertian)");
+      throw py::value_error("params: unknown key '" + key +
+                            "' (sigma_m2_per_kg, rho, s, eps_front, eps_back, lambertian)");
     }
     const io::KeySpec& spec = io::scenarioKey("spacecraft." + key);
     const std::string unit = spec.unit == "-" ? "" : std::string(spec.unit);
@@ -354,15 +359,17 @@ Array opticalSrpAcceleration(const Array& alpha, const Array& beta, const Array&
     throw py::value_error(std::string("params.") + st.field + ": " + st.rule);
   }
   const std::size_t n = static_cast<std::size_t>(alpha.size());
-  if (beta.size() != alpha.size() || d.size() != alpha.size()) throw py::value_error("alpha, beta and d must have the same size");
+  if (beta.size() != alpha.size() || d.size() != alpha.size())
+    throw py::value_error("alpha, beta and d must have the same size");
   Array out = newArray(n, 3);
   const double *a = alpha.data(), *b = beta.data(), *dd = d.data();
   double* o = out.mutable_data();
   for (std::size_t k = 0; k < n; ++k) {
-    if (!(a[k] >= 0.0 && a[k] <= kPi / 2.0)) throw py::value_error("alpha: row " + std::to_string(k) + ": must be in [0, pi/2] rad");
+    if (!(a[k] >= 0.0 && a[k] <= kPi / 2.0))
+      throw py::value_error("alpha: row " + std::to_string(k) + ": must be in [0, pi/2] rad");
     if (!io::bounds::kSunDistance_m.contains(dd[k]) || !std::isfinite(b[k])) {
-      throw py::value_error("d, beta: row " + std::to_string(k) + ": d must be " + io::bounds::kSunDistance_m.describe() +
-                            " m, beta finite (rad)");
+      throw py::value_error("d, beta: row " + std::to_string(k) + ": d must be " +
+                            io::bounds::kSunDistance_m.describe() + " m, beta finite (rad)");
     }
   }
   {
@@ -381,15 +388,18 @@ class PyController {
   PyController(const std::string& pathOrText, bool isText, const std::string& baseDir) {
     const io::Scenario sc = scenarioOf(pathOrText, isText, baseDir);
     params_ = sc.config.controller;
-    if (const ParamStatus st = controller_.configure(params_); !st.ok()) throw py::value_error(std::string("controller.") + st.field + ": " + st.rule);
-    if (const ParamStatus st = orbit_.configure(sc.config.body.orbit); !st.ok()) throw py::value_error(std::string("body orbit.") + st.field + ": " + st.rule);
+    if (const ParamStatus st = controller_.configure(params_); !st.ok())
+      throw py::value_error(std::string("controller.") + st.field + ": " + st.rule);
+    if (const ParamStatus st = orbit_.configure(sc.config.body.orbit); !st.ok())
+      throw py::value_error(std::string("body orbit.") + st.field + ": " + st.rule);
     epoch_ = sc.config.epoch;
     r0_ACH_ = sc.config.r0_ACH;
     v0_ACH_ = sc.config.v0_ACH;
   }
 
   ephemeris::HeliocentricState sunAt(double t) const {
-    if (!std::isfinite(t)) throw py::value_error("t: value " + std::to_string(t) + " must be finite (s since the epoch)");
+    if (!std::isfinite(t))
+      throw py::value_error("t: value " + std::to_string(t) + " must be finite (s since the epoch)");
     ephemeris::HeliocentricState s;
     orbit_.evaluate(epoch_.plusSeconds(t), s);
     return s;
@@ -418,7 +428,8 @@ class PyController {
       throw py::value_error("sun: a dict with r_AO_N_m and v_AO_N_mps (the body relative to the Sun, N axes)");
     }
     const Array r = py::cast<Array>(sun["r_AO_N_m"]), v = py::cast<Array>(sun["v_AO_N_mps"]);
-    if (rowsOf(r, 3, "sun['r_AO_N_m']") != 1 || rowsOf(v, 3, "sun['v_AO_N_mps']") != 1) throw py::value_error("sun: vectors of shape (3,)");
+    if (rowsOf(r, 3, "sun['r_AO_N_m']") != 1 || rowsOf(v, 3, "sun['v_AO_N_mps']") != 1)
+      throw py::value_error("sun: vectors of shape (3,)");
     ephemeris::HeliocentricState s;
     s.r_AO_N = Vec3(r.data()[0], r.data()[1], r.data()[2]);
     s.v_AO_N = Vec3(v.data()[0], v.data()[1], v.data()[2]);
@@ -433,7 +444,8 @@ class PyController {
   }
 
   py::dict step(double t, const Array& r_N, const Array& v_N, const py::object& sun) const {
-    if (rowsOf(r_N, 3, "r_N") != 1 || rowsOf(v_N, 3, "v_N") != 1) throw py::value_error("r_N, v_N: one state of shape (3,)");
+    if (rowsOf(r_N, 3, "r_N") != 1 || rowsOf(v_N, 3, "v_N") != 1)
+      throw py::value_error("r_N, v_N: one state of shape (3,)");
     control::ControllerInput in;
     in.r_SA_N = Vec3(r_N.data()[0], r_N.data()[1], r_N.data()[2]);
     in.v_SA_N = Vec3(v_N.data()[0], v_N.data()[1], v_N.data()[2]);
@@ -521,10 +533,14 @@ PYBIND11_MODULE(_core, m) {
   m.def("run_campaign", &runCampaign, py::arg("file"), py::arg("cases"), py::arg("jobs"));
   m.def("elements_from_cartesian", &elementsFromCartesian, py::arg("states"), py::arg("mu"));
   m.def("cartesian_from_elements", &cartesianFromElements, py::arg("elements"), py::arg("mu"));
-  m.def("optical_srp_acceleration", &opticalSrpAcceleration, py::arg("alpha"), py::arg("beta"), py::arg("d"), py::arg("params"));
-  m.def("frozen_terminator_orbit", &frozenTerminatorOrbit, py::arg("scenario"), py::arg("is_text"), py::arg("base_dir"));
+  m.def("optical_srp_acceleration", &opticalSrpAcceleration, py::arg("alpha"), py::arg("beta"), py::arg("d"),
+        py::arg("params"));
+  m.def("frozen_terminator_orbit", &frozenTerminatorOrbit, py::arg("scenario"), py::arg("is_text"),
+        py::arg("base_dir"));
   m.def("true_anomaly_from_mean", &trueAnomalyFromMean, py::arg("mean_anomaly"), py::arg("e"));
-  m.def("solar_pressure", [](double d) { return srp::solarPressure(checked("d", d, io::bounds::kSunDistance_m, "m")); }, py::arg("d"));
+  m.def(
+      "solar_pressure", [](double d) { return srp::solarPressure(checked("d", d, io::bounds::kSunDistance_m, "m")); },
+      py::arg("d"));
   py::class_<PyShGravity>(m, "ShGravity")
       .def(py::init<const std::string&, int>(), py::arg("path"), py::arg("degree"))
       .def("acceleration", &PyShGravity::acceleration, py::arg("r"))
@@ -538,7 +554,8 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("volume", &PyPolyhedronGravity::volume)
       .def_property_readonly("faces", &PyPolyhedronGravity::faces);
   py::class_<PyController>(m, "OrbitController")
-      .def(py::init<const std::string&, bool, const std::string&>(), py::arg("scenario"), py::arg("is_text"), py::arg("base_dir"))
+      .def(py::init<const std::string&, bool, const std::string&>(), py::arg("scenario"), py::arg("is_text"),
+           py::arg("base_dir"))
       .def("step", &PyController::step, py::arg("t"), py::arg("r_N"), py::arg("v_N"), py::arg("sun") = py::none())
       .def("sun_state", &PyController::sunState, py::arg("t"))
       .def("initial_state", &PyController::initialState)

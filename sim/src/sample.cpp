@@ -14,7 +14,8 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
   s.v_SA_ACH = now.v_SA_ACH;
   s.elements = now.elements;
   s.elementsStatus = now.elementsStatus;
-  s.elementsRefStatus = orbit::elementsFromCartesian(s.r_SA_ACH - control::referenceOrigin_ACH(p), s.v_SA_ACH, p.mu, s.elementsRef);
+  s.elementsRefStatus =
+      orbit::elementsFromCartesian(s.r_SA_ACH - control::referenceOrigin_ACH(p), s.v_SA_ACH, p.mu, s.elementsRef);
   s.alpha = held.alpha;
   s.beta = held.beta;
   s.mode = held.mode;

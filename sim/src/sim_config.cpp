@@ -35,25 +35,28 @@ void checkConfig(const SimConfig& c) {
           cat("starts inside the body (|r0| = ", str(r0), " m <= impact radius ", str(c.events.impactRadius), " m)"));
   require(r0 < c.events.escapeRadius, "events.escapeRadius",
           cat("(", str(c.events.escapeRadius), " m) must exceed the initial radius ", str(r0), " m"));
-  require(std::isfinite(c.truth.maxSlewRate) && c.truth.maxSlewRate >= 0.0, "truth.maxSlewRate", "must be finite and >= 0 (0: at once)");
+  require(std::isfinite(c.truth.maxSlewRate) && c.truth.maxSlewRate >= 0.0, "truth.maxSlewRate",
+          "must be finite and >= 0 (0: at once)");
   switch (c.truth.gravity) {
-    case GravityModel::kPointMass: break;
+    case GravityModel::kPointMass:
+      break;
     case GravityModel::kSphericalHarmonics:
       require(c.truth.field.degree >= 0 && c.truth.field.degree <= kMaxGravityDegree, "truth.field.degree",
               cat("must be in [0, ", std::to_string(kMaxGravityDegree), "]"));
       require(positiveFinite(c.truth.field.radius), "truth.field.radius", "must be finite and > 0");
       // The series diverges inside its reference sphere: the impact event must come first.
       require(c.events.impactRadius >= c.truth.field.radius, "events.impactRadius",
-              cat("(", str(c.events.impactRadius), " m) is below the field's reference radius ", str(c.truth.field.radius),
-                  " m: the series would be evaluated where it diverges"));
+              cat("(", str(c.events.impactRadius), " m) is below the field's reference radius ",
+                  str(c.truth.field.radius), " m: the series would be evaluated where it diverges"));
       break;
     case GravityModel::kPolyhedron:
       require(c.truth.polyhedron != nullptr && c.truth.polyhedron->faceCount() > 0, "truth.polyhedron",
               "must be a built model");
       // Inside the body the field is that of a solid: the impact event must come first.
       require(c.truth.polyhedron->maxVertexRadius() <= c.events.impactRadius * (1.0 + 1e-9), "truth.polyhedron",
-              cat("reaches ", str(c.truth.polyhedron->maxVertexRadius()), " m from the centre of mass, beyond the impact radius ",
-                  str(c.events.impactRadius), " m: the spacecraft could fly through the body without an impact event"));
+              cat("reaches ", str(c.truth.polyhedron->maxVertexRadius()),
+                  " m from the centre of mass, beyond the impact radius ", str(c.events.impactRadius),
+                  " m: the spacecraft could fly through the body without an impact event"));
       break;
   }
 }

@@ -22,7 +22,11 @@ class SampleRecorder {
  public:
   SampleRecorder(const SimConfig& config, ZeroOrderHold& hold, const TruthDynamics& dynamics, SimObserver& observer,
                  SimResult& result)
-      : config_(config), hold_(hold), dynamics_(dynamics), observer_(observer), result_(result),
+      : config_(config),
+        hold_(hold),
+        dynamics_(dynamics),
+        observer_(observer),
+        result_(result),
         convergence_(config.controller.reference, config.controller.mu, config.outputCadence) {}
 
   [[nodiscard]] double nextOutputTime() const noexcept { return static_cast<double>(next_) * config_.outputCadence; }
@@ -32,7 +36,8 @@ class SampleRecorder {
   bool record(double t, const State6& y, bool onCadence) {
     const Sample s = makeSample(t, y, hold_, dynamics_);
     if (!allFinite(s)) {
-      addEvent(result_, observer_, {EventKind::kNonFiniteState, t, "a sample value is not finite (state, elements or controller)"});
+      addEvent(result_, observer_,
+               {EventKind::kNonFiniteState, t, "a sample value is not finite (state, elements or controller)"});
       return false;
     }
     if (onCadence) {
@@ -87,7 +92,8 @@ void emitSlewKnots(const TruthDynamics& dynamics, double t0, double t1, SimObser
   const double dt = rate > 0.0 ? kSlewKnotAngle / rate : tEnd - t0;
   const long n = std::max(1L, static_cast<long>(std::ceil((tEnd - t0) / dt)));
   for (long k = 1; k <= n; ++k) {
-    emitAttitude(dynamics, observer, k == n ? tEnd : t0 + static_cast<double>(k) * (tEnd - t0) / static_cast<double>(n), false);
+    emitAttitude(dynamics, observer, k == n ? tEnd : t0 + static_cast<double>(k) * (tEnd - t0) / static_cast<double>(n),
+                 false);
   }
 }
 
@@ -97,7 +103,8 @@ State6 initialState(const SimConfig& c, const TruthDynamics& dynamics, SimResult
   res.g0Epoch = dynamics.srp().g0(t0.sun.d);
   const control::ControllerParams& p = c.controller;
   (void)orbit::elementsFromCartesian(c.r0_ACH, c.v0_ACH, c.body.mu, res.initialCentre);
-  (void)orbit::elementsFromCartesian(c.r0_ACH - control::controllerOrigin_ACH(p), c.v0_ACH, p.mu, res.initialController);
+  (void)orbit::elementsFromCartesian(c.r0_ACH - control::controllerOrigin_ACH(p), c.v0_ACH, p.mu,
+                                     res.initialController);
   (void)orbit::elementsFromCartesian(c.r0_ACH - control::referenceOrigin_ACH(p), c.v0_ACH, p.mu, res.initialReference);
   const Vec3 r = t0.dcm_ACH_N.transpose() * c.r0_ACH, v = t0.dcm_ACH_N.transpose() * c.v0_ACH;
   return {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
@@ -125,7 +132,8 @@ void checkRunnable(const SimConfig& config) {
   const ZeroOrderHold hold(config, dynamics);
   const EventFunctions events(config.events, config.body.mu);
   (void)makeIntegrator(
-      config.integrator, [](double, const State6&, State6&) { return 0; }, events.count(), [](double, const State6&, double*) {});
+      config.integrator, [](double, const State6&, State6&) { return 0; }, events.count(),
+      [](double, const State6&, double*) {});
 }
 
 SimResult simulate(const SimConfig& config) {
@@ -146,7 +154,8 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
   // Samples between control ticks come from a second integration (same method and
   // tolerances) started at the last stop of the main one: the main integration stops only at
   // ticks, slew ends and roots, so its solution does not depend on the output cadence.
-  const std::unique_ptr<Integrator> sampler = makeIntegrator(config.integrator, rhs, 0, [](double, const State6&, double*) {});
+  const std::unique_ptr<Integrator> sampler =
+      makeIntegrator(config.integrator, rhs, 0, [](double, const State6&, double*) {});
   State6 y = initialState(config, dynamics, res);
   double t = 0.0;
   bool stopped = false;

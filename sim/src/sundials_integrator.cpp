@@ -26,8 +26,9 @@ ARKodeButcherTable genuinelyFsal(ARKodeButcherTable table) {
   bool fsal = true;
   for (int j = 0; j < s; ++j) fsal = fsal && table->A[s - 1][j] == table->b[j];
   if (table->c[s - 1] != 1.0 || fsal) return table;
-  std::vector<detail::Real> c(static_cast<std::size_t>(s + 1), 0.0), a(static_cast<std::size_t>((s + 1) * (s + 1)), 0.0),
-      b(static_cast<std::size_t>(s + 1), 0.0), d(static_cast<std::size_t>(s + 1), 0.0);
+  std::vector<detail::Real> c(static_cast<std::size_t>(s + 1), 0.0),
+      a(static_cast<std::size_t>((s + 1) * (s + 1)), 0.0), b(static_cast<std::size_t>(s + 1), 0.0),
+      d(static_cast<std::size_t>(s + 1), 0.0);
   for (int i = 0; i < s; ++i) {
     c[static_cast<std::size_t>(i)] = table->c[i];
     b[static_cast<std::size_t>(i)] = table->b[i];
@@ -36,9 +37,10 @@ ARKodeButcherTable genuinelyFsal(ARKodeButcherTable table) {
     a[static_cast<std::size_t>(s * (s + 1) + i)] = table->b[i];
   }
   c[static_cast<std::size_t>(s)] = 1.0;
-  ARKodeButcherTable padded = detail::checkPtr(
-      ARKodeButcherTable_Create(s + 1, table->q, table->p, c.data(), a.data(), b.data(), table->d != nullptr ? d.data() : nullptr),
-      "ARKodeButcherTable_Create");
+  ARKodeButcherTable padded =
+      detail::checkPtr(ARKodeButcherTable_Create(s + 1, table->q, table->p, c.data(), a.data(), b.data(),
+                                                 table->d != nullptr ? d.data() : nullptr),
+                       "ARKodeButcherTable_Create");
   ARKodeButcherTable_Free(table);
   return padded;
 }
@@ -47,9 +49,9 @@ ARKodeButcherTable genuinelyFsal(ARKodeButcherTable table) {
 ARKodeButcherTable classicalRk4() {
   detail::Real c[4] = {0.0, 0.5, 0.5, 1.0};
   detail::Real a[16] = {0.0, 0.0, 0.0, 0.0,  //
-                    0.5, 0.0, 0.0, 0.0,  //
-                    0.0, 0.5, 0.0, 0.0,  //
-                    0.0, 0.0, 1.0, 0.0};
+                        0.5, 0.0, 0.0, 0.0,  //
+                        0.0, 0.5, 0.0, 0.0,  //
+                        0.0, 0.0, 1.0, 0.0};
   detail::Real b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
   return detail::checkPtr(ARKodeButcherTable_Create(4, 4, 0, c, a, b, nullptr), "ARKodeButcherTable_Create");
 }
@@ -102,7 +104,8 @@ struct SundialsIntegrator::Impl {
         ls = detail::checkPtr(SUNLinSol_Dense(v.y, matrix, v.ctx), "SUNLinSol_Dense");
         check(CVodeSetLinearSolver(mem, ls, matrix), "CVodeSetLinearSolver");
       }
-      if (problem.nRoots > 0) check(CVodeRootInit(mem, problem.nRoots, &detail::Problem::rootCallback), "CVodeRootInit");
+      if (problem.nRoots > 0)
+        check(CVodeRootInit(mem, problem.nRoots, &detail::Problem::rootCallback), "CVodeRootInit");
       return;
     }
     using M = IntegratorOptions::Method;
@@ -129,7 +132,8 @@ struct SundialsIntegrator::Impl {
     check(flag, "ERKStepSetTable");
     if (options.method != M::kRk4) check(ERKStepSVtolerances(mem, options.rtol, v.atol), "ERKStepSVtolerances");
     if (options.fixedStep > 0.0) check(ERKStepSetFixedStep(mem, options.fixedStep), "ERKStepSetFixedStep");
-    if (problem.nRoots > 0) check(ERKStepRootInit(mem, problem.nRoots, &detail::Problem::rootCallback), "ERKStepRootInit");
+    if (problem.nRoots > 0)
+      check(ERKStepRootInit(mem, problem.nRoots, &detail::Problem::rootCallback), "ERKStepRootInit");
   }
 
   void restart(double t0) {
@@ -193,7 +197,8 @@ struct SundialsIntegrator::Impl {
 SundialsIntegrator::SundialsIntegrator(const IntegratorOptions& options, Rhs rhs, int nRoots, Roots roots) {
   using M = IntegratorOptions::Method;
   if (nRoots < 0 || nRoots > 8) throw std::invalid_argument("SundialsIntegrator: at most 8 root functions");
-  if (options.method == M::kRk4 && !(options.fixedStep > 0.0)) throw std::invalid_argument("SundialsIntegrator: rk4 needs fixedStep > 0");
+  if (options.method == M::kRk4 && !(options.fixedStep > 0.0))
+    throw std::invalid_argument("SundialsIntegrator: rk4 needs fixedStep > 0");
   impl_ = std::make_unique<Impl>(options, options.method == M::kCvodeAdams || options.method == M::kCvodeBdf);
   impl_->problem.rhs = std::move(rhs);
   impl_->problem.roots = std::move(roots);

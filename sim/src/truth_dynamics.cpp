@@ -20,7 +20,8 @@ TruthDynamics::TruthDynamics(const SimConfig& config) : config_(&config), mu_(co
   require(helio_.configure(config.body.orbit), "body.orbit");
   require(spin_.configure(config.body.rotation), "body.rotation");
   require(srp_.configure(config.truth.srpParams), "truth.srpParams");
-  if (config.truth.gravity == GravityModel::kSphericalHarmonics) require(sh_.configure(config.truth.field), "truth.field");
+  if (config.truth.gravity == GravityModel::kSphericalHarmonics)
+    require(sh_.configure(config.truth.field), "truth.field");
 }
 
 void TruthDynamics::hold(double t, double alpha, double beta) noexcept {
@@ -111,7 +112,8 @@ Vec3 TruthDynamics::acceleration(double t, const Vec3& r_N) const noexcept {
     }
     case GravityModel::kPolyhedron: {
       Vec3 a_ACAF = Vec3::Zero();
-      (void)truth.polyhedron->gravity().acceleration(c.dcm_ACAF_N * r_N, a_ACAF);  // non-finite r: a = 0, caught by the sample check
+      (void)truth.polyhedron->gravity().acceleration(c.dcm_ACAF_N * r_N,
+                                                     a_ACAF);  // non-finite r: a = 0, caught by the sample check
       a_N = c.dcm_ACAF_N.transpose() * a_ACAF;
       break;
     }

@@ -54,8 +54,10 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
       !err.navVelocityBias_ACH.isZero()) {
     // The controller sees the state with the navigation error (in ACH, rotated to N).
     const Mat3 dcm_N_ACH = dynamics_.at(t).dcm_ACH_N.transpose();
-    const Vec3 dr = err.navPositionBias_ACH + Vec3(gauss(err.navPositionSigma), gauss(err.navPositionSigma), gauss(err.navPositionSigma));
-    const Vec3 dv = err.navVelocityBias_ACH + Vec3(gauss(err.navVelocitySigma), gauss(err.navVelocitySigma), gauss(err.navVelocitySigma));
+    const Vec3 dr = err.navPositionBias_ACH +
+                    Vec3(gauss(err.navPositionSigma), gauss(err.navPositionSigma), gauss(err.navPositionSigma));
+    const Vec3 dv = err.navVelocityBias_ACH +
+                    Vec3(gauss(err.navVelocitySigma), gauss(err.navVelocitySigma), gauss(err.navVelocitySigma));
     const Vec3 r = Vec3(y[0], y[1], y[2]) + dcm_N_ACH * dr, v = Vec3(y[3], y[4], y[5]) + dcm_N_ACH * dv;
     held_ = evaluate(t, State6{r.x(), r.y(), r.z(), v.x(), v.y(), v.z()}, st);
   } else {
@@ -66,8 +68,8 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
     // The one-orbit mean errors about the reference origin of what the controller sees: inside
     // the band, the Lyapunov command gives way to the Sun-facing attitude.
     orbit::OrbitalElements el;
-    const bool known = orbit::elementsFromCartesian(held_.r_SA_ACH - control::referenceOrigin_ACH(p), held_.v_SA_ACH, p.mu,
-                                                    el) == Status::kOk;
+    const bool known = orbit::elementsFromCartesian(held_.r_SA_ACH - control::referenceOrigin_ACH(p), held_.v_SA_ACH,
+                                                    p.mu, el) == Status::kOk;
     const bool inside = known && deadband_.update(el.a - p.reference.a, el.e - p.reference.e);
     if (inside && held_.mode == control::ControlMode::kLyapunov) {
       control::OrbitController::attitudeFrames(0.0, 0.0, held_);
@@ -100,7 +102,8 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
     // The executed normal: the commanded one turned by a small rotation (bias + noise), the part
     // of the rotation along the normal having no effect on it.
     const Vec3 n = held_.n_ACH;
-    const Vec3 rot = err.pointingBias_ACH + Vec3(gauss(err.pointingSigma), gauss(err.pointingSigma), gauss(err.pointingSigma));
+    const Vec3 rot =
+        err.pointingBias_ACH + Vec3(gauss(err.pointingSigma), gauss(err.pointingSigma), gauss(err.pointingSigma));
     const double angle = rot.norm();
     Vec3 m = n;
     if (angle > 0.0) m = Eigen::AngleAxisd(angle, rot / angle) * n;

@@ -67,9 +67,9 @@ Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexce
       const double ca = std::cos(alpha), sa = std::sin(alpha);
       const double f = -k * (3.0 * c_.c1 * ca * ca + 2.0 * c_.c2 * ca + c_.c3) * sa +
                        c_.c1 * ca * (1.0 - 3.0 * sa * sa) + c_.c2 * (ca * ca - sa * sa);
-      const double fa = -k * (3.0 * c_.c1 * (ca * ca * ca - 2.0 * ca * sa * sa) + 2.0 * c_.c2 * (ca * ca - sa * sa) +
-                              c_.c3 * ca) +
-                        c_.c1 * sa * (2.0 - 9.0 * ca * ca) - 4.0 * c_.c2 * sa * ca;
+      const double fa =
+          -k * (3.0 * c_.c1 * (ca * ca * ca - 2.0 * ca * sa * sa) + 2.0 * c_.c2 * (ca * ca - sa * sa) + c_.c3 * ca) +
+          c_.c1 * sa * (2.0 - 9.0 * ca * ca) - 4.0 * c_.c2 * sa * ca;
       if (fa == 0.0) {
         valid = false;
         break;

@@ -28,8 +28,13 @@ ParamStatus FrozenTerminatorOrbit::design(const FrozenOrbitParams& p, FrozenOrbi
     double v;
     const char* name;
   };
-  const Field positive[] = {{p.a, "a"},   {p.g0, "g0"},       {p.sunDistance, "sun_distance"}, {p.coefficientSum, "coefficient_sum"},
-                            {p.mu, "mu"}, {p.muSun, "mu_sun"}, {p.aSb, "a_sb"}};
+  const Field positive[] = {{p.a, "a"},
+                            {p.g0, "g0"},
+                            {p.sunDistance, "sun_distance"},
+                            {p.coefficientSum, "coefficient_sum"},
+                            {p.mu, "mu"},
+                            {p.muSun, "mu_sun"},
+                            {p.aSb, "a_sb"}};
   for (const Field& f : positive) {
     if (!std::isfinite(f.v)) return {Status::kNonFinite, f.name, "must be finite"};
     if (!(f.v > 0.0)) return {Status::kInvalidParameter, f.name, "must be > 0"};
@@ -39,8 +44,8 @@ ParamStatus FrozenTerminatorOrbit::design(const FrozenOrbitParams& p, FrozenOrbi
   }
   const double semiLatus = p.form == FrozenEccentricityForm::kPrinted ? p.aSb * (1.0 - p.eSb * p.eSb) : p.aSb;
   // Eq. 21.
-  const double tanLambda = 1.5 * p.g0 * p.coefficientSum * p.sunDistance * p.sunDistance *
-                           std::sqrt(p.a / (p.mu * p.muSun * semiLatus));
+  const double tanLambda =
+      1.5 * p.g0 * p.coefficientSum * p.sunDistance * p.sunDistance * std::sqrt(p.a / (p.mu * p.muSun * semiLatus));
   out.lambda = std::atan(tanLambda);
   const double e = std::cos(out.lambda);
   out.elements = terminatorElements(p.a, e);

@@ -33,7 +33,8 @@ ParamStatus OrbitController::configure(const ControllerParams& p) noexcept {
   if (!(r.e > 0.0) || !(r.e < 1.0)) return {Status::kInvalidParameter, "reference.e", "must be in (0, 1)"};
   if (!std::isfinite(p.escapeGuardApoapsis) || p.escapeGuardApoapsis < 0.0 ||
       (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= r.a * (1.0 + r.e))) {
-    return {Status::kInvalidParameter, "escapeGuardApoapsis", "must be 0 (off) or above the reference apoapsis a_r (1 + e_r)"};
+    return {Status::kInvalidParameter, "escapeGuardApoapsis",
+            "must be 0 (off) or above the reference apoapsis a_r (1 + e_r)"};
   }
   if (!(r.i > 0.0) || !(r.i < kPi)) return {Status::kInvalidParameter, "reference.i", "must be in (0, 180) deg"};
   params_ = p;
@@ -68,7 +69,8 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   out.v_SA_ACH = ach.dcm_ACH_N * in.v_SA_N;
   out.g0 = srp_.g0(in.sun.d);
 
-  out.elementsStatus = elementsFromCartesian(out.r_SA_ACH - controllerOrigin_ACH(params_), out.v_SA_ACH, params_.mu, out.elements);
+  out.elementsStatus =
+      elementsFromCartesian(out.r_SA_ACH - controllerOrigin_ACH(params_), out.v_SA_ACH, params_.mu, out.elements);
   if (out.elementsStatus == Status::kNonFinite) return Status::kNonFinite;
   out.energy = orbit::twoBodyEnergy(out.r_SA_ACH, out.v_SA_ACH, params_.mu);
 
@@ -143,7 +145,8 @@ ParamStatus designFrozenReference(const FrozenReferenceDesign& d, double mu, con
   if (const ParamStatus st = helio.configure(d.bodyOrbit); !st.ok()) return st;
   srp::OpticalSrp srp;
   if (const ParamStatus st = srp.configure(srpParams); !st.ok()) return st;
-  if (!std::isfinite(d.e) || d.e < 0.0 || d.e >= 1.0) return {Status::kInvalidParameter, "e", "must be in [0, 1) (0: Eq. 21)"};
+  if (!std::isfinite(d.e) || d.e < 0.0 || d.e >= 1.0)
+    return {Status::kInvalidParameter, "e", "must be in [0, 1) (0: Eq. 21)"};
   ephemeris::HeliocentricState sun;
   helio.evaluate(d.epoch, sun);
   FrozenOrbitParams p;

@@ -31,7 +31,8 @@ ParamStatus QlawGain::configure(const QlawParams& p) noexcept {
     return {Status::kInvalidParameter, "best_rates", "must be kPetropoulos or kSrpAware"};
   }
   if (p.angleDerivative != AngleDistanceDerivative::kExact && p.angleDerivative != AngleDistanceDerivative::kPaper) {
-    return {Status::kInvalidParameter, "angle_derivative", "must be set: kPaper or kExact (no default; docs/control.md)"};
+    return {Status::kInvalidParameter, "angle_derivative",
+            "must be set: kPaper or kExact (no default; docs/control.md)"};
   }
   params_ = p;
   return {};
@@ -75,7 +76,6 @@ Status QlawGain::rates(const Vec5& x, double g0, double mu, double b, QlawRates&
   out.dXdotMaxDx(kE) = -2.0 * g0 * e * std::sqrt(a / (mu * (1.0 - e * e)));
   return Status::kOk;
 }
-
 
 double QlawGain::srpRatePerG0(int j, const Vec5& x, double direction, double mu, Vec3* best3) const noexcept {
   const auto rateAt = [&](double f) {
@@ -122,7 +122,8 @@ double QlawGain::srpRatePerG0(int j, const Vec5& x, double direction, double mu,
   if (best3 != nullptr) {
     Mat53 B;
     AttitudeCommand cmd;
-    if (gaussMatrixAch(orbit::elementsOf(x, fb), mu, B) == Status::kOk) (void)law_.solve(direction * B.row(j).transpose(), cmd);
+    if (gaussMatrixAch(orbit::elementsOf(x, fb), mu, B) == Status::kOk)
+      (void)law_.solve(direction * B.row(j).transpose(), cmd);
     *best3 = Vec3(fb, cmd.alpha, cmd.beta);
   }
   return best;
@@ -179,7 +180,7 @@ Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
   out.error = wrappedElementErrors(in.x, in.xRef);
   QlawRates rt;
   const Status rateStatus = q.bestRates == BestCaseRates::kSrpAware ? srpRates(in.x, d, in.g0, in.mu, rt)
-                                                                     : rates(in.x, in.g0, in.mu, q.b, rt);
+                                                                    : rates(in.x, in.g0, in.mu, q.b, rt);
   if (rateStatus != Status::kOk) return rateStatus;
 
   // Scaled distances x^_j = d_j / xdot~_j and Eq. 15's first line (docs/design.md §4 correction).

@@ -10,8 +10,7 @@ namespace srpgnc::ephemeris {
 
 ParamStatus HeliocentricOrbit::configure(const HeliocentricElements& el) noexcept {
   configured_ = false;
-  const double values[] = {el.epoch.tdbSecondsJ2000, el.a, el.e, el.i, el.raan, el.omega,
-                           el.meanAnomaly, el.muSun};
+  const double values[] = {el.epoch.tdbSecondsJ2000, el.a, el.e, el.i, el.raan, el.omega, el.meanAnomaly, el.muSun};
   for (double v : values) {
     if (!std::isfinite(v)) return {Status::kNonFinite, "heliocentric_orbit", "must be finite"};
   }

@@ -34,8 +34,7 @@ ParamStatus BodyFixedFrame::configure(const BodyRotationParams& p) noexcept {
 }
 
 Mat3 BodyFixedFrame::dcm_ACAF_N(time::Epoch t) const noexcept {
-  const double w = params_.primeMeridianAngle +
-                   params_.spinRate * time::secondsBetween(params_.referenceEpoch, t);
+  const double w = params_.primeMeridianAngle + params_.spinRate * time::secondsBetween(params_.referenceEpoch, t);
   return rot3(std::remainder(w, kTwoPi)) * dcm_POLE_N_;
 }
 

@@ -6,12 +6,15 @@ namespace srpgnc::gravity {
 
 ParamStatus PolyhedronGravity::configure(const PolyhedronTables& t) noexcept {
   configured_ = false;
-  if (t.faces.size() < 4 || t.vertices.size() < 4) return {Status::kInvalidParameter, "faces", "must hold at least 4 faces and 4 vertices"};
-  if (2 * t.edges.size() != 3 * t.faces.size()) return {Status::kInvalidParameter, "edges", "must number 3/2 of the faces (closed mesh)"};
+  if (t.faces.size() < 4 || t.vertices.size() < 4)
+    return {Status::kInvalidParameter, "faces", "must hold at least 4 faces and 4 vertices"};
+  if (2 * t.edges.size() != 3 * t.faces.size())
+    return {Status::kInvalidParameter, "edges", "must number 3/2 of the faces (closed mesh)"};
   if (!std::isfinite(t.gRho) || !(t.gRho > 0.0)) return {Status::kInvalidParameter, "gRho", "must be finite and > 0"};
   const auto inRange = [&t](std::int32_t k) { return k >= 0 && static_cast<std::size_t>(k) < t.vertices.size(); };
   for (const PolyhedronFace& f : t.faces) {
-    if (!inRange(f.v[0]) || !inRange(f.v[1]) || !inRange(f.v[2])) return {Status::kInvalidParameter, "faces", "vertex index out of range"};
+    if (!inRange(f.v[0]) || !inRange(f.v[1]) || !inRange(f.v[2]))
+      return {Status::kInvalidParameter, "faces", "vertex index out of range"};
   }
   for (const PolyhedronEdge& e : t.edges) {
     if (!inRange(e.v[0]) || !inRange(e.v[1])) return {Status::kInvalidParameter, "edges", "vertex index out of range"};
@@ -46,8 +49,8 @@ Status PolyhedronGravity::evaluate(const Vec3& r, PolyhedronEvaluation& out) con
     const Vec3 r2 = vertices[static_cast<std::size_t>(f.v[1])] - r;
     const Vec3 r3 = vertices[static_cast<std::size_t>(f.v[2])] - r;
     const double l1 = r1.norm(), l2 = r2.norm(), l3 = r3.norm();
-    const double omega = 2.0 * std::atan2(r1.dot(r2.cross(r3)),
-                                          l1 * l2 * l3 + l1 * r2.dot(r3) + l2 * r3.dot(r1) + l3 * r1.dot(r2));
+    const double omega =
+        2.0 * std::atan2(r1.dot(r2.cross(r3)), l1 * l2 * l3 + l1 * r2.dot(r3) + l2 * r3.dot(r1) + l3 * r1.dot(r2));
     const Vec3 fr = f.dyad * r1;
     uFaces += r1.dot(fr) * omega;
     aFaces += fr * omega;

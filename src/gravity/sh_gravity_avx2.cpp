@@ -7,7 +7,7 @@
 namespace srpgnc::gravity {
 
 __attribute__((target("avx2,fma"))) Status shAccelerationAvx2(const ShGravity<kMaxGravityDegree>& g, const Vec3& r,
-                                                               Vec3& a) noexcept {
+                                                              Vec3& a) noexcept {
   return g.degree() == kMaxGravityDegree ? ShGravity<kMaxGravityDegree>::kernelFull(g, r, a)
                                          : ShGravity<kMaxGravityDegree>::kernel(g, r, a);
 }

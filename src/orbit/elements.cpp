@@ -30,7 +30,7 @@ Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu, OrbitalEle
   // Node direction (ascending); +x by convention when equatorial.
   const double raan = equatorial ? 0.0 : std::atan2(h.x(), -h.y());
   const Vec3 nodeHat = equatorial ? Vec3(Vec3::UnitX()) : Vec3(-h.y() / hxy, h.x() / hxy, 0.0);  // z x h
-  const Vec3 inPlanePerp = (h / hMag).cross(nodeHat);  // 90 deg ahead of the node in the orbit plane
+  const Vec3 inPlanePerp = (h / hMag).cross(nodeHat);               // 90 deg ahead of the node in the orbit plane
   const double u = std::atan2(r.dot(inPlanePerp), r.dot(nodeHat));  // argument of latitude
   const double f = circular ? u : std::atan2(eSinF, eCosF);
 
@@ -68,9 +68,8 @@ Mat3 dcmSchFromElements(const OrbitalElements& el) noexcept {
 Mat3 dcmSchFromAngles(double ct, double st, double ci, double si, double cO, double sO) noexcept {
   // R3(theta) R1(i) R3(raan) multiplied out (rows: r, theta, h).
   Mat3 m;
-  m << cO * ct - sO * st * ci, sO * ct + cO * st * ci, st * si,
-      -cO * st - sO * ct * ci, -sO * st + cO * ct * ci, ct * si,
-      sO * si, -cO * si, ci;
+  m << cO * ct - sO * st * ci, sO * ct + cO * st * ci, st * si, -cO * st - sO * ct * ci, -sO * st + cO * ct * ci,
+      ct * si, sO * si, -cO * si, ci;
   return m;
 }
 

@@ -13,9 +13,9 @@ Status fillSch(const OrbitalElements& el, double mu, Mat53& B, double& ct, doubl
   const double p = el.p > 0.0 ? el.p : semiLatusRectum(el.a, el.e);
   sinI = std::sin(el.i);
   ci = std::cos(el.i);
-  if (!std::isfinite(p) || !std::isfinite(el.e) || !std::isfinite(el.f) || !std::isfinite(el.omega) ||
-      !(p > 0.0) || !(el.e >= kCircularEccentricity) || !(el.e < 1.0) ||
-      !(std::abs(sinI) >= kEquatorialSinInclination) || !(mu > 0.0)) {
+  if (!std::isfinite(p) || !std::isfinite(el.e) || !std::isfinite(el.f) || !std::isfinite(el.omega) || !(p > 0.0) ||
+      !(el.e >= kCircularEccentricity) || !(el.e < 1.0) || !(std::abs(sinI) >= kEquatorialSinInclination) ||
+      !(mu > 0.0)) {
     return Status::kSingularElements;
   }
   const double e = el.e;

@@ -22,7 +22,7 @@ ParamStatus OpticalSrp::configure(const OpticalSrpParams& p) noexcept {
     double value;
     const char* name;
   };
-  const Field fields[] = {{p.sigma, "sigma"},       {p.rho, "rho"},         {p.s, "s"},
+  const Field fields[] = {{p.sigma, "sigma"},        {p.rho, "rho"},          {p.s, "s"},
                           {p.epsFront, "eps_front"}, {p.epsBack, "eps_back"}, {p.lambertian, "lambertian"}};
   for (const Field& f : fields) {
     if (!std::isfinite(f.value)) return {Status::kNonFinite, f.name, "must be finite"};
@@ -39,8 +39,7 @@ ParamStatus OpticalSrp::configure(const OpticalSrpParams& p) noexcept {
   params_ = p;
   // Eq. 2.
   coeff_.c1 = 2.0 * p.rho * p.s;
-  coeff_.c2 = p.lambertian * p.rho * (1.0 - p.s) +
-              p.lambertian * (p.epsFront - p.epsBack) / (p.epsFront + p.epsBack);
+  coeff_.c2 = p.lambertian * p.rho * (1.0 - p.s) + p.lambertian * (p.epsFront - p.epsBack) / (p.epsFront + p.epsBack);
   coeff_.c3 = 1.0 - p.rho * p.s;
   return {};
 }

@@ -13,7 +13,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/srpgnc_fuzz_campaign_" + std::to_string(getpid()) + ".yaml";
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
     const srpgnc::io::CampaignSpec spec = srpgnc::io::loadCampaign(path);
     (void)srpgnc::io::drawCase(spec, 0);

@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const srpgnc::io::CampaignSpec spec =
       srpgnc::io::loadCampaign(std::string(SRPGNC_PAPER_DIR) + "/../campaigns/capture_8mmps.yaml");
   static const std::string path = "/tmp/srpgnc_fuzz_journal_" + std::to_string(getpid()) + ".csv";
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
     std::vector<std::string> damaged;
     for (const auto& [k, row] : srpgnc::io::readJournal(path, spec, damaged)) {

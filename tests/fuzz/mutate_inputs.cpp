@@ -58,9 +58,12 @@ std::string joinLines(const std::vector<std::string>& lines) {
   return out;
 }
 
-const char* kInteresting[] = {"0", "-1", "1", "1e308", "-1e308", "5e-324", "1e-308", ".nan", "nan", ".inf", "-.inf", "inf",
-                              "2147483648", "-2147483649", "9223372036854775808", "\"\"", "x", "1e6", "-0.0", "16.5",
-                              "[1, 2]", "{a: 1}", "~", "true", "0x10", "1e999", "00000000001", "3.0e", "''"};
+const char* kInteresting[] = {"0",      "-1",          "1",          "1e308",       "-1e308",
+                              "5e-324", "1e-308",      ".nan",       "nan",         ".inf",
+                              "-.inf",  "inf",         "2147483648", "-2147483649", "9223372036854775808",
+                              "\"\"",   "x",           "1e6",        "-0.0",        "16.5",
+                              "[1, 2]", "{a: 1}",      "~",          "true",        "0x10",
+                              "1e999",  "00000000001", "3.0e",       "''"};
 
 //! One mutation of the text.
 std::string mutate(const std::string& text, std::mt19937_64& rng) {
@@ -75,7 +78,8 @@ std::string mutate(const std::string& text, std::mt19937_64& rng) {
     case 2: {  // replace a number (or the value after ':' / ',') by an interesting one
       std::size_t start = std::string::npos;
       for (std::size_t k = 0; k < line.size(); ++k) {
-        if ((std::isdigit(static_cast<unsigned char>(line[k])) != 0) && (k == 0 || std::strchr(" :,[=", line[k - 1]) != nullptr)) {
+        if ((std::isdigit(static_cast<unsigned char>(line[k])) != 0) &&
+            (k == 0 || std::strchr(" :,[=", line[k - 1]) != nullptr)) {
           if (start == std::string::npos || pick(3) == 0) start = k;
         }
       }
@@ -88,11 +92,18 @@ std::string mutate(const std::string& text, std::mt19937_64& rng) {
       }
       break;
     }
-    case 3: lines.erase(lines.begin() + static_cast<long>(i)); break;
-    case 4: lines.insert(lines.begin() + static_cast<long>(i), line); break;
-    case 5: std::swap(line, lines[pick(lines.size())]); break;
+    case 3:
+      lines.erase(lines.begin() + static_cast<long>(i));
+      break;
+    case 4:
+      lines.insert(lines.begin() + static_cast<long>(i), line);
+      break;
+    case 5:
+      std::swap(line, lines[pick(lines.size())]);
+      break;
     case 6: {  // stray bytes
-      const char bytes[] = {'\v', '\f', '\0', '\t', '\r', '\xff', '\xc0', ':', '-', '#', '"', '\'', '[', '{', '&', '*', '!'};
+      const char bytes[] = {'\v', '\f', '\0', '\t', '\r', '\xff', '\xc0', ':', '-',
+                            '#',  '"',  '\'', '[',  '{',  '&',    '*',    '!'};
       line.insert(pick(line.size() + 1), 1, bytes[pick(sizeof bytes)]);
       break;
     }
@@ -103,9 +114,16 @@ std::string mutate(const std::string& text, std::mt19937_64& rng) {
     case 8:  // a typo in a key
       if (!line.empty()) line[pick(line.size())] = static_cast<char>('a' + pick(26));
       break;
-    case 9: lines.insert(lines.begin() + static_cast<long>(i), pick(2) == 0 ? "---" : line.substr(0, line.find(':') + 1) + " 7"); break;
-    case 10: line += " " + std::string(pick(200) + 1, '['); break;
-    case 11: line = std::string(pick(6), ' ') + line; break;  // indentation
+    case 9:
+      lines.insert(lines.begin() + static_cast<long>(i),
+                   pick(2) == 0 ? "---" : line.substr(0, line.find(':') + 1) + " 7");
+      break;
+    case 10:
+      line += " " + std::string(pick(200) + 1, '[');
+      break;
+    case 11:
+      line = std::string(pick(6), ' ') + line;
+      break;  // indentation
   }
   return joinLines(lines);
 }
@@ -144,7 +162,8 @@ int runProcess(const std::vector<std::string>& argv, const fs::path& errFile, do
   return status;
 }
 
-Outcome classify(int status, bool timedOut, const std::string& err, const fs::path& caseDir, const fs::path& outDir, bool isRun) {
+Outcome classify(int status, bool timedOut, const std::string& err, const fs::path& caseDir, const fs::path& outDir,
+                 bool isRun) {
   if (timedOut) return {Outcome::kFailure, "timeout"};
   if (WIFSIGNALED(status)) return {Outcome::kFailure, std::string("signal ") + std::to_string(WTERMSIG(status))};
   if (err.find("Sanitizer") != std::string::npos || err.find("runtime error:") != std::string::npos) {
@@ -156,14 +175,16 @@ Outcome classify(int status, bool timedOut, const std::string& err, const fs::pa
     const std::string csv = readFile(outDir / "trajectory.csv"), summary = readFile(outDir / "summary.json");
     if (csv.empty() || summary.empty()) return {Outcome::kFailure, "exit 0 without outputs"};
     for (const char* bad : {"nan", "inf", "NaN", "Inf"}) {
-      if (csv.find(bad) != std::string::npos) return {Outcome::kFailure, std::string("'") + bad + "' in trajectory.csv"};
+      if (csv.find(bad) != std::string::npos)
+        return {Outcome::kFailure, std::string("'") + bad + "' in trajectory.csv"};
     }
     if (summary.find("\"complete\": true") == std::string::npos) return {Outcome::kFailure, "summary not complete"};
     return {Outcome::kOk, ""};
   }
   const std::size_t lines = static_cast<std::size_t>(std::count(err.begin(), err.end(), '\n'));
   if (code == 2) {
-    if (lines != 1 || err.rfind("srpgnc: error: ", 0) != 0) return {Outcome::kFailure, "exit 2 without one error line: " + err};
+    if (lines != 1 || err.rfind("srpgnc: error: ", 0) != 0)
+      return {Outcome::kFailure, "exit 2 without one error line: " + err};
     if (err.find(caseDir.string()) == std::string::npos) return {Outcome::kFailure, "message names no file: " + err};
     return {Outcome::kInputError, ""};
   }
@@ -179,7 +200,8 @@ Outcome classify(int status, bool timedOut, const std::string& err, const fs::pa
 //! A small closed mesh (octahedron refined twice, radius 0.28 km: inside the 290 m impact sphere) in OBJ form.
 std::string sphereObj() {
   std::vector<std::array<double, 3>> v = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::vector<std::array<int, 3>> f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  std::vector<std::array<int, 3>> f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                       {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
   for (int level = 0; level < 2; ++level) {
     std::map<std::pair<int, int>, int> mid;
     const auto middle = [&](int a, int b) {
@@ -188,7 +210,8 @@ std::string sphereObj() {
       std::array<double, 3> m{};
       double n = 0.0;
       for (int k = 0; k < 3; ++k) {
-        m[static_cast<std::size_t>(k)] = v[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)] + v[static_cast<std::size_t>(b)][static_cast<std::size_t>(k)];
+        m[static_cast<std::size_t>(k)] = v[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)] +
+                                         v[static_cast<std::size_t>(b)][static_cast<std::size_t>(k)];
         n += m[static_cast<std::size_t>(k)] * m[static_cast<std::size_t>(k)];
       }
       for (double& c : m) c /= std::sqrt(n);
@@ -221,16 +244,24 @@ int main(int argc, char** argv) {
   unsigned jobs = 2;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string a = argv[k], v = argv[k + 1];
-    if (a == "--cli") cli = v;
-    else if (a == "--source") source = v;
-    else if (a == "--mutants") mutants = std::stol(v);
-    else if (a == "--first") first = std::stol(v);
-    else if (a == "--seed") seed = std::stoul(v);
-    else if (a == "--jobs") jobs = static_cast<unsigned>(std::stoul(v));
-    else if (a == "--keep") keep = v;
+    if (a == "--cli")
+      cli = v;
+    else if (a == "--source")
+      source = v;
+    else if (a == "--mutants")
+      mutants = std::stol(v);
+    else if (a == "--first")
+      first = std::stol(v);
+    else if (a == "--seed")
+      seed = std::stoul(v);
+    else if (a == "--jobs")
+      jobs = static_cast<unsigned>(std::stoul(v));
+    else if (a == "--keep")
+      keep = v;
   }
   if (cli.empty() || source.empty()) {
-    std::fprintf(stderr, "usage: srpgnc_fuzz_inputs --cli PATH --source DIR [--mutants N] [--seed S] [--jobs J] [--keep DIR]\n");
+    std::fprintf(
+        stderr, "usage: srpgnc_fuzz_inputs --cli PATH --source DIR [--mutants N] [--seed S] [--jobs J] [--keep DIR]\n");
     return 2;
   }
   const fs::path src(source);
@@ -239,8 +270,9 @@ int main(int argc, char** argv) {
   const std::string field = readFile(src / "data/bennu/bennu_radar_16x16.csv");
   const std::string mesh = sphereObj();
   std::vector<std::string> scenarios;
-  for (const char* name : {"s0_uncontrolled.yaml", "s1_stationkeeping_constant_gain.yaml", "s2_stationkeeping_qlaw.yaml",
-                           "s2_cvode_adams.yaml", "s3_transfer_osirisrex.yaml", "s4_transfer_hayabusa.yaml"}) {
+  for (const char* name :
+       {"s0_uncontrolled.yaml", "s1_stationkeeping_constant_gain.yaml", "s2_stationkeeping_qlaw.yaml",
+        "s2_cvode_adams.yaml", "s3_transfer_osirisrex.yaml", "s4_transfer_hayabusa.yaml"}) {
     std::string t = readFile(paper / name);
     // Short runs (the checks are about input handling, not dynamics).
     const std::size_t at = t.find("duration_day:");
@@ -257,8 +289,10 @@ int main(int argc, char** argv) {
   // its last case would leave (built with the library's own journal format).
   const auto campaignText = [](const fs::path& base) {
     return "name: fz\nbase: " + base.string() +
-           "\ncases: 3\nseed: 11\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 2, hi: 8}\n"
-           "    direction: isotropic\n    position_sigma_m: 1.0\n  truth:\n    sigma_scale: {distribution: normal, mean: 1, sigma: 0.05}\n"
+           "\ncases: 3\nseed: 11\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 2, "
+           "hi: 8}\n"
+           "    direction: isotropic\n    position_sigma_m: 1.0\n  truth:\n    sigma_scale: {distribution: normal, "
+           "mean: 1, sigma: 0.05}\n"
            "    rho: {distribution: uniform, lo: 0.4, hi: 0.6}\n";
   };
   const fs::path refDir = root / "journal_reference";
@@ -267,14 +301,16 @@ int main(int argc, char** argv) {
     std::string base = scenarios[2];
     const auto at = base.find("duration_day: 0.2");
     base.replace(at, 17, "duration_day: 0.05");
-    base.replace(base.find("../bodies/bennu.yaml"), 20, fs::absolute(paper / "../bodies/bennu.yaml").lexically_normal().string());
+    base.replace(base.find("../bodies/bennu.yaml"), 20,
+                 fs::absolute(paper / "../bodies/bennu.yaml").lexically_normal().string());
     const std::string rel = "../../data/bennu/bennu_radar_16x16.csv";
     base.replace(base.find(rel), rel.size(), fs::absolute(paper / rel).lexically_normal().string());
     writeFile(refDir / "base.yaml", base);
     writeFile(refDir / "campaign.yaml", campaignText(refDir / "base.yaml"));
   }
   bool refTimedOut = false;
-  if (runProcess({cli, "campaign", (refDir / "campaign.yaml").string(), "--out", (refDir / "out").string(), "--quiet", "--jobs", "1"},
+  if (runProcess({cli, "campaign", (refDir / "campaign.yaml").string(), "--out", (refDir / "out").string(), "--quiet",
+                  "--jobs", "1"},
                  refDir / "stderr.txt", 120.0, refTimedOut) != 0) {
     std::fprintf(stderr, "the reference campaign failed: %s\n", readFile(refDir / "stderr.txt").c_str());
     return 1;
@@ -298,7 +334,8 @@ int main(int argc, char** argv) {
     referenceJournal = srpgnc::io::journalHeader(spec) + header + "\n";
     while (std::getline(rows, line)) referenceJournal += srpgnc::io::journalLine(line);
   }
-  const char* families[] = {"scenario", "body", "coefficients", "mesh", "campaign", "journal", "anchors", "special files"};
+  const char* families[] = {"scenario", "body",    "coefficients", "mesh",
+                            "campaign", "journal", "anchors",      "special files"};
   const auto worker = [&] {
     for (long k; (k = first + next++) < first + mutants;) {
       std::mt19937_64 rng(seed * 1000003ULL + static_cast<unsigned long>(k));
@@ -322,22 +359,42 @@ int main(int argc, char** argv) {
       replace(scenario, "../../data/bennu/bennu_radar_16x16.csv", fieldPath.string());
       std::vector<std::string> args;
       bool isRun = true;
-      bool mustRefuse = false;    // anchors, special files: exit 2 and nothing else
-      bool journalCase = false;   // exit 0 must give the reference cases.csv
+      bool mustRefuse = false;   // anchors, special files: exit 2 and nothing else
+      bool journalCase = false;  // exit 0 must give the reference cases.csv
       if (target == 3 && rng() % 2 == 0) {
-        args = {cli, "gravity-from-shape", meshPath.string(), "--degree", "4", "--mu", "4", "--ref-radius-m", "auto", "--out",
+        args = {cli,
+                "gravity-from-shape",
+                meshPath.string(),
+                "--degree",
+                "4",
+                "--mu",
+                "4",
+                "--ref-radius-m",
+                "auto",
+                "--out",
                 (dir / "out.csv").string()};
         isRun = false;
       } else if (target == 4) {  // a mutated campaign file over a short base
         replace(scenario, "duration_day: 0.2", "duration_day: 0.05");
         writeFile(dir / "base.yaml", scenario);
         writeFile(dir / "campaign.yaml", mutateN(campaignText(dir / "base.yaml")));
-        args = {cli, "campaign", (dir / "campaign.yaml").string(), "--out", (dir / "out").string(), "--quiet", "--jobs", "1", "--cases", "3"};
+        args = {cli,
+                "campaign",
+                (dir / "campaign.yaml").string(),
+                "--out",
+                (dir / "out").string(),
+                "--quiet",
+                "--jobs",
+                "1",
+                "--cases",
+                "3"};
         isRun = false;
       } else if (target == 5) {  // the reference campaign resumed from a mutated journal
         fs::create_directories(dir / "out");
         writeFile(dir / "out/cases.partial.csv", mutateN(referenceJournal));
-        args = {cli, "campaign", (refDir / "campaign.yaml").string(), "--out", (dir / "out").string(), "--quiet", "--jobs", "1", "--resume"};
+        args = {
+            cli, "campaign", (refDir / "campaign.yaml").string(), "--out", (dir / "out").string(), "--quiet", "--jobs",
+            "1", "--resume"};
         isRun = false;
         journalCase = true;
       } else if (target == 6) {  // an anchor on one key's value, an alias as another's
@@ -346,7 +403,9 @@ int main(int argc, char** argv) {
         for (std::size_t j = 0; j < lines.size(); ++j) {
           const std::string& l = lines[j];
           const std::size_t colon = l.find(": ");
-          if (colon != std::string::npos && l.find('#') > colon && l.find_first_not_of(' ') < colon && colon + 2 < l.size()) keyLines.push_back(j);
+          if (colon != std::string::npos && l.find('#') > colon && l.find_first_not_of(' ') < colon &&
+              colon + 2 < l.size())
+            keyLines.push_back(j);
         }
         const std::size_t a = keyLines[rng() % keyLines.size()], b = keyLines[rng() % keyLines.size()];
         lines[a].insert(lines[a].find(": ") + 2, "&fz ");
@@ -358,10 +417,18 @@ int main(int argc, char** argv) {
       } else if (target == 7) {  // a special file where a file is expected
         const fs::path special = dir / "special";
         switch (rng() % 4) {
-          case 0: mkfifo(special.c_str(), 0600); break;
-          case 1: fs::create_symlink("/dev/zero", special); break;
-          case 2: fs::create_directory(special); break;
-          default: fs::create_symlink(special, special); break;  // a loop of one
+          case 0:
+            mkfifo(special.c_str(), 0600);
+            break;
+          case 1:
+            fs::create_symlink("/dev/zero", special);
+            break;
+          case 2:
+            fs::create_directory(special);
+            break;
+          default:
+            fs::create_symlink(special, special);
+            break;  // a loop of one
         }
         const int where = static_cast<int>(rng() % 3);  // the scenario itself, its body, its field
         if (where == 1) replace(scenario, bodyPath.string(), special.string());
@@ -384,7 +451,8 @@ int main(int argc, char** argv) {
       bool timedOut = false;
       const int status = runProcess(args, dir / "stderr.txt", 30.0, timedOut);
       // Every message names a file of the case's folder (the journal family's campaign file is the reference's).
-      Outcome o = classify(status, timedOut, readFile(dir / "stderr.txt"), target == 5 ? root : dir, dir / "out", isRun);
+      Outcome o =
+          classify(status, timedOut, readFile(dir / "stderr.txt"), target == 5 ? root : dir, dir / "out", isRun);
       if (mustRefuse && o.kind != Outcome::kFailure && o.kind != Outcome::kInputError) {
         o = {Outcome::kFailure, std::string(families[target]) + ": accepted: " + readFile(dir / "stderr.txt")};
       }
@@ -392,13 +460,15 @@ int main(int argc, char** argv) {
         o = {Outcome::kFailure, "a mutated journal changed the results"};
       }
       if (target == 4 && o.kind == Outcome::kOk &&
-          (readFile(dir / "out/campaign.json").empty() || readFile(dir / "out/cases.csv").find("nan") != std::string::npos)) {
+          (readFile(dir / "out/campaign.json").empty() ||
+           readFile(dir / "out/cases.csv").find("nan") != std::string::npos)) {
         o = {Outcome::kFailure, "campaign exit 0 without its files, or a nan in cases.csv"};
       }
       if (isRun && target != 7 && o.kind != Outcome::kFailure) {
         // `validate` makes every check `run` makes: it refuses (exit 2) exactly what run refuses.
         bool validateTimedOut = false;
-        const int v = runProcess({cli, "validate", (dir / "case.yaml").string()}, dir / "validate.txt", 30.0, validateTimedOut);
+        const int v =
+            runProcess({cli, "validate", (dir / "case.yaml").string()}, dir / "validate.txt", 30.0, validateTimedOut);
         const bool validateRefused = !validateTimedOut && WIFEXITED(v) && WEXITSTATUS(v) == 2;
         const bool validateAccepted = !validateTimedOut && WIFEXITED(v) && WEXITSTATUS(v) == 0;
         const bool runRefused = o.kind == Outcome::kInputError;
@@ -407,17 +477,20 @@ int main(int argc, char** argv) {
                                       (runRefused ? "refuses" : "accepts") + ": " + readFile(dir / "validate.txt")};
         }
       }
-      const char* names[] = {"exit 0, finite outputs", "exit 2, named input error", "exit 3, numerical event", "FAILURE"};
+      const char* names[] = {"exit 0, finite outputs", "exit 2, named input error", "exit 3, numerical event",
+                             "FAILURE"};
       {
         std::lock_guard<std::mutex> g(lock);
         ++counts[names[o.kind]];
         ++counts[std::string("  family ") + families[target] + ": " + names[o.kind]];
         if (o.kind == Outcome::kFailure) {
-          failures.push_back("mutant " + std::to_string(k) + " (" + families[target] + ", " + std::string(args[1]) + "): " + o.detail);
+          failures.push_back("mutant " + std::to_string(k) + " (" + families[target] + ", " + std::string(args[1]) +
+                             "): " + o.detail);
           if (!keep.empty()) {
             std::error_code ec;
             fs::create_directories(keep, ec);
-            fs::copy(dir, fs::path(keep) / dir.filename(), fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+            fs::copy(dir, fs::path(keep) / dir.filename(),
+                     fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
           }
         }
       }

@@ -52,7 +52,8 @@ TEST(GravityFields, BennuShapeCopyIsTheStagedFile) {
   };
   const std::string copy = read(bennuShape());
   EXPECT_EQ(copy.size(), 161600u);
-  EXPECT_EQ(copy, read(test::sharedDir() / "data/bennu/radar_nolan2013_EAR_A_I0037_5_BENNUSHAPE_V1_0/data/101955bennu.tab"));
+  EXPECT_EQ(copy,
+            read(test::sharedDir() / "data/bennu/radar_nolan2013_EAR_A_I0037_5_BENNUSHAPE_V1_0/data/101955bennu.tab"));
 }
 
 TEST(GravityFields, BennuFileRegeneratesFromTheRadarShape) {
@@ -77,7 +78,8 @@ TEST(GravityFields, BennuSeriesAgainstPolyhedron) {
   std::normal_distribution<double> n01(0.0, 1.0);
   std::vector<Vec3> dirs;
   for (int k = 0; k < 200; ++k) dirs.push_back(test::drawVec3(rng, n01).normalized());
-  std::printf("max |a_SH - a_poly| / |a_point_mass| over %zu directions (Bennu radar shape, R_ref = 290 m)\n", dirs.size());
+  std::printf("max |a_SH - a_poly| / |a_point_mass| over %zu directions (Bennu radar shape, R_ref = 290 m)\n",
+              dirs.size());
   std::printf("degree   r = 1.2 R     r = 2 R       r = 4 R\n");
   using Row = std::array<double, 3>;
   std::array<Row, 17> table{};
@@ -131,8 +133,8 @@ TEST(GravityFields, LowDegreesAgainstTheMeasuredBennuField) {
   for (auto [n, m] : std::vector<std::pair<int, int>>{{2, 0}, {2, 2}, {3, 0}, {4, 0}, {4, 4}}) {
     const double mag = std::hypot(k.c(n, m), k.s(n, m));
     const double mMag = std::hypot(measured[{n, m}].first, measured[{n, m}].second);
-    std::printf("C%d%d   %+.5f (|C,S| %.5f)              %+.5f (|C,S| %.5f)\n", n, m, k.c(n, m), mag, measured[{n, m}].first,
-                mMag);
+    std::printf("C%d%d   %+.5f (|C,S| %.5f)              %+.5f (|C,S| %.5f)\n", n, m, k.c(n, m), mag,
+                measured[{n, m}].first, mMag);
   }
   // Same sign and the same order of magnitude for the dominant terms; not equal.
   EXPECT_LT(k.c(2, 0), 0.0);

@@ -47,7 +47,8 @@ ScenarioRun run(const std::string& file, const std::function<void(Scenario&)>& c
   std::printf("%s: end %.3f d, events %zu%s, converged %s", file.c_str(), out.endDay(), out.r.events.size(),
               out.r.events.empty() ? "" : (std::string(" (") + toString(out.r.events[0].kind) + ")").c_str(),
               c.converged ? "yes" : "no");
-  if (c.converged) std::printf(" (window start %.2f d, confirmed %.2f d)", secondsToDays(c.tConverged), out.confirmedDay());
+  if (c.converged)
+    std::printf(" (window start %.2f d, confirmed %.2f d)", secondsToDays(c.tConverged), out.confirmedDay());
   if (c.strictConverged) std::printf(", strict %.2f d", secondsToDays(c.tStrictConverged));
   if (c.finalMeanAvailable) {
     const Vec5& d = c.finalMeanErrors;
@@ -63,7 +64,9 @@ bool hasEvent(const ScenarioRun& r, EventKind kind) {
   }
   return false;
 }
-bool escaped(const ScenarioRun& r) { return hasEvent(r, EventKind::kEscapeEnergy) || hasEvent(r, EventKind::kEscapeRadius); }
+bool escaped(const ScenarioRun& r) {
+  return hasEvent(r, EventKind::kEscapeEnergy) || hasEvent(r, EventKind::kEscapeRadius);
+}
 
 //! The five final one-orbit-mean errors (about the reference origin) within bounds: (a, e) in
 //! multiples of the loose criterion, the angles in radians.
@@ -98,7 +101,7 @@ TEST(PaperScenarios, S2QlawConvergesWithTheSixteenBySixteenField) {
   EXPECT_NEAR(r.endDay(), 35.0, 1e-9);
   ASSERT_TRUE(r.c().converged);
   EXPECT_TRUE(r.c().strictConverged);
-  EXPECT_LT(r.confirmedDay(), 35.0);   // known to hold within the run
+  EXPECT_LT(r.confirmedDay(), 35.0);  // known to hold within the run
   // Still inside the criterion at the end (the paper's Fig. 8: a few hundredths of a radian);
   // measured: window start 21.3 d, strict 22.9 d, da 10.4 m, de 0.0003, di 0.009, domega 0.012 rad.
   expectFinalErrorsWithin(r, 1.0, 0.1);
@@ -211,7 +214,8 @@ TEST(PaperScenarios, TransfersHoldTheTargetAfterwardsWithTheExactDerivative) {
       worstA = std::max(worstA, std::abs(sa / static_cast<double>(n)));
       worstE = std::max(worstE, std::abs(se / static_cast<double>(n)));
     }
-    std::printf("%s, exact derivative: after confirmation, worst one-orbit mean |da| %.1f m, |de| %.4f\n", file, worstA, worstE);
+    std::printf("%s, exact derivative: after confirmation, worst one-orbit mean |da| %.1f m, |de| %.4f\n", file, worstA,
+                worstE);
     EXPECT_LT(worstA, kConvergedDa) << file;
     EXPECT_LT(worstE, kConvergedDe) << file;
   }
@@ -232,7 +236,9 @@ TEST(PaperScenarios, OpenLoopReplayMatchesAConvergedReference) {
   class Recorder final : public SimObserver {
    public:
     std::vector<std::array<double, 2>> commands;
-    void onControlUpdate(double, const control::ControllerOutput& out) override { commands.push_back({out.alpha, out.beta}); }
+    void onControlUpdate(double, const control::ControllerOutput& out) override {
+      commands.push_back({out.alpha, out.beta});
+    }
   };
   const auto five = [](Scenario& sc) { sc.config.duration = daysToSeconds(5.0); };
   const ScenarioRun closed = run("s2_stationkeeping_qlaw.yaml", five);
@@ -253,7 +259,7 @@ TEST(PaperScenarios, OpenLoopReplayMatchesAConvergedReference) {
   const double adams = (finalPosition(IntegratorOptions::Method::kCvodeAdams, 0.0) - ref).norm();
   std::printf("S2 5 d open-loop replay against fehlberg78 at 15 s: erk_dp54 %.2e m, cvode_adams %.2e m\n", dp54, adams);
   EXPECT_LT(dp54, 1.3e-8);  // measured 1.3e-9 m (35 d: 9e-8 m)
-  EXPECT_LT(adams, 5e-2);  // measured 5.3e-3 m: CVODE's restart error (35 d: 1.7 m)
+  EXPECT_LT(adams, 5e-2);   // measured 5.3e-3 m: CVODE's restart error (35 d: 1.7 m)
   EXPECT_LT(dp54, 1e-3 * adams);
 }
 
@@ -275,7 +281,8 @@ TEST(PaperScenarios, PointMassTrajectoryInAchDoesNotDependOnTheSpinRate) {
 TEST(PaperScenarios, SpinRateChangesTheTrajectoryWithTheField) {
   // The counterpart of the property above: the same change with the 16x16 field must move the
   // trajectory (the field rotates with the body), or the test above proves nothing.
-  const ScenarioRun a = run("s2_stationkeeping_qlaw.yaml", [](Scenario& sc) { sc.config.duration = daysToSeconds(2.0); });
+  const ScenarioRun a =
+      run("s2_stationkeeping_qlaw.yaml", [](Scenario& sc) { sc.config.duration = daysToSeconds(2.0); });
   const ScenarioRun b = run("s2_stationkeeping_qlaw.yaml", [](Scenario& sc) {
     sc.config.duration = daysToSeconds(2.0);
     sc.config.body.rotation.spinRate *= 7.0;

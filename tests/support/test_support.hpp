@@ -46,7 +46,8 @@ template <class Rng, class Dist>
 //! failure can be replayed.
 inline std::uint32_t testSeed() {
   std::uint32_t seed = 20250101u;
-  if (const char* env = std::getenv("SRPGNC_TEST_SEED")) seed = static_cast<std::uint32_t>(std::strtoul(env, nullptr, 10));
+  if (const char* env = std::getenv("SRPGNC_TEST_SEED"))
+    seed = static_cast<std::uint32_t>(std::strtoul(env, nullptr, 10));
   std::printf("[ seed     ] SRPGNC_TEST_SEED=%u\n", seed);
   return seed;
 }
@@ -72,9 +73,9 @@ inline std::string s2ScenarioText(double days) {
 
 }  // namespace srpgnc::test
 
-#define SRPGNC_REQUIRE_SHARED()                                                                         \
-  do {                                                                                                  \
-    if (!::srpgnc::test::sharedAvailable())                                                             \
-      GTEST_SKIP() << "reference folder (SRPGNC_SHARED_DIR) not found at " << ::srpgnc::test::sharedDir()                          \
-                   << " (set -DSRPGNC_SHARED_DIR=...); this test needs its reference data";              \
+#define SRPGNC_REQUIRE_SHARED()                                                                           \
+  do {                                                                                                    \
+    if (!::srpgnc::test::sharedAvailable())                                                               \
+      GTEST_SKIP() << "reference folder (SRPGNC_SHARED_DIR) not found at " << ::srpgnc::test::sharedDir() \
+                   << " (set -DSRPGNC_SHARED_DIR=...); this test needs its reference data";               \
   } while (0)

@@ -12,18 +12,18 @@ enum class FrozenEccentricityForm {
   kPaperMatching,  //!< without the factor (1 - e_sb^2): reproduces Table 4 and e_r = 0.0707 at 2 km
   kPrinted,        //!< Eq. 21 as printed, with a_sb (1 - e_sb^2): 2.1 % lower at Bennu
 };
-inline constexpr std::array<EnumName<FrozenEccentricityForm>, 2> kFrozenEccentricityFormNames{{
-    {FrozenEccentricityForm::kPaperMatching, "paper_matching"}, {FrozenEccentricityForm::kPrinted, "printed"}}};
+inline constexpr std::array<EnumName<FrozenEccentricityForm>, 2> kFrozenEccentricityFormNames{
+    {{FrozenEccentricityForm::kPaperMatching, "paper_matching"}, {FrozenEccentricityForm::kPrinted, "printed"}}};
 
 struct FrozenOrbitParams {
-  double a = 0.0;              //!< [m] semi-major axis about the shifted origin, > 0
-  double g0 = 0.0;             //!< [m/s^2] sigma P(d) at the design epoch, > 0
-  double sunDistance = 0.0;    //!< [m] Sun distance d at the design epoch, > 0
-  double coefficientSum = 0.0; //!< [-] C1 + C2 + C3, > 0
-  double mu = 0.0;             //!< [m^3/s^2] small body, > 0
-  double muSun = kMuSun;       //!< [m^3/s^2]
-  double aSb = 0.0;            //!< [m] heliocentric semi-major axis of the small body, > 0
-  double eSb = 0.0;            //!< [-] heliocentric eccentricity, in [0, 1)
+  double a = 0.0;               //!< [m] semi-major axis about the shifted origin, > 0
+  double g0 = 0.0;              //!< [m/s^2] sigma P(d) at the design epoch, > 0
+  double sunDistance = 0.0;     //!< [m] Sun distance d at the design epoch, > 0
+  double coefficientSum = 0.0;  //!< [-] C1 + C2 + C3, > 0
+  double mu = 0.0;              //!< [m^3/s^2] small body, > 0
+  double muSun = kMuSun;        //!< [m^3/s^2]
+  double aSb = 0.0;             //!< [m] heliocentric semi-major axis of the small body, > 0
+  double eSb = 0.0;             //!< [-] heliocentric eccentricity, in [0, 1)
   FrozenEccentricityForm form = FrozenEccentricityForm::kPaperMatching;
 };
 

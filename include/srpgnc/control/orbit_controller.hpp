@@ -18,7 +18,8 @@
 namespace srpgnc::control {
 
 enum class GainKind { kConstant, kQlaw };
-inline constexpr std::array<EnumName<GainKind>, 2> kGainKindNames{{{GainKind::kConstant, "constant"}, {GainKind::kQlaw, "qlaw"}}};
+inline constexpr std::array<EnumName<GainKind>, 2> kGainKindNames{
+    {{GainKind::kConstant, "constant"}, {GainKind::kQlaw, "qlaw"}}};
 
 //! Origin of the controller's osculating elements (docs/design.md §2, §7). No default: kUnset makes
 //! configure() fail with the field named.
@@ -27,8 +28,8 @@ enum class ElementOrigin {
   kShifted,  //!< r_SA - x_offset x_ACH: the origin of the reference orbit
   kCentre,   //!< the asteroid centre of mass
 };
-inline constexpr std::array<EnumName<ElementOrigin>, 2> kElementOriginNames{{{ElementOrigin::kCentre, "centre"},
-                                                                             {ElementOrigin::kShifted, "shifted"}}};
+inline constexpr std::array<EnumName<ElementOrigin>, 2> kElementOriginNames{
+    {{ElementOrigin::kCentre, "centre"}, {ElementOrigin::kShifted, "shifted"}}};
 
 //! What the command of an update was chosen for.
 enum class ControlMode {
@@ -41,16 +42,16 @@ inline constexpr std::array<EnumName<ControlMode>, 3> kControlModeNames{{{Contro
                                                                          {ControlMode::kDeadband, "deadband"}}};
 
 struct ControllerParams {
-  double mu = 0.0;                      //!< [m^3/s^2] gravitational parameter of the body, > 0
-  srp::OpticalSrpParams srp{};          //!< spacecraft optical properties and sigma
-  double alphaMax = 15.0 * kDegToRad;   //!< [rad] maximum pitch, in (0, pi/2]
-  bool controlEnabled = true;           //!< false: fly Sun-facing (alpha = 0) but still report V, chi
+  double mu = 0.0;                     //!< [m^3/s^2] gravitational parameter of the body, > 0
+  srp::OpticalSrpParams srp{};         //!< spacecraft optical properties and sigma
+  double alphaMax = 15.0 * kDegToRad;  //!< [rad] maximum pitch, in (0, pi/2]
+  bool controlEnabled = true;          //!< false: fly Sun-facing (alpha = 0) but still report V, chi
   GainKind gain = GainKind::kQlaw;
   ConstantGainParams constantGain{};
   QlawParams qlaw{};
-  ElementOrigin origin = ElementOrigin::kUnset;    //!< must be chosen (docs/control.md)
-  orbit::OrbitalElements reference{};   //!< target elements about the shifted origin (ACH axes)
-  double xOffset = 0.0;                 //!< [m] shifted origin at xOffset x_ACH from the body centre
+  ElementOrigin origin = ElementOrigin::kUnset;  //!< must be chosen (docs/control.md)
+  orbit::OrbitalElements reference{};            //!< target elements about the shifted origin (ACH axes)
+  double xOffset = 0.0;                          //!< [m] shifted origin at xOffset x_ACH from the body centre
   //! [m] escape guard (docs/control.md): when the osculating orbit about the body centre is
   //! unbound or its apoapsis radius exceeds this, the command is the attitude that makes
   //! dE/dt = v . a_srp smallest (the attitude law with chi = -v); 0 (the paper): off.
@@ -61,30 +62,30 @@ struct ControllerParams {
 };
 
 struct ControllerInput {
-  Vec3 r_SA_N = Vec3::Zero();           //!< [m] spacecraft relative to the body, N axes
-  Vec3 v_SA_N = Vec3::Zero();           //!< [m/s] inertial velocity relative to the body, N axes
-  ephemeris::HeliocentricState sun{};   //!< heliocentric state of the body at t
+  Vec3 r_SA_N = Vec3::Zero();          //!< [m] spacecraft relative to the body, N axes
+  Vec3 v_SA_N = Vec3::Zero();          //!< [m/s] inertial velocity relative to the body, N axes
+  ephemeris::HeliocentricState sun{};  //!< heliocentric state of the body at t
 };
 
 struct ControllerOutput {
-  double alpha = 0.0;                           //!< [rad] commanded pitch
-  double beta = 0.0;                            //!< [rad] commanded clock
-  Vec3 n_ACH = Vec3(-1.0, 0.0, 0.0);            //!< [-] panel normal in ACH (alpha = 0: -x_ACH)
+  double alpha = 0.0;                 //!< [rad] commanded pitch
+  double beta = 0.0;                  //!< [rad] commanded clock
+  Vec3 n_ACH = Vec3(-1.0, 0.0, 0.0);  //!< [-] panel normal in ACH (alpha = 0: -x_ACH)
   //! [-] ACH -> panel frame P: z_P = n, x_P = dn/dalpha (unit), y_P = z_P x x_P.
   Mat3 dcm_P_ACH = Mat3::Identity();
   Eigen::Quaterniond quat_ACH_P = Eigen::Quaterniond::Identity();  //!< rotation matrix = dcm_ACH_P
-  Vec3 chi_ACH = Vec3::Zero();                  //!< steering vector the command was computed from
-  double V = 0.0;                               //!< Lyapunov function value
-  double vDotControl = 0.0;                     //!< [V/s] control part of dV/dt at the command (0 in kEscapeGuard)
-  double g0 = 0.0;                              //!< [m/s^2] sigma P(d)
-  orbit::OrbitalElements elements{};            //!< osculating elements about the controller origin
-  Status elementsStatus = Status::kOk;          //!< classification of those elements
-  Vec5 elementErrors = Vec5::Zero();            //!< [m, -, rad, rad, rad] x - x_r (angles wrapped)
-  Vec3 r_SA_ACH = Vec3::Zero();                 //!< [m] position in ACH axes (about the centre)
-  Vec3 v_SA_ACH = Vec3::Zero();                 //!< [m/s] inertial velocity in ACH axes
-  Vec3 a_srp_ACH = Vec3::Zero();                //!< [m/s^2] SRP acceleration of the command
-  ControlMode mode = ControlMode::kLyapunov;    //!< what the command was chosen for
-  double energy = 0.0;                          //!< [m^2/s^2] osculating two-body energy about the centre
+  Vec3 chi_ACH = Vec3::Zero();                                     //!< steering vector the command was computed from
+  double V = 0.0;                                                  //!< Lyapunov function value
+  double vDotControl = 0.0;                   //!< [V/s] control part of dV/dt at the command (0 in kEscapeGuard)
+  double g0 = 0.0;                            //!< [m/s^2] sigma P(d)
+  orbit::OrbitalElements elements{};          //!< osculating elements about the controller origin
+  Status elementsStatus = Status::kOk;        //!< classification of those elements
+  Vec5 elementErrors = Vec5::Zero();          //!< [m, -, rad, rad, rad] x - x_r (angles wrapped)
+  Vec3 r_SA_ACH = Vec3::Zero();               //!< [m] position in ACH axes (about the centre)
+  Vec3 v_SA_ACH = Vec3::Zero();               //!< [m/s] inertial velocity in ACH axes
+  Vec3 a_srp_ACH = Vec3::Zero();              //!< [m/s^2] SRP acceleration of the command
+  ControlMode mode = ControlMode::kLyapunov;  //!< what the command was chosen for
+  double energy = 0.0;                        //!< [m^2/s^2] osculating two-body energy about the centre
 };
 
 //! [m] origin of the reference orbit in ACH axes: x_offset x_ACH from the body centre (Eq. 22).
@@ -97,11 +98,11 @@ struct ControllerOutput {
 
 //! A frozen terminator orbit to target (Eqs. 21-22), designed at an epoch.
 struct FrozenReferenceDesign {
-  double a = 0.0;                     //!< [m] semi-major axis about the shifted origin
-  double e = 0.0;                     //!< [-] tabulated e_r (Table 4); 0 takes Eq. 21's value
+  double a = 0.0;  //!< [m] semi-major axis about the shifted origin
+  double e = 0.0;  //!< [-] tabulated e_r (Table 4); 0 takes Eq. 21's value
   FrozenEccentricityForm form = FrozenEccentricityForm::kPaperMatching;  //!< form of Eq. 21
-  time::Epoch epoch;                  //!< [s TDB] design epoch (Sun distance and g0)
-  ephemeris::HeliocentricElements bodyOrbit{};  //!< heliocentric orbit of the body
+  time::Epoch epoch;                                                     //!< [s TDB] design epoch (Sun distance and g0)
+  ephemeris::HeliocentricElements bodyOrbit{};                           //!< heliocentric orbit of the body
 };
 
 //! What the design gives: the reference elements, the origin offset, and the numbers behind them.

@@ -18,16 +18,16 @@ enum class AngleDistanceDerivative {
 };
 
 //! Names used in YAML and JSON.
-inline constexpr std::array<EnumName<AngleDistanceDerivative>, 2> kAngleDistanceDerivativeNames{{
-    {AngleDistanceDerivative::kPaper, "paper"}, {AngleDistanceDerivative::kExact, "exact"}}};
+inline constexpr std::array<EnumName<AngleDistanceDerivative>, 2> kAngleDistanceDerivativeNames{
+    {{AngleDistanceDerivative::kPaper, "paper"}, {AngleDistanceDerivative::kExact, "exact"}}};
 
 //! The best-case rates xdot~_i that scale the element distances (docs/control.md).
 enum class BestCaseRates {
   kPetropoulos,  //!< Eq. 19: any thrust direction of magnitude g0 (the paper)
   kSrpAware,     //!< max over f of the best rate the SRP cone gives towards the target (the paper's future work)
 };
-inline constexpr std::array<EnumName<BestCaseRates>, 2> kBestCaseRatesNames{{{BestCaseRates::kPetropoulos, "petropoulos"},
-                                                                             {BestCaseRates::kSrpAware, "srp_aware"}}};
+inline constexpr std::array<EnumName<BestCaseRates>, 2> kBestCaseRatesNames{
+    {{BestCaseRates::kPetropoulos, "petropoulos"}, {BestCaseRates::kSrpAware, "srp_aware"}}};
 
 struct QlawParams {
   double wp = 0.0;                                      //!< [-] penalty weight W_p (Table 3: 0)
@@ -39,7 +39,7 @@ struct QlawParams {
   double rpMin = 283.0;                                 //!< [m] minimum periapsis radius r_p,min (Table 3)
   double k = 100.0;                                     //!< [-] penalty steepness (Petropoulos 2005; unused at W_p = 0)
   AngleDistanceDerivative angleDerivative = AngleDistanceDerivative::kUnset;  //!< must be chosen
-  BestCaseRates bestRates = BestCaseRates::kPetropoulos;  //!< the paper's Eq. 19 unless chosen
+  BestCaseRates bestRates = BestCaseRates::kPetropoulos;                      //!< the paper's Eq. 19 unless chosen
 };
 
 //! Samples of the true anomaly in the SRP-aware maximum (then refined around the best one).
@@ -50,8 +50,8 @@ inline constexpr double kSrpRateFloor = 0.05;
 
 //! Best-case element rates (Eq. 19, Petropoulos 2005) and their partials (Eq. 20).
 struct QlawRates {
-  Vec5 xdotMax = Vec5::Zero();      //!< [m/s, 1/s, rad/s, rad/s, rad/s] xdot~_i
-  Vec5 dXdotMaxDx = Vec5::Zero();   //!< [per element unit] d xdot~_i / d x_i (only a and e non-zero, Eq. 20)
+  Vec5 xdotMax = Vec5::Zero();     //!< [m/s, 1/s, rad/s, rad/s, rad/s] xdot~_i
+  Vec5 dXdotMaxDx = Vec5::Zero();  //!< [per element unit] d xdot~_i / d x_i (only a and e non-zero, Eq. 20)
 };
 
 class QlawGain final : public Gain {
@@ -66,7 +66,8 @@ class QlawGain final : public Gain {
   //! unit g0: max over f of chi_j(f) . ghat(alpha*, beta*) with chi_j = -sign(d_j) B_j(x, f)^T,
   //! the attitude law's maximum; 0 or less where no attitude moves it that way. `best` (when
   //! given) gets the maximiser (f, alpha, beta).
-  [[nodiscard]] double srpRatePerG0(int j, const Vec5& x, double direction, double mu, Vec3* best = nullptr) const noexcept;
+  [[nodiscard]] double srpRatePerG0(int j, const Vec5& x, double direction, double mu,
+                                    Vec3* best = nullptr) const noexcept;
   //! xdot~ and the a, e partials of the SRP-aware rates (floor: kSrpRateFloor of Eq. 19); the
   //! partials by Danskin's theorem: central differences of the rate at the maximiser held fixed.
   [[nodiscard]] Status srpRates(const Vec5& x, const Vec5& d, double g0, double mu, QlawRates& out) const noexcept;

@@ -31,7 +31,8 @@ template <class... Values>
 #ifdef NDEBUG
 #define SRPGNC_ASSERT(condition, ...) ((void)0)
 #else
-#define SRPGNC_ASSERT(condition, ...)                                                                     \
-  ((condition) ? (void)0                                                                                 \
-               : ::srpgnc::detail::assertFailed(#condition, #__VA_ARGS__, __FILE__, __LINE__ __VA_OPT__(, ) __VA_ARGS__))
+#define SRPGNC_ASSERT(condition, ...) \
+  ((condition)                        \
+       ? (void)0                      \
+       : ::srpgnc::detail::assertFailed(#condition, #__VA_ARGS__, __FILE__, __LINE__ __VA_OPT__(, ) __VA_ARGS__))
 #endif

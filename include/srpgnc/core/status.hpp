@@ -23,18 +23,30 @@ enum class Status : std::uint8_t {
 //! Short stable name of a status, for logs and error messages.
 [[nodiscard]] constexpr const char* toString(Status status) noexcept {
   switch (status) {
-    case Status::kOk: return "ok";
-    case Status::kInvalidParameter: return "invalid_parameter";
-    case Status::kNonFinite: return "non_finite";
-    case Status::kNearCircular: return "near_circular";
-    case Status::kNearEquatorial: return "near_equatorial";
-    case Status::kNearCircularEquatorial: return "near_circular_equatorial";
-    case Status::kParabolic: return "parabolic";
-    case Status::kHyperbolic: return "hyperbolic";
-    case Status::kSingularElements: return "singular_elements";
-    case Status::kNoControlAuthority: return "no_control_authority";
-    case Status::kInsideReferenceSphere: return "inside_reference_sphere";
-    case Status::kNotConfigured: return "not_configured";
+    case Status::kOk:
+      return "ok";
+    case Status::kInvalidParameter:
+      return "invalid_parameter";
+    case Status::kNonFinite:
+      return "non_finite";
+    case Status::kNearCircular:
+      return "near_circular";
+    case Status::kNearEquatorial:
+      return "near_equatorial";
+    case Status::kNearCircularEquatorial:
+      return "near_circular_equatorial";
+    case Status::kParabolic:
+      return "parabolic";
+    case Status::kHyperbolic:
+      return "hyperbolic";
+    case Status::kSingularElements:
+      return "singular_elements";
+    case Status::kNoControlAuthority:
+      return "no_control_authority";
+    case Status::kInsideReferenceSphere:
+      return "inside_reference_sphere";
+    case Status::kNotConfigured:
+      return "not_configured";
   }
   return "unknown";
 }

@@ -8,8 +8,8 @@
 namespace srpgnc::frames {
 
 struct AchFrame {
-  Mat3 dcm_ACH_N = Mat3::Identity();     //!< [-] maps N components to ACH components
-  Vec3 omega_ACH_N_N = Vec3::Zero();     //!< [rad/s] angular velocity of ACH relative to N, N axes
+  Mat3 dcm_ACH_N = Mat3::Identity();  //!< [-] maps N components to ACH components
+  Vec3 omega_ACH_N_N = Vec3::Zero();  //!< [rad/s] angular velocity of ACH relative to N, N axes
 
   //! The ACH frame at the instant of a heliocentric state.
   [[nodiscard]] static AchFrame fromHeliocentricState(const ephemeris::HeliocentricState& s) noexcept {

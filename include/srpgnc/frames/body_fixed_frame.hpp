@@ -10,12 +10,13 @@
 namespace srpgnc::frames {
 
 enum class PoleModel {
-  kIauRaDec,         //!< pole from right ascension / declination in equatorial J2000 (IAU convention)
-  kAlongAchZ,        //!< pole along +z_ACH (the heliocentric orbit normal)
-  kAlongMinusAchZ,   //!< pole along -z_ACH (retrograde rotator such as Bennu, idealised)
+  kIauRaDec,        //!< pole from right ascension / declination in equatorial J2000 (IAU convention)
+  kAlongAchZ,       //!< pole along +z_ACH (the heliocentric orbit normal)
+  kAlongMinusAchZ,  //!< pole along -z_ACH (retrograde rotator such as Bennu, idealised)
 };
-inline constexpr std::array<EnumName<PoleModel>, 3> kPoleModelNames{{
-    {PoleModel::kIauRaDec, "iau_ra_dec"}, {PoleModel::kAlongAchZ, "ach_z"}, {PoleModel::kAlongMinusAchZ, "minus_ach_z"}}};
+inline constexpr std::array<EnumName<PoleModel>, 3> kPoleModelNames{{{PoleModel::kIauRaDec, "iau_ra_dec"},
+                                                                     {PoleModel::kAlongAchZ, "ach_z"},
+                                                                     {PoleModel::kAlongMinusAchZ, "minus_ach_z"}}};
 
 struct BodyRotationParams {
   PoleModel pole = PoleModel::kIauRaDec;

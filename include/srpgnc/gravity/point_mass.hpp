@@ -13,8 +13,6 @@ namespace srpgnc::gravity {
 }
 
 //! [m^2/s^2] potential U = -mu / |r| (sign convention: a = -grad U).
-[[nodiscard]] inline double pointMassPotential(double mu, const Vec3& r) noexcept {
-  return -mu / r.norm();
-}
+[[nodiscard]] inline double pointMassPotential(double mu, const Vec3& r) noexcept { return -mu / r.norm(); }
 
 }  // namespace srpgnc::gravity

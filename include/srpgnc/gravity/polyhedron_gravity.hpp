@@ -33,18 +33,18 @@ struct PolyhedronEdge {
 
 //! Read-only view of the tables of a checked mesh.
 struct PolyhedronTables {
-  std::span<const Vec3> vertices;            //!< [m] mesh frame
+  std::span<const Vec3> vertices;  //!< [m] mesh frame
   std::span<const PolyhedronFace> faces;
-  std::span<const PolyhedronEdge> edges;     //!< 3/2 of the faces for a closed triangle mesh
-  double gRho = 0.0;                         //!< [1/s^2] G rho, so that G rho V = mu
+  std::span<const PolyhedronEdge> edges;  //!< 3/2 of the faces for a closed triangle mesh
+  double gRho = 0.0;                      //!< [1/s^2] G rho, so that G rho V = mu
 };
 
 struct PolyhedronEvaluation {
-  double potential = 0.0;              //!< [m^2/s^2] U with a = -grad U (negative outside)
-  Vec3 acceleration = Vec3::Zero();    //!< [m/s^2]
-  Mat3 gradient = Mat3::Zero();        //!< [1/s^2] d a / d r
-  double laplacian = 0.0;              //!< [1/s^2] trace of the gradient: -4 pi G rho inside, 0 outside
-  double solidAngle = 0.0;             //!< [sr] sum of face solid angles: 4 pi inside, 0 outside
+  double potential = 0.0;            //!< [m^2/s^2] U with a = -grad U (negative outside)
+  Vec3 acceleration = Vec3::Zero();  //!< [m/s^2]
+  Mat3 gradient = Mat3::Zero();      //!< [1/s^2] d a / d r
+  double laplacian = 0.0;            //!< [1/s^2] trace of the gradient: -4 pi G rho inside, 0 outside
+  double solidAngle = 0.0;           //!< [sr] sum of face solid angles: 4 pi inside, 0 outside
 };
 
 //! [m^3] signed volume of the tetrahedron (origin, a, b, c): positive when a, b, c are

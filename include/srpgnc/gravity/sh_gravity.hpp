@@ -30,9 +30,9 @@ namespace srpgnc::gravity {
 //! N_nm = sqrt((2 - delta_m0)(2n + 1)(n - m)!/(n + m)!), C_nm = N_nm Cbar_nm.
 template <int N>
 struct ShCoefficients {
-  double mu = 0.0;      //!< [m^3/s^2] gravitational parameter the field is scaled to
-  double radius = 0.0;  //!< [m] reference radius R
-  int degree = 0;       //!< [-] runtime degree and order, <= N
+  double mu = 0.0;                               //!< [m^3/s^2] gravitational parameter the field is scaled to
+  double radius = 0.0;                           //!< [m] reference radius R
+  int degree = 0;                                //!< [-] runtime degree and order, <= N
   std::array<double, (N + 1) * (N + 1)> cBar{};  //!< [-] Cbar_nm at index n (N + 1) + m
   std::array<double, (N + 1) * (N + 1)> sBar{};  //!< [-] Sbar_nm at index n (N + 1) + m
 
@@ -75,8 +75,10 @@ class ShGravity {
 
  private:
   static constexpr int kRows = N + 3;  // the gradient needs degree N + 2
-  using Table = std::array<double, static_cast<std::size_t>(kRows * kRows)>;
-  [[nodiscard]] static constexpr std::size_t idx(int n, int m) noexcept { return static_cast<std::size_t>(n * kRows + m); }
+  using Table = std::array<double, static_cast<std::size_t>(kRows* kRows)>;
+  [[nodiscard]] static constexpr std::size_t idx(int n, int m) noexcept {
+    return static_cast<std::size_t>(n * kRows + m);
+  }
 
   //! Row n of V, W (m = 0..n) from rows n - 1 and n - 2 (n <= N + 2).
   void buildRow(int n, double x0, double y0, double z0, double rho2, Table& v, Table& w) const noexcept;
@@ -117,18 +119,20 @@ class ShGravity {
     Lanes x, y, z;
   };
   [[gnu::always_inline]] static inline void row(const ShGravity& g, int k, const double* v1, const double* w1,
-                                                 const double* v2, const double* w2, double* vk, double* wk, double x0,
-                                                 double y0, double z0, double rho2, Sums& sums) noexcept;
+                                                const double* v2, const double* w2, double* vk, double* wk, double x0,
+                                                double y0, double z0, double rho2, Sums& sums) noexcept;
   [[gnu::always_inline]] static inline Status finish(const ShGravity& g, const Sums& sums, double r2, Vec3& a) noexcept;
   static constexpr int kRowStride = ((N + 2 + kLanes - 1) / kLanes) * kLanes;  // j = 0..N+1, padded
   using RowTable = std::array<double, static_cast<std::size_t>((N + 2) * kRowStride)>;
-  [[nodiscard]] static constexpr std::size_t ridx(int k, int j) noexcept { return static_cast<std::size_t>(k * kRowStride + j); }
+  [[nodiscard]] static constexpr std::size_t ridx(int k, int j) noexcept {
+    return static_cast<std::size_t>(k * kRowStride + j);
+  }
   alignas(32) RowTable xv_{}, xw_{}, yv_{}, yw_{}, zv_{}, zw_{};
 
-  Table c_{};      //!< unnormalized C_nm
-  Table s_{};      //!< unnormalized S_nm
-  Table recA_{};   //!< (2n - 1)/(n - m): Cunningham's recursion along n for m <= n - 2
-  Table recB_{};   //!< (n + m - 1)/(n - m)
+  Table c_{};     //!< unnormalized C_nm
+  Table s_{};     //!< unnormalized S_nm
+  Table recA_{};  //!< (2n - 1)/(n - m): Cunningham's recursion along n for m <= n - 2
+  Table recB_{};  //!< (n + m - 1)/(n - m)
   double mu_ = 0.0;
   double radius_ = 0.0;
   int degree_ = -1;
@@ -309,8 +313,8 @@ template <int N>
 [[gnu::always_inline]] inline void ShGravity<N>::row(const ShGravity& g, int k, const double* __restrict v1,
                                                      const double* __restrict w1, const double* __restrict v2,
                                                      const double* __restrict w2, double* __restrict vk,
-                                                     double* __restrict wk, double x0, double y0, double z0, double rho2,
-                                                     Sums& sums) noexcept {
+                                                     double* __restrict wk, double x0, double y0, double z0,
+                                                     double rho2, Sums& sums) noexcept {
   // Row k of V + i W (Cunningham's recursion, as buildRow), zero-padded to whole lanes, then
   // its six dot products with the combined coefficient rows.
   const double f = 2.0 * k - 1.0;
@@ -341,7 +345,8 @@ template <int N>
 }
 
 template <int N>
-[[gnu::always_inline]] inline Status ShGravity<N>::finish(const ShGravity& g, const Sums& sums, double r2, Vec3& a) noexcept {
+[[gnu::always_inline]] inline Status ShGravity<N>::finish(const ShGravity& g, const Sums& sums, double r2,
+                                                          Vec3& a) noexcept {
   const double scale = g.mu_ / (g.radius_ * g.radius_);
   a = Vec3(scale * sums.x.total(), scale * sums.y.total(), scale * sums.z.total());
   return r2 < g.radius_ * g.radius_ ? Status::kInsideReferenceSphere : Status::kOk;
@@ -366,7 +371,8 @@ Status ShGravity<N>::kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noex
   // k = Ks + 1 a constant in each call: the loops unroll and vectorise.
   [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
     (row(g, Ks + 1, V[Ks + 1], W[Ks + 1], V[Ks], W[Ks], V[Ks + 2], W[Ks + 2], x0, y0, z0, rho2, sums), ...);
-  }(std::make_integer_sequence<int, N + 1>{});
+  }
+  (std::make_integer_sequence<int, N + 1>{});
   return finish(g, sums, r2, a);
 }
 

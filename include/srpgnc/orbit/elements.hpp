@@ -30,13 +30,11 @@ struct OrbitalElements {
 //! [m^3/s^2]. Never produces NaN: singular cases return a status and conventional angle values
 //! (circular: omega = 0, f = argument of latitude; equatorial: raan = 0, node on +x).
 //! kNonFinite for NaN/inf input or r x v = 0 (rectilinear; every output then 0).
-[[nodiscard]] Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu,
-                                           OrbitalElements& out) noexcept;
+[[nodiscard]] Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu, OrbitalElements& out) noexcept;
 
 //! Position and velocity from elements (uses p, e, i, omega, raan, f; a only through p when
 //! el.p == 0, i.e. p = a(1 - e^2)). kInvalidParameter when p <= 0, e < 0 or 1 + e cos f <= 0.
-[[nodiscard]] Status cartesianFromElements(const OrbitalElements& el, double mu, Vec3& r,
-                                           Vec3& v) noexcept;
+[[nodiscard]] Status cartesianFromElements(const OrbitalElements& el, double mu, Vec3& r, Vec3& v) noexcept;
 
 //! Semi-latus rectum from a and e (for building elements by hand).
 [[nodiscard]] inline double semiLatusRectum(double a, double e) noexcept { return a * (1.0 - e * e); }

@@ -27,8 +27,7 @@ struct OpticalCoefficients {
 
 //! [N/m^2] solar radiation pressure P(d) = E_E d_E^2 / (c d^2) at Sun distance d [m] (Eq. 1).
 [[nodiscard]] inline double solarPressure(double d) noexcept {
-  constexpr double kP0 = kSolarFluxAtEarth / kSpeedOfLightPaper * kSunEarthDistancePaper *
-                         kSunEarthDistancePaper;
+  constexpr double kP0 = kSolarFluxAtEarth / kSpeedOfLightPaper * kSunEarthDistancePaper * kSunEarthDistancePaper;
   return kP0 / (d * d);
 }
 

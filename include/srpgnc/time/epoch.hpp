@@ -14,9 +14,7 @@ struct Epoch {
   [[nodiscard]] static constexpr Epoch fromJulianDate(double jd) noexcept {
     return Epoch{(jd - kJulianDateJ2000) * kSecondsPerDay};
   }
-  [[nodiscard]] constexpr Epoch plusSeconds(double dt) const noexcept {
-    return Epoch{tdbSecondsJ2000 + dt};
-  }
+  [[nodiscard]] constexpr Epoch plusSeconds(double dt) const noexcept { return Epoch{tdbSecondsJ2000 + dt}; }
 };
 
 //! [s] seconds from `from` to `to`.
@@ -26,8 +24,8 @@ struct Epoch {
 
 //! Julian date of a proleptic Gregorian calendar date and time of day in the same time scale
 //! (Fliegel & Van Flandern 1968 integer day number; valid for any year > -4800).
-[[nodiscard]] constexpr double julianDateFromCalendar(int year, int month, int day, int hour,
-                                                      int minute, double second) noexcept {
+[[nodiscard]] constexpr double julianDateFromCalendar(int year, int month, int day, int hour, int minute,
+                                                      double second) noexcept {
   const int a = (14 - month) / 12;
   const int y = year + 4800 - a;
   const int m = month + 12 * a - 3;

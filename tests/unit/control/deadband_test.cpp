@@ -22,7 +22,8 @@ void checkAgainstBruteForce(std::size_t updatesPerOrbit, std::size_t expectedStr
   ASSERT_EQ(m.stride(), expectedStride);
   const std::size_t window = m.window();
   ASSERT_LE(window, control::DeadbandMonitor::kCapacity);
-  ASSERT_NEAR(static_cast<double>(window * m.stride()), static_cast<double>(updatesPerOrbit), 0.5 * static_cast<double>(m.stride()));
+  ASSERT_NEAR(static_cast<double>(window * m.stride()), static_cast<double>(updatesPerOrbit),
+              0.5 * static_cast<double>(m.stride()));
   std::mt19937_64 rng(7);
   std::normal_distribution<double> noise(0.0, 1.0);
   std::vector<double> da, de;
@@ -46,7 +47,8 @@ void checkAgainstBruteForce(std::size_t updatesPerOrbit, std::size_t expectedStr
           sa += da[j];
           se += de[j];
         }
-        expected = std::abs(sa / static_cast<double>(window)) < band.bandA && std::abs(se / static_cast<double>(window)) < band.bandE;
+        expected = std::abs(sa / static_cast<double>(window)) < band.bandA &&
+                   std::abs(se / static_cast<double>(window)) < band.bandE;
       }
       last = expected;
     }

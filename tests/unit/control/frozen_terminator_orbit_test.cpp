@@ -39,8 +39,11 @@ TEST(FrozenTerminatorOrbit, ReproducesTable4AndTheReferenceOrbit) {
   struct Row {
     double aKm, sigma, printed;
   };
-  const Row rows[] = {{1.5, 1.0 / 74.0, 0.0815}, {1.0, 1.0 / 74.0, 0.0997}, {1.5, 1.0 / 31.0, 0.0342},
-                      {1.0, 1.0 / 31.0, 0.0419}, {2.0, 1.0 / 74.0, 0.0707}};
+  const Row rows[] = {{1.5, 1.0 / 74.0, 0.0815},
+                      {1.0, 1.0 / 74.0, 0.0997},
+                      {1.5, 1.0 / 31.0, 0.0342},
+                      {1.0, 1.0 / 31.0, 0.0419},
+                      {2.0, 1.0 / 74.0, 0.0707}};
   for (const Row& r : rows) {
     const double e = designedE(r.aKm, r.sigma, form);
     std::printf("a = %.1f km sigma = 1/%.0f: e_r = %.5f (paper %.4f)\n", r.aKm, 1.0 / r.sigma, e, r.printed);
@@ -58,7 +61,8 @@ TEST(FrozenTerminatorOrbit, PrintedFormIsTwoPercentLower) {
 
 TEST(FrozenTerminatorOrbit, OffsetAndGeometryAtTwoKilometres) {
   FrozenOrbitDesign d;
-  ASSERT_TRUE(FrozenTerminatorOrbit::design(bennuDesign(2.0, 1.0 / 74.0, FrozenEccentricityForm::kPaperMatching), d).ok());
+  ASSERT_TRUE(
+      FrozenTerminatorOrbit::design(bennuDesign(2.0, 1.0 / 74.0, FrozenEccentricityForm::kPaperMatching), d).ok());
   EXPECT_NEAR(d.xOffset, 168.0, 1.0);
   EXPECT_DOUBLE_EQ(d.elements.i, 0.5 * kPi);
   EXPECT_DOUBLE_EQ(d.elements.omega, -0.5 * kPi);
@@ -70,16 +74,20 @@ TEST(FrozenTerminatorOrbit, OffsetAndGeometryAtTwoKilometres) {
   const FrozenOrbitParams p = bennuDesign(2.0, 1.0 / 74.0, FrozenEccentricityForm::kPaperMatching);
   const double xOffset = FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, p.g0, p.coefficientSum, 4.0);
   Vec3 r, v;
-  ASSERT_EQ(orbit::cartesianFromElements(FrozenTerminatorOrbit::terminatorElements(2000.0, 0.0707), 4.0, r, v), Status::kOk);
+  ASSERT_EQ(orbit::cartesianFromElements(FrozenTerminatorOrbit::terminatorElements(2000.0, 0.0707), 4.0, r, v),
+            Status::kOk);
   orbit::OrbitalElements centre;
-  ASSERT_EQ(orbit::elementsFromCartesian(r + Vec3(xOffset, 0.0, 0.0), v + Vec3(0.0, 0.005, 0.0), 4.0, centre), Status::kOk);
+  ASSERT_EQ(orbit::elementsFromCartesian(r + Vec3(xOffset, 0.0, 0.0), v + Vec3(0.0, 0.005, 0.0), 4.0, centre),
+            Status::kOk);
   EXPECT_NEAR(centre.a, 2707.0, 0.5);
   EXPECT_NEAR(centre.e, 0.3107, 5e-5);
   EXPECT_NEAR(centre.i, 1.4807, 1e-4);  // printed to 4 digits; our g0 is 0.14 % low (docs/design.md §3): 1.48078
   // Scaling of Eq. 22 (limiting behaviour, not the formula): x_offset is linear in g0 and in
   // C1 + C2 + C3, inversely proportional to mu, and vanishes without SRP.
-  EXPECT_NEAR(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, 2.0 * p.g0, p.coefficientSum, 4.0), 2.0 * xOffset, 1e-12 * xOffset);
-  EXPECT_NEAR(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, p.g0, p.coefficientSum, 8.0), 0.5 * xOffset, 1e-12 * xOffset);
+  EXPECT_NEAR(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, 2.0 * p.g0, p.coefficientSum, 4.0), 2.0 * xOffset,
+              1e-12 * xOffset);
+  EXPECT_NEAR(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, p.g0, p.coefficientSum, 8.0), 0.5 * xOffset,
+              1e-12 * xOffset);
   EXPECT_EQ(FrozenTerminatorOrbit::xOffset(2000.0, 0.0707, 0.0, p.coefficientSum, 4.0), 0.0);
   // The design is independent of the epoch: g0 d^2 is constant.
   FrozenOrbitParams far = p;

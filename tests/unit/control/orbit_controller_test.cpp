@@ -177,10 +177,12 @@ TEST(OrbitController, RejectsBadConfiguration) {
       {"reference e >= 1", [](ControllerParams& p) { p.reference.e = 1.0; }, "reference.e"},
       {"reference a <= 0", [](ControllerParams& p) { p.reference.a = 0.0; }, "reference.a"},
       {"negative weight", [](ControllerParams& p) { p.qlaw.w[3] = -1.0; }, "w"},
-      {"negative K", [](ControllerParams& p) {
+      {"negative K",
+       [](ControllerParams& p) {
          p.gain = GainKind::kConstant;
          p.constantGain.k[0] = -1.0;
-       }, "k"},
+       },
+       "k"},
       {"origin unset", [](ControllerParams& p) { p.origin = ElementOrigin::kUnset; }, "origin"},
       {"derivative unset", [](ControllerParams& p) { p.qlaw.angleDerivative = AngleDistanceDerivative::kUnset; },
        "angle_derivative"},

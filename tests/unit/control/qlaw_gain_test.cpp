@@ -154,8 +154,10 @@ TEST(QlawGain, GradientMatchesFiniteDifferencesOfIndependentV) {
     // Gauss flow xdot = B g, differenced over a step of the flow.
     const Vec3 g(1e-8, -3e-8, 2e-8);
     const Vec5 xdot = in.B_ACH * g;
-    const double h = 1.0 / (xdot.cwiseAbs().cwiseQuotient(steps).maxCoeff() + 1e-300);  // element steps <= the FD steps above
-    const double vdotFd = (independentV(x + h * xdot, x, in.xRef, q) - independentV(x - h * xdot, x, in.xRef, q)) / (2.0 * h);
+    const double h =
+        1.0 / (xdot.cwiseAbs().cwiseQuotient(steps).maxCoeff() + 1e-300);  // element steps <= the FD steps above
+    const double vdotFd =
+        (independentV(x + h * xdot, x, in.xRef, q) - independentV(x - h * xdot, x, in.xRef, q)) / (2.0 * h);
     const double scaleV = out.gradV.cwiseProduct(xdot).cwiseAbs().sum();  // no cancellation credit
     EXPECT_NEAR(-out.chi_ACH.dot(g), vdotFd, 2e-5 * scaleV) << "state " << k;
   }
@@ -180,9 +182,9 @@ TEST(QlawGain, PaperAngleDerivativeDiffersOnlyWhereSinDeltaIsNegative) {
   ASSERT_EQ(ge.evaluate(in, oe), Status::kOk);
   ASSERT_EQ(gp.evaluate(in, op), Status::kOk);
   EXPECT_DOUBLE_EQ(oe.V, op.V);
-  EXPECT_DOUBLE_EQ(oe.gradV(kRaan), op.gradV(kRaan));        // sin(delta) > 0: same
-  EXPECT_DOUBLE_EQ(oe.gradV(kOmega), -op.gradV(kOmega));     // sin(delta) < 0: opposite sign
-  EXPECT_LT(oe.gradV(kOmega), 0.0);                          // exact gradient pushes omega up
+  EXPECT_DOUBLE_EQ(oe.gradV(kRaan), op.gradV(kRaan));     // sin(delta) > 0: same
+  EXPECT_DOUBLE_EQ(oe.gradV(kOmega), -op.gradV(kOmega));  // sin(delta) < 0: opposite sign
+  EXPECT_LT(oe.gradV(kOmega), 0.0);                       // exact gradient pushes omega up
   EXPECT_DOUBLE_EQ(oe.gradV(kA), op.gradV(kA));
 }
 
@@ -211,9 +213,9 @@ TEST(QlawGain, SingularAndBadInput) {
     void (*mutate)(QlawParams&);
     const char* field;
   };
-  const Bad bad[] = {{[](QlawParams& p) { p.w[2] = -1.0; }, "w"},  {[](QlawParams& p) { p.wp = -1.0; }, "wp"},
-                     {[](QlawParams& p) { p.n = 3.0; }, "n"},      {[](QlawParams& p) { p.m = 0.0; }, "m"},
-                     {[](QlawParams& p) { p.r = -2.0; }, "r"},     {[](QlawParams& p) { p.b = -0.1; }, "b"},
+  const Bad bad[] = {{[](QlawParams& p) { p.w[2] = -1.0; }, "w"},     {[](QlawParams& p) { p.wp = -1.0; }, "wp"},
+                     {[](QlawParams& p) { p.n = 3.0; }, "n"},         {[](QlawParams& p) { p.m = 0.0; }, "m"},
+                     {[](QlawParams& p) { p.r = -2.0; }, "r"},        {[](QlawParams& p) { p.b = -0.1; }, "b"},
                      {[](QlawParams& p) { p.rpMin = 0.0; }, "rp_min"}};
   for (const Bad& b : bad) {
     QlawParams p;
@@ -231,14 +233,17 @@ TEST(QlawGain, OmegaMaxAnomalyMatchesAnIndependentCubicRootWithoutCancellation) 
   // form was 50 % wrong at e = 1e-3 (s - A cancels).
   for (const double e : {1e-4, 3e-4, 1e-3, 1e-2, 0.0707, 0.1, 0.3, 0.5, 0.7, 0.9}) {
     const long double el = e;
-    const auto cubic = [el](long double x) { return ((el * el * x + 3.0L * el) * x + (3.0L + el * el)) * x + 2.0L * el; };
+    const auto cubic = [el](long double x) {
+      return ((el * el * x + 3.0L * el) * x + (3.0L + el * el)) * x + 2.0L * el;
+    };
     long double lo = -1.0L, hi = 0.0L;  // cubic(-1) = -(1 - e)^3... < 0 and cubic(0) = 2 e > 0
     for (int it = 0; it < 200; ++it) {
       const long double mid = 0.5L * (lo + hi);
       (cubic(mid) < 0.0L ? lo : hi) = mid;
     }
     const double oracle = static_cast<double>(0.5L * (lo + hi));
-    EXPECT_NEAR(QlawGain::cosTrueAnomalyOmegaMax(e), oracle, 1e-13 * std::abs(oracle)) << "e = " << e;  // measured <= 4e-16 rel
+    EXPECT_NEAR(QlawGain::cosTrueAnomalyOmegaMax(e), oracle, 1e-13 * std::abs(oracle))
+        << "e = " << e;  // measured <= 4e-16 rel
   }
 }
 
@@ -292,8 +297,10 @@ TEST(QlawGain, SrpAwareRatesAreTheBruteForceMaximaOverAnomalyAndCone) {
           }
         }
         const double method = fx.gain.srpRatePerG0(j, x, direction, 4.0);
-        EXPECT_GE(method, grid - 0.01 * amplitude) << "trial " << trial << " element " << j << " direction " << direction;
-        EXPECT_LE(method, grid + 0.04 * amplitude) << "trial " << trial << " element " << j << " direction " << direction;
+        EXPECT_GE(method, grid - 0.01 * amplitude)
+            << "trial " << trial << " element " << j << " direction " << direction;
+        EXPECT_LE(method, grid + 0.04 * amplitude)
+            << "trial " << trial << " element " << j << " direction " << direction;
         worstAbove = std::max(worstAbove, (method - grid) / amplitude);
         worstBelow = std::max(worstBelow, (grid - method) / amplitude);
       }
@@ -320,7 +327,8 @@ TEST(QlawGain, SrpAwarePartialsFollowDanskinsTheorem) {
     Vec5 xp = x, xm = x;
     xp(j) += h;
     xm(j) -= h;
-    const double danskin = g0 * (fx.gain.srpRatePerG0(j, xp, -1.0, 4.0) - fx.gain.srpRatePerG0(j, xm, -1.0, 4.0)) / (2.0 * h);
+    const double danskin =
+        g0 * (fx.gain.srpRatePerG0(j, xp, -1.0, 4.0) - fx.gain.srpRatePerG0(j, xm, -1.0, 4.0)) / (2.0 * h);
     EXPECT_NEAR(rt.dXdotMaxDx(j), danskin, 1e-3 * std::abs(danskin) + 1e-20) << "element " << j;
   }
 }

@@ -101,8 +101,8 @@ TEST(BodyFixedFrame, ZonalFieldThroughAcafMatchesTheClosedFormAboutThePole) {
   const Vec3 p(pEq.x(), ce * pEq.y() + se * pEq.z(), -se * pEq.y() + ce * pEq.z());
   const Vec3 r_N(1200.0, -800.0, 1500.0);
   const double rn = r_N.norm(), pr = p.dot(r_N);
-  const Vec3 closed = -mu * r_N / std::pow(rn, 3) -
-                      1.5 * j2 * mu * radius * radius / std::pow(rn, 5) * ((1.0 - 5.0 * pr * pr / (rn * rn)) * r_N + 2.0 * pr * p);
+  const Vec3 closed = -mu * r_N / std::pow(rn, 3) - 1.5 * j2 * mu * radius * radius / std::pow(rn, 5) *
+                                                        ((1.0 - 5.0 * pr * pr / (rn * rn)) * r_N + 2.0 * pr * p);
   for (double rate : {0.0, 1e-4, 4.07e-4, -2e-3}) {
     frames::BodyFixedFrame frame;
     ASSERT_TRUE(frame.configure(bennuPole(rate)).ok());

@@ -112,7 +112,8 @@ TEST(PolyhedronGravity, MeshChecksNameTheFirstBadFace) {
   // Inward: flip all faces.
   test::TestMesh inward = m;
   for (auto& f : inward.faces) std::swap(f[1], f[2]);
-  EXPECT_STREQ(ground::PolyhedronModel::check(inward.vertices, inward.faces).problem, "faces point inward (negative volume)");
+  EXPECT_STREQ(ground::PolyhedronModel::check(inward.vertices, inward.faces).problem,
+               "faces point inward (negative volume)");
   // NaN vertex.
   test::TestMesh nan = m;
   nan.vertices[3].x() = NAN;
@@ -156,5 +157,6 @@ TEST(PolyhedronGravity, MeshChecksDoNotDependOnPositionOrScale) {
   for (Vec3& v : inward.vertices) v = 1e150 * v + Vec3(1e160, 0.0, 0.0);
   EXPECT_EQ(ground::PolyhedronModel::check(far.vertices, far.faces).status, Status::kOk);
   EXPECT_EQ(ground::PolyhedronModel::check(huge.vertices, huge.faces).status, Status::kOk);
-  EXPECT_STREQ(ground::PolyhedronModel::check(inward.vertices, inward.faces).problem, "faces point inward (negative volume)");
+  EXPECT_STREQ(ground::PolyhedronModel::check(inward.vertices, inward.faces).problem,
+               "faces point inward (negative volume)");
 }

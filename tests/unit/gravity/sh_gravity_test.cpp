@@ -121,7 +121,7 @@ TEST(ShGravity, AccelerationIsMinusGradientOfPotentialAndGradientIsItsJacobian) 
     worstA = std::max(worstA, (a + grad).norm() / a.norm());
     worstG = std::max(worstG, (G - jac).norm() / G.norm());
     EXPECT_TRUE(test::nearMixed(a, Vec3(-grad), 0.0, 2e-9));  // measured 2.3e-10 (finite-difference error)
-    EXPECT_LT((G - jac).norm(), 3e-9 * G.norm());            // measured 2.7e-10
+    EXPECT_LT((G - jac).norm(), 3e-9 * G.norm());             // measured 2.7e-10
     EXPECT_LT((G - G.transpose()).norm(), 1e-14 * G.norm());
     EXPECT_LT(std::abs(G.trace()), 1e-12 * G.norm());  // Laplace: no mass outside R
   }
@@ -209,7 +209,8 @@ TEST(ShGravity, EveryKernelPathMatchesTheIndependentEvaluator) {
       if (degree == 16) check(ShGravity<16>::kernelFull(g, r, a), a, "compile-time degree");
 #if defined(SRPGNC_SH_AVX2_DISPATCH)
       __builtin_cpu_init();
-      if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) check(shAccelerationAvx2(g, r, a), a, "avx2");
+      if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+        check(shAccelerationAvx2(g, r, a), a, "avx2");
 #endif
     }
   }

@@ -31,9 +31,9 @@ std::string errorForEdit(const std::string& from, const std::string& to) {
   EXPECT_NE(pos, std::string::npos) << from;
   text.replace(pos, from.size(), to);
   // One file per test: ctest runs the tests of this file in parallel processes.
-  const auto path = std::filesystem::temp_directory_path() /
-                    (std::string("srpgnc_body_edit_") +
-                     ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml");
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      (std::string("srpgnc_body_edit_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml");
   std::ofstream(path) << text;
   try {
     (void)loadBodyFile(path.string());
@@ -102,6 +102,4 @@ TEST(BodyFile, CircumscribingRadiusBelowMeanRadius) {
   EXPECT_NE(msg.find("must be >= radius_mean_m"), std::string::npos) << msg;
 }
 
-TEST(BodyFile, MissingFile) {
-  EXPECT_THROW((void)loadBodyFile("/nonexistent/body.yaml"), InputError);
-}
+TEST(BodyFile, MissingFile) { EXPECT_THROW((void)loadBodyFile("/nonexistent/body.yaml"), InputError); }

@@ -43,10 +43,11 @@ fs::path makeCampaign(const std::string& name, long cases, const std::string& ex
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "base.yaml") << test::s2ScenarioText(2);
-  std::ofstream(dir / "campaign.yaml") << "name: " << name << "\nbase: base.yaml\ncases: " << cases
-                                       << "\nseed: 7\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 4, hi: 12}\n"
-                                          "    direction: isotropic\n    position_sigma_m: 2.0\n"
-                                       << extraDispersions;
+  std::ofstream(dir / "campaign.yaml")
+      << "name: " << name << "\nbase: base.yaml\ncases: " << cases
+      << "\nseed: 7\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 4, hi: 12}\n"
+         "    direction: isotropic\n    position_sigma_m: 2.0\n"
+      << extraDispersions;
   return dir;
 }
 
@@ -127,15 +128,16 @@ TEST(CampaignSampling, WilsonIntervalClosedForm) {
   wilsonInterval(0, 20, lo, hi);
   EXPECT_EQ(lo, 0.0);
   EXPECT_NEAR(hi, 0.16112515805281938, 1e-15);  // z^2/(n + z^2) for k = 0
-  wilsonInterval(35, 40, lo, hi);  // by hand: centre 0.84215, half-width 0.10326
+  wilsonInterval(35, 40, lo, hi);               // by hand: centre 0.84215, half-width 0.10326
   EXPECT_NEAR(lo, 0.73889, 2e-5);
   EXPECT_NEAR(hi, 0.94541, 2e-5);
 }
 
 TEST(Campaign, ExportedCaseReproducesTheCaseBitForBit) {
-  const fs::path dir = makeCampaign("export", 4, "  navigation: {position_sigma_m: 1.0, velocity_sigma_mps: 1.0e-4}\n"
-                                                 "  pointing: {sigma_deg: 0.5, bias_sigma_deg: 0.1}\n"
-                                                 "  truth: {sigma_scale: {distribution: normal, sigma: 0.02}}\n");
+  const fs::path dir = makeCampaign("export", 4,
+                                    "  navigation: {position_sigma_m: 1.0, velocity_sigma_mps: 1.0e-4}\n"
+                                    "  pointing: {sigma_deg: 0.5, bias_sigma_deg: 0.1}\n"
+                                    "  truth: {sigma_scale: {distribution: normal, sigma: 0.02}}\n");
   const CampaignSpec spec = loadCampaign((dir / "campaign.yaml").string());
   ScenarioFiles files;
   const auto text = [](const fs::path& p) {
@@ -182,17 +184,19 @@ TEST(Campaign, MpiRanksGiveTheSameFilesAsThreads) {
   for (const int n : {1, 2}) {
     const fs::path out = dir / ("ranks" + std::to_string(n));
     // OpenMPI keeps some memory to the end: no leak report from its ranks in the sanitizer leg.
-    const std::string mpirun = "ASAN_OPTIONS=detect_leaks=0 " + std::string(SRPGNC_MPIRUN) + " --allow-run-as-root --oversubscribe -n " + std::to_string(n) + " ";
+    const std::string mpirun = "ASAN_OPTIONS=detect_leaks=0 " + std::string(SRPGNC_MPIRUN) +
+                               " --allow-run-as-root --oversubscribe -n " + std::to_string(n) + " ";
     const std::string console = (dir / ("console" + std::to_string(n) + ".txt")).string();
-    ASSERT_EQ(sh(mpirun + SRPGNC_CLI + " campaign " + (dir / "campaign.yaml").string() + " --out " + out.string() + " > " + console +
-                 " 2>&1"),
+    ASSERT_EQ(sh(mpirun + SRPGNC_CLI + " campaign " + (dir / "campaign.yaml").string() + " --out " + out.string() +
+                 " > " + console + " 2>&1"),
               0)
         << n << " ranks";
     EXPECT_EQ(reference, withoutWall(out / "cases.csv")) << n << " ranks";
     // The console's worker count is campaign.json's: every worker rank and rank 0's thread
     // (it said "1 workers" under mpirun -n 2 while campaign.json said 2).
     std::ifstream summary(out / "campaign.json"), text(console);
-    const std::string json((std::istreambuf_iterator<char>(summary)), {}), banner((std::istreambuf_iterator<char>(text)), {});
+    const std::string json((std::istreambuf_iterator<char>(summary)), {}),
+        banner((std::istreambuf_iterator<char>(text)), {});
     const std::size_t at = json.find("\"workers\": ");
     ASSERT_NE(at, std::string::npos) << json;
     const long workers = std::stol(json.substr(at + 11));
@@ -204,14 +208,16 @@ TEST(Campaign, MpiRanksGiveTheSameFilesAsThreads) {
 
 TEST(Campaign, ResumeAfterAKillGivesTheUninterruptedResult) {
   const fs::path dir = makeCampaign("resume", kKilledCampaignCases);
-  const std::string cli = std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet --jobs 2";
+  const std::string cli =
+      std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet --jobs 2";
   ASSERT_EQ(sh(cli + " --out " + (dir / "whole").string()), 0);
   const auto whole = withoutWall(dir / "whole/cases.csv");
   // SIGKILL part-way (no chance to clean up): the journal holds the finished cases.
   const std::string out = (dir / "killed").string();
   const std::string journal = (fs::path(out) / "cases.partial.csv").string();
   sh("bash -c '" + cli + " --out " + out + " & pid=$!; for i in $(seq 1000); do n=$(wc -l < " + journal +
-     " 2>/dev/null || echo 0); [ \"$n\" -ge 11 ] && break; sleep 0.005; done; kill -9 $pid; wait $pid' > /dev/null 2>&1");
+     " 2>/dev/null || echo 0); [ \"$n\" -ge 11 ] && break; sleep 0.005; done; kill -9 $pid; wait $pid' > /dev/null "
+     "2>&1");
   ASSERT_FALSE(fs::exists(fs::path(out) / "cases.csv")) << "the campaign finished before the kill: lengthen it";
   ASSERT_TRUE(fs::exists(fs::path(out) / "cases.partial.csv"));
   const auto partial = withoutWall(fs::path(out) / "cases.partial.csv");
@@ -234,10 +240,12 @@ TEST(Campaign, BadCampaignFilesNameTheKey) {
     return "(no error)";
   };
   EXPECT_NE(errorOf("name: x\nbase: base.yaml\ncases: 0\nseed: 1\n").find("key 'cases'"), std::string::npos);
-  EXPECT_NE(errorOf("name: x\nbase: nothere.yaml\ncases: 3\nseed: 1\n").find("names a file that does not exist"), std::string::npos);
-  EXPECT_NE(errorOf("name: x\nbase: base.yaml\ncases: 3\nseed: 1\ndispersions:\n  insertion:\n    direction: isotropic\n")
-                .find("isotropic needs dv_magnitude_mmps"),
+  EXPECT_NE(errorOf("name: x\nbase: nothere.yaml\ncases: 3\nseed: 1\n").find("names a file that does not exist"),
             std::string::npos);
+  EXPECT_NE(
+      errorOf("name: x\nbase: base.yaml\ncases: 3\nseed: 1\ndispersions:\n  insertion:\n    direction: isotropic\n")
+          .find("isotropic needs dv_magnitude_mmps"),
+      std::string::npos);
   EXPECT_NE(errorOf("name: x\nbase: base.yaml\ncases: 3\nseed: 1\ndispersion: {}\n").find("unknown key 'dispersion'"),
             std::string::npos);
   fs::remove_all(dir);
@@ -258,14 +266,18 @@ TEST(Campaign, AKilledMpiRankEndsTheJobAndTheJournalResumesIt) {
   const std::string out = (dir / "killed").string(), journal = out + "/cases.partial.csv";
   // Rank 2 is the process whose environment says OMPI_COMM_WORLD_RANK=2. `timeout` (SIGTERM,
   // exit 124) bounds a hang; mpirun itself reports the killed rank's signal (137).
-  std::ofstream(dir / "kill.sh") << "ASAN_OPTIONS=detect_leaks=0 timeout 120 " << SRPGNC_MPIRUN
-                                 << " --allow-run-as-root --oversubscribe -n 3 " << campaign << " --out " << out
-                                 << " > /dev/null 2>&1 &\nm=$!\n"
-                                    "for i in $(seq 4000); do n=$(wc -l < " << journal
-                                 << " 2>/dev/null || echo 0); [ \"$n\" -ge 12 ] && break; sleep 0.005; done\n"
-                                    "for p in $(pgrep -f 'campaign " << (dir / "campaign.yaml").string()
-                                 << "'); do grep -qz '^OMPI_COMM_WORLD_RANK=2$' /proc/$p/environ 2>/dev/null && kill -9 $p; done\n"
-                                    "wait $m\necho $? > " << (dir / "mpirun_exit.txt").string() << "\n";
+  std::ofstream(dir / "kill.sh")
+      << "ASAN_OPTIONS=detect_leaks=0 timeout 120 " << SRPGNC_MPIRUN << " --allow-run-as-root --oversubscribe -n 3 "
+      << campaign << " --out " << out
+      << " > /dev/null 2>&1 &\nm=$!\n"
+         "for i in $(seq 4000); do n=$(wc -l < "
+      << journal
+      << " 2>/dev/null || echo 0); [ \"$n\" -ge 12 ] && break; sleep 0.005; done\n"
+         "for p in $(pgrep -f 'campaign "
+      << (dir / "campaign.yaml").string()
+      << "'); do grep -qz '^OMPI_COMM_WORLD_RANK=2$' /proc/$p/environ 2>/dev/null && kill -9 $p; done\n"
+         "wait $m\necho $? > "
+      << (dir / "mpirun_exit.txt").string() << "\n";
   sh("bash " + (dir / "kill.sh").string());
   std::ifstream codeFile(dir / "mpirun_exit.txt");
   int code = -1;

@@ -175,15 +175,20 @@ namespace {
 struct UpdateLog final : sim::SimObserver {
   std::vector<std::array<double, 3>> updates;
   io::CcsdsWriter* writer = nullptr;
-  void onControlUpdate(double t, const control::ControllerOutput& out) override { updates.push_back({t, out.alpha, out.beta}); }
-  void onAttitude(double t, double alpha, double beta, bool beforeUpdate) override { writer->onAttitude(t, alpha, beta, beforeUpdate); }
+  void onControlUpdate(double t, const control::ControllerOutput& out) override {
+    updates.push_back({t, out.alpha, out.beta});
+  }
+  void onAttitude(double t, double alpha, double beta, bool beforeUpdate) override {
+    writer->onAttitude(t, alpha, beta, beforeUpdate);
+  }
 };
 
 //! The panel normal in EME2000 at t [s] from the AEM's rows with the file's own LINEAR
 //! interpolation (of the quaternion components, then normalised), as a reader of the file would.
 Vec3 aemNormal(const Kvn& aem, const std::vector<double>& times, double t) {
   const auto it = std::upper_bound(times.begin(), times.end(), t);
-  const std::size_t j = it == times.end() ? times.size() - 1 : static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - times.begin()));
+  const std::size_t j =
+      it == times.end() ? times.size() - 1 : static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - times.begin()));
   const double t0 = times[j - 1], t1 = times[j], w = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
   const std::vector<double>& a = aem.rows[j - 1].second;
   const std::vector<double>& b = aem.rows[j].second;
@@ -204,7 +209,8 @@ std::pair<double, double> aemAgainstTheFlownAttitude(double maxSlewRate) {
   sc.config.truth.maxSlewRate = maxSlewRate;
   sc.config.keepSamples = true;
   // One folder per case and process: ctest runs the gtest cases of this file in parallel.
-  const auto dir = std::filesystem::temp_directory_path() / ("srpgnc_aem_test_" + std::to_string(getpid()) + (maxSlewRate > 0.0 ? "_slew" : ""));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("srpgnc_aem_test_" + std::to_string(getpid()) + (maxSlewRate > 0.0 ? "_slew" : ""));
   std::filesystem::create_directories(dir);
   io::CcsdsWriter writer(sc, dir.string(), false, true);
   UpdateLog log;
@@ -235,11 +241,14 @@ std::pair<double, double> aemAgainstTheFlownAttitude(double maxSlewRate) {
     worstFlown = std::max(worstFlown, angle(aemNormal(aem, times, tFile), normalAt(s.t, s.alphaActual, s.betaActual)));
   }
   if (maxSlewRate == 0.0) {
-    for (const auto& [t, alpha, beta] : log.updates) worstCommand = std::max(worstCommand, angle(aemNormal(aem, times, t), normalAt(t, alpha, beta)));
+    for (const auto& [t, alpha, beta] : log.updates)
+      worstCommand = std::max(worstCommand, angle(aemNormal(aem, times, t), normalAt(t, alpha, beta)));
   }
   std::filesystem::remove_all(dir);
-  std::printf("slew rate %g rad/s: %zu rows for %zu updates; worst angle to the flown normal %.3e deg, to the command %.3e deg\n",
-              maxSlewRate, aem.rows.size(), log.updates.size(), worstFlown / kDegToRad, worstCommand / kDegToRad);
+  std::printf(
+      "slew rate %g rad/s: %zu rows for %zu updates; worst angle to the flown normal %.3e deg, to the command %.3e "
+      "deg\n",
+      maxSlewRate, aem.rows.size(), log.updates.size(), worstFlown / kDegToRad, worstCommand / kDegToRad);
   return {worstFlown, worstCommand};
 }
 }  // namespace

@@ -45,7 +45,8 @@ TEST(Cli, BadInputExitsWithCode2) {
   EXPECT_NE(r.output.find("/nonexistent.yaml: cannot open file"), std::string::npos) << r.output;
   r = run("ephemeris --body b --epoch e --bodyy x");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("srpgnc ephemeris: The following arguments were not expected: x --bodyy"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("srpgnc ephemeris: The following arguments were not expected: x --bodyy"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("(srpgnc ephemeris --help for usage)"), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
   r = run("frobnicate");
@@ -74,7 +75,8 @@ TEST(Cli, DegenerateInputIsRejectedUpFrontNamingItsKey) {
   std::ofstream(dir / "s2.yaml") << s;
   const Result r = run("run " + (dir / "s2.yaml").string() + " --out " + (dir / "out").string() + " --quiet");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("s2.yaml:16:20: key 'spacecraft.sigma_m2_per_kg': value '1e-308' must be in"), std::string::npos)
+  EXPECT_NE(r.output.find("s2.yaml:16:20: key 'spacecraft.sigma_m2_per_kg': value '1e-308' must be in"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "out/summary.json"));
   fs::remove_all(dir);
@@ -117,8 +119,9 @@ TEST(Cli, InterruptedRunStopsAtTheNextTickAndSaysSo) {
   fs::create_directories(dir);
   std::ofstream(dir / "long.yaml") << srpgnc::test::s2ScenarioText(3650);
   const fs::path outDir = dir / "out";
-  const std::string cmd = std::string(SRPGNC_CLI) + " run " + (dir / "long.yaml").string() + " --out " + outDir.string() +
-                          " --quiet & pid=$!; for i in $(seq 6000); do [ -e " + (outDir / "trajectory.csv.partial").string() +
+  const std::string cmd = std::string(SRPGNC_CLI) + " run " + (dir / "long.yaml").string() + " --out " +
+                          outDir.string() + " --quiet & pid=$!; for i in $(seq 6000); do [ -e " +
+                          (outDir / "trajectory.csv.partial").string() +
                           " ] && break; sleep 0.005; done; kill -INT $pid; wait $pid; echo exit=$?";
   FILE* pipe = popen(("bash -c '" + cmd + "' 2>&1").c_str(), "r");
   std::string out;
@@ -139,17 +142,20 @@ TEST(Cli, NumericOptionsAreRangeCheckedAndStrayArgumentsRejected) {
   // Before: --degree 1e10 was an undefined cast and --degree "" parsed as 0.
   const std::string shape = "/nonexistent.obj";
   for (const std::string v : {"1e10", "''", "16.5", "-1", "17", "nan"}) {
-    const Result r = run("gravity-from-shape " + shape + " --degree " + v + " --mu 4 --ref-radius-m auto --out /tmp/x.csv");
+    const Result r =
+        run("gravity-from-shape " + shape + " --degree " + v + " --mu 4 --ref-radius-m auto --out /tmp/x.csv");
     EXPECT_EQ(r.code, 2) << v << ": " << r.output;
     EXPECT_NE(r.output.find("--degree"), std::string::npos) << v << ": " << r.output;
   }
   for (const std::string v : {"0", "-4", "nan", "x"}) {
-    const Result r = run("gravity-from-shape " + shape + " --degree 2 --mu " + v + " --ref-radius-m auto --out /tmp/x.csv");
+    const Result r =
+        run("gravity-from-shape " + shape + " --degree 2 --mu " + v + " --ref-radius-m auto --out /tmp/x.csv");
     EXPECT_EQ(r.code, 2) << v << ": " << r.output;
     EXPECT_NE(r.output.find("--mu"), std::string::npos) << v << ": " << r.output;
   }
   for (const std::string v : {"0", "-1", "inf", "12m", "''"}) {
-    const Result r = run("gravity-from-shape " + shape + " --degree 2 --mu 4 --ref-radius-m " + v + " --out /tmp/x.csv");
+    const Result r =
+        run("gravity-from-shape " + shape + " --degree 2 --mu 4 --ref-radius-m " + v + " --out /tmp/x.csv");
     EXPECT_EQ(r.code, 2) << v << ": " << r.output;
     EXPECT_NE(r.output.find("--ref-radius-m"), std::string::npos) << v << ": " << r.output;
   }
@@ -173,7 +179,8 @@ TEST(Cli, NumericOptionsAreRangeCheckedAndStrayArgumentsRejected) {
   EXPECT_NE(r.output.find("is the input shape file"), std::string::npos) << r.output;
 }
 
-const std::vector<std::string> kCommands = {"run", "campaign", "validate", "plot", "ephemeris", "gravity-from-shape", "version"};
+const std::vector<std::string> kCommands = {"run",       "campaign",           "validate", "plot",
+                                            "ephemeris", "gravity-from-shape", "version"};
 
 TEST(Cli, EverySubcommandAnswersHelpAndValidateChecksWithoutRunning) {
   for (const std::string& command : kCommands) {
@@ -212,7 +219,7 @@ TEST(Cli, DocsMatchTheHelpText) {
     const Result r = run(command == "srpgnc" ? "--help" : command + " --help");
     const std::string block = "<!-- help: " + command + " -->\n```text\n" + r.output + "```\n<!-- /help -->";
     EXPECT_NE(doc.find(block), std::string::npos) << "docs/cli.md: the help block of '" << command
-                                                   << "' differs from the executable's; run tools/regen_cli_doc.py";
+                                                  << "' differs from the executable's; run tools/regen_cli_doc.py";
   }
 }
 
@@ -252,7 +259,8 @@ TEST(Cli, EveryWritingSubcommandReportsAFailedWriteAsExit5) {
       {"run", "run --out " + (dir / "run").string() + " --quiet", dir / "run"},
       {"campaign", "campaign " + campaign + " --cases 2 --out " + (dir / "camp").string() + " --quiet", dir / "camp"},
       {"export-case", "campaign " + campaign + " --export-case 1 --out " + (dir / "exp").string(), dir / "exp"},
-      {"gravity-from-shape", "gravity-from-shape " + shape + " --degree 4 --mu 4 --ref-radius-m auto --out " + (dir / "g" / "f.csv").string(),
+      {"gravity-from-shape",
+       "gravity-from-shape " + shape + " --degree 4 --mu 4 --ref-radius-m auto --out " + (dir / "g" / "f.csv").string(),
        dir / "g"},
       {"plot", "plot " + (dir / "plotme").string(), dir / "plotme"},
   };

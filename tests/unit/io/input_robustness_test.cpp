@@ -75,7 +75,8 @@ TEST(InputRobustness, AnchorsAndAliasesAreRefusedNamingTheLine) {
   body = body.substr(0, at) + "provenance:\n" + billionLaughs();  // the free-text block as a map of aliases
   std::ofstream(dir / "body.yaml") << body;
   std::string scenario = s2Text(0.1);
-  replaceOnce(scenario, "body: " + (bodies / "bennu.yaml").lexically_normal().string(), "body: " + (dir / "body.yaml").string());
+  replaceOnce(scenario, "body: " + (bodies / "bennu.yaml").lexically_normal().string(),
+              "body: " + (dir / "body.yaml").string());
   std::ofstream(dir / "laughs_body.yaml") << scenario;
   const Result r = cli("run " + (dir / "laughs_body.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2) << r.output;
@@ -100,9 +101,7 @@ TEST(InputRobustness, AnchorsAndAliasesAreRefusedNamingTheLine) {
 TEST(InputRobustness, SpecialAndHugeFilesAreRefusedBeforeTheyAreRead) {
   const fs::path dir = scratch("special");
   ASSERT_EQ(mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);  // no writer: open() would block for ever
-  {
-    std::ofstream sparse(dir / "huge.csv");
-  }
+  { std::ofstream sparse(dir / "huge.csv"); }
   fs::resize_file(dir / "huge.csv", std::uintmax_t{8} << 30);  // 8 GiB, sparse: no disk used
   fs::create_directory_symlink(dir / "loop_b", dir / "loop_a");
   fs::create_directory_symlink(dir / "loop_a", dir / "loop_b");
@@ -110,11 +109,13 @@ TEST(InputRobustness, SpecialAndHugeFilesAreRefusedBeforeTheyAreRead) {
   const std::string longName = (dir / std::string(300, 'n')).string();
 
   std::string hugeField = s2Text(0.1);
-  const std::string field = (srpgnc::test::sourceDir() / "data/bennu/bennu_radar_16x16.csv").lexically_normal().string();
+  const std::string field =
+      (srpgnc::test::sourceDir() / "data/bennu/bennu_radar_16x16.csv").lexically_normal().string();
   replaceOnce(hugeField, "file: " + field, "file: " + (dir / "huge.csv").string());
   std::ofstream(dir / "huge_field.yaml") << hugeField;
   std::string loopBody = s2Text(0.1);
-  replaceOnce(loopBody, "body: " + (srpgnc::test::sourceDir() / "scenarios/bodies/bennu.yaml").lexically_normal().string(),
+  replaceOnce(loopBody,
+              "body: " + (srpgnc::test::sourceDir() / "scenarios/bodies/bennu.yaml").lexically_normal().string(),
               "body: " + loop);
   std::ofstream(dir / "loop_body.yaml") << loopBody;
 
@@ -131,7 +132,8 @@ TEST(InputRobustness, SpecialAndHugeFilesAreRefusedBeforeTheyAreRead) {
       {"run " + (dir / "huge_field.yaml").string() + out, "huge.csv: 8589934592 bytes, more than"},
       {"gravity-from-shape /dev/zero --degree 2 --mu 4 --ref-radius-m auto --out " + (dir / "g.csv").string(),
        "/dev/zero: is a character device"},
-      {"gravity-from-shape " + (dir / "huge.csv").string() + " --degree 2 --mu 4 --ref-radius-m auto --out " + (dir / "g.csv").string(),
+      {"gravity-from-shape " + (dir / "huge.csv").string() + " --degree 2 --mu 4 --ref-radius-m auto --out " +
+           (dir / "g.csv").string(),
        "8589934592 bytes"},
       {"run " + loop + out, "Too many levels of symbolic links"},
       {"run " + (dir / "loop_body.yaml").string() + out, "Too many levels of symbolic links"},
@@ -151,8 +153,9 @@ TEST(InputRobustness, SeedsAreIntegers) {
   const fs::path dir = scratch("seed");
   std::ofstream(dir / "base.yaml") << s2Text(0.05);
   const auto campaign = [&](const std::string& seed) {
-    std::ofstream(dir / "c.yaml") << "name: seeds\nbase: base.yaml\ncases: 1\nseed: " << seed
-                                  << "\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
+    std::ofstream(dir / "c.yaml")
+        << "name: seeds\nbase: base.yaml\ncases: 1\nseed: " << seed
+        << "\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
     return cli("validate " + (dir / "c.yaml").string());
   };
   for (const std::string bad : {"7.9", "-1", "1e3", "18446744073709551616", "x"}) {
@@ -187,8 +190,9 @@ std::vector<std::string> withoutWall(const fs::path& csv) {
 TEST(InputRobustness, ADamagedJournalIsNeverCopied) {
   const fs::path dir = scratch("journal");
   std::ofstream(dir / "base.yaml") << s2Text(0.5);
-  std::ofstream(dir / "c.yaml") << "name: j\nbase: base.yaml\ncases: 30\nseed: 3\ndispersions:\n  insertion:\n"
-                                   "    dv_magnitude_mmps: {distribution: uniform, lo: 2, hi: 9}\n    direction: isotropic\n";
+  std::ofstream(dir / "c.yaml")
+      << "name: j\nbase: base.yaml\ncases: 30\nseed: 3\ndispersions:\n  insertion:\n"
+         "    dv_magnitude_mmps: {distribution: uniform, lo: 2, hi: 9}\n    direction: isotropic\n";
   const std::string run = "campaign " + (dir / "c.yaml").string() + " --quiet --jobs 2 --out ";
   ASSERT_EQ(cli(run + (dir / "whole").string()).code, 0);
   const std::vector<std::string> whole = withoutWall(dir / "whole/cases.csv");
@@ -206,12 +210,12 @@ TEST(InputRobustness, ADamagedJournalIsNeverCopied) {
   };
   std::string journal = srpgnc::io::journalHeader(spec) + header + "\n";
   for (int k = 0; k < 20; ++k) journal += lines[static_cast<std::size_t>(k)];
-  journal = damage(journal, "converged", "convergef");                // a flipped outcome
+  journal = damage(journal, "converged", "convergef");  // a flipped outcome
   std::string nanRow = lines[5];
   nanRow.replace(nanRow.find(",", nanRow.find("converged")) + 1, 3, "nan");  // a number turned to nan
   journal = damage(journal, lines[5], nanRow);
-  journal += lines[7];                                                        // a duplicated line
-  journal += lines[20].substr(0, lines[20].size() / 2);                       // a line cut by the kill
+  journal += lines[7];                                   // a duplicated line
+  journal += lines[20].substr(0, lines[20].size() / 2);  // a line cut by the kill
   fs::create_directories(dir / "resumed");
   std::ofstream(dir / "resumed/cases.partial.csv") << journal;
   const Result r = cli(run + (dir / "resumed").string() + " --resume");
@@ -233,8 +237,9 @@ TEST(InputRobustness, ADamagedJournalIsNeverCopied) {
 TEST(InputRobustness, CampaignJsonEchoesTheBytesTheCasesWereBuiltFrom) {
   const fs::path dir = scratch("echo");
   std::ofstream(dir / "base.yaml") << s2Text(0.05);
-  const std::string text = "name: echo\nbase: base.yaml\ncases: 1\nseed: 1\ndispersions:\n  insertion:\n"
-                           "    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
+  const std::string text =
+      "name: echo\nbase: base.yaml\ncases: 1\nseed: 1\ndispersions:\n  insertion:\n"
+      "    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
   std::ofstream(dir / "c.yaml") << text;
   const srpgnc::io::CampaignSpec spec = srpgnc::io::loadCampaign((dir / "c.yaml").string());
   std::ofstream(dir / "c.yaml") << "# edited while the campaign ran\n";
@@ -281,8 +286,9 @@ TEST(InputRobustness, SettingsThatCannotMeanWhatTheySayAreErrors) {
 TEST(InputRobustness, AnOutputErrorStopsTheCampaignAndChangesNoOutcome) {
   const fs::path dir = scratch("keep");
   std::ofstream(dir / "base.yaml") << s2Text(0.05);
-  std::ofstream(dir / "c.yaml") << "name: k\nbase: base.yaml\ncases: 40\nseed: 3\nkeep_trajectories: all\ndispersions:\n"
-                                   "  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 2, hi: 9}\n    direction: isotropic\n";
+  std::ofstream(dir / "c.yaml")
+      << "name: k\nbase: base.yaml\ncases: 40\nseed: 3\nkeep_trajectories: all\ndispersions:\n"
+         "  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 2, hi: 9}\n    direction: isotropic\n";
   fs::create_directories(dir / "out");
   std::ofstream(dir / "out" / "trajectories") << "a file where the folder should be\n";
   const Result r = cli("campaign " + (dir / "c.yaml").string() + " --quiet --jobs 2 --out " + (dir / "out").string());
@@ -329,19 +335,23 @@ TEST(InputRobustness, ErrorsOfABaseOrAnOverrideNameTheirOwnFileAndLine) {
   replaceOnce(base, "  rho: 0.5", "  rho: 1.5");
   std::ofstream(dir / "bad_base.yaml") << base;
   std::size_t baseLine = 1;
-  for (std::size_t at = 0; (at = base.find('\n', at)) != std::string::npos && at < base.find("  rho: 1.5"); ++at) ++baseLine;
+  for (std::size_t at = 0; (at = base.find('\n', at)) != std::string::npos && at < base.find("  rho: 1.5"); ++at)
+    ++baseLine;
   std::ofstream(dir / "good_base.yaml") << s2Text(0.05);
-  const std::string dispersions = "dispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
+  const std::string dispersions =
+      "dispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
   std::ofstream(dir / "c1.yaml") << "name: m\nbase: bad_base.yaml\ncases: 1\nseed: 1\n" << dispersions;
-  std::ofstream(dir / "c2.yaml") << "name: m\nbase: good_base.yaml\ncases: 1\nseed: 1\noverrides:\n  spacecraft:\n    rho: 2.0\n"
-                                 << dispersions;
+  std::ofstream(dir / "c2.yaml")
+      << "name: m\nbase: good_base.yaml\ncases: 1\nseed: 1\noverrides:\n  spacecraft:\n    rho: 2.0\n"
+      << dispersions;
   const Result b = cli("validate " + (dir / "c1.yaml").string());
   EXPECT_EQ(b.code, 2) << b.output;
   EXPECT_NE(b.output.find((dir / "bad_base.yaml").string() + ":" + std::to_string(baseLine) + ":"), std::string::npos)
       << "line " << baseLine << ": " << b.output;
   const Result o = cli("validate " + (dir / "c2.yaml").string());
   EXPECT_EQ(o.code, 2) << o.output;
-  EXPECT_NE(o.output.find((dir / "c2.yaml").string() + ":7:"), std::string::npos) << o.output;  // "    rho: 2.0" is line 7
+  EXPECT_NE(o.output.find((dir / "c2.yaml").string() + ":7:"), std::string::npos)
+      << o.output;  // "    rho: 2.0" is line 7
   EXPECT_NE(o.output.find("overrides.spacecraft.rho"), std::string::npos) << o.output;
   fs::remove_all(dir);
 }

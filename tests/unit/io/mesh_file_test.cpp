@@ -15,8 +15,9 @@ using namespace srpgnc::io;
 
 namespace {
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    (std::string("srpgnc_mesh_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name);
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      (std::string("srpgnc_mesh_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name);
   std::ofstream(path) << text;
   return path.string();
 }
@@ -51,24 +52,30 @@ TEST(MeshFile, SeamDuplicatesAndSlashFormsAreMerged) {
 }
 
 TEST(MeshFile, CountHeaderFormatZeroBased) {
-  const std::string text = "6 8\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
-                           "0 2 4\n2 1 4\n1 3 4\n3 0 4\n2 0 5\n1 2 5\n3 1 5\n0 3 5\n";
+  const std::string text =
+      "6 8\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+      "0 2 4\n2 1 4\n1 3 4\n3 0 4\n2 0 5\n1 2 5\n3 1 5\n0 3 5\n";
   const Mesh m = loadMesh(writeTemp("oct.txt", text));
   EXPECT_EQ(m.format, "counts");
   EXPECT_EQ(m.faces.size(), 8u);
 }
 
 TEST(MeshFile, BadInputNamesFileAndFace) {
-  std::string msg = errorOf(writeTemp("open.obj", std::string(kOctVertices) + "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\n"));
+  std::string msg = errorOf(writeTemp(
+      "open.obj", std::string(kOctVertices) + "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\n"));
   EXPECT_NE(msg.find("open or non-manifold"), std::string::npos) << msg;
   EXPECT_NE(msg.find("open.obj"), std::string::npos) << msg;
 
-  std::string inward = std::string(kOctVertices) + "f 1 5 3\nf 3 5 2\nf 2 5 4\nf 4 5 1\nf 3 6 1\nf 2 6 3\nf 4 6 2\nf 1 6 4\n";
+  std::string inward =
+      std::string(kOctVertices) + "f 1 5 3\nf 3 5 2\nf 2 5 4\nf 4 5 1\nf 3 6 1\nf 2 6 3\nf 4 6 2\nf 1 6 4\n";
   msg = errorOf(writeTemp("inward.obj", inward));
   EXPECT_NE(msg.find("faces point inward"), std::string::npos) << msg;
 
-  msg = errorOf(writeTemp("flip.obj", std::string(kOctVertices) + "f 1 3 5\nf 3 2 5\nf 2 5 4\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n"));
-  EXPECT_NE(msg.find("inconsistent orientation (an edge used twice in one direction) at face 3 (line 9)"), std::string::npos) << msg;
+  msg = errorOf(writeTemp("flip.obj", std::string(kOctVertices) +
+                                          "f 1 3 5\nf 3 2 5\nf 2 5 4\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n"));
+  EXPECT_NE(msg.find("inconsistent orientation (an edge used twice in one direction) at face 3 (line 9)"),
+            std::string::npos)
+      << msg;
 
   msg = errorOf(writeTemp("nan.obj", std::string("v nan 0 0\n") + std::string(kOctVertices).substr(8) + kOctFaces));
   EXPECT_NE(msg.find("nan.obj:1: non-finite vertex"), std::string::npos) << msg;
@@ -99,7 +106,8 @@ TEST(MeshFile, HostileLinesAndIndicesAreErrorsNotCrashes) {
   // overflowed; a count of 1e20 was an undefined cast.
   const Mesh vt = loadMesh(writeTemp("vt.obj", std::string(kOctVertices) + "\v\n\f\n \v \f \n" + kOctFaces));
   EXPECT_EQ(vt.faces.size(), 8u);
-  std::string msg = errorOf(writeTemp("min.obj", std::string(kOctVertices) + "f -9223372036854775808 1 2\n" + kOctFaces));
+  std::string msg =
+      errorOf(writeTemp("min.obj", std::string(kOctVertices) + "f -9223372036854775808 1 2\n" + kOctFaces));
   EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;
   msg = errorOf(writeTemp("big.obj", std::string(kOctVertices) + "f 99999999999999999999 1 2\n" + kOctFaces));
   EXPECT_NE(msg.find("is not a vertex index"), std::string::npos) << msg;

@@ -50,11 +50,13 @@ YAML::Node contextFor(const std::string& path) {
   YAML::Node root = YAML::Load(readText(test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml"));
   if (path.rfind("reference.", 0) == 0 && path != "reference.a_km") {
     // Element keys through an initial orbit of type elements (they do not apply to a frozen design).
-    YAML::Node orbit = YAML::Load("{type: elements, a_km: 2.0, e: 0.07, i_deg: 90, omega_deg: -90, raan_deg: 90, f_deg: 0}");
+    YAML::Node orbit =
+        YAML::Load("{type: elements, a_km: 2.0, e: 0.07, i_deg: 90, omega_deg: -90, raan_deg: 90, f_deg: 0}");
     root["initial_state"] = YAML::Load("{type: elements}");
     root["initial_state"]["orbit"] = orbit;
   }
-  if (path == "controller.k") root["controller"] = YAML::Load("{type: constant, element_origin: centre, k: [1, 1, 1, 1, 1]}");
+  if (path == "controller.k")
+    root["controller"] = YAML::Load("{type: constant, element_origin: centre, k: [1, 1, 1, 1, 1]}");
   if (path.rfind("controller.deadband.", 0) == 0) root["controller"]["deadband"] = YAML::Load("{a_m: 50, e: 0.01}");
   if (path == "spacecraft.area_m2" || path == "spacecraft.mass_kg") {
     root["spacecraft"].remove("sigma_m2_per_kg");
@@ -97,7 +99,8 @@ TEST(ScenarioKeys, EveryNumberOutsideTheTablesRangeIsRefusedWithThatRange) {
     if (spec.unit == "list" || path.find("_ach_") != std::string::npos || path.find("bias") != std::string::npos) {
       const std::size_t n = spec.unit == "list" ? 5 : 3;
       YAML::Node list(YAML::NodeType::Sequence);
-      for (std::size_t k = 0; k < n; ++k) list.push_back(k == 1 ? bad : (spec.range->contains(0.0) ? 0.0 : spec.range->lo));
+      for (std::size_t k = 0; k < n; ++k)
+        list.push_back(k == 1 ? bad : (spec.range->contains(0.0) ? 0.0 : spec.range->lo));
       chain.back()[parts.back()] = list;
     } else {
       chain.back()[parts.back()] = bad;
@@ -129,17 +132,23 @@ TEST(ScenarioKeys, TableDefaultsAreTheDefaultsOfTheMembersTheySet) {
   const sim::IntegratorOptions o;
   const sim::SimConfig c;
   const srp::OpticalSrpParams optics;
-  const std::map<std::string, double> members = {
-      {"controller.wp", q.wp},           {"controller.m", q.m},
-      {"controller.n", q.n},             {"controller.r", q.r},
-      {"controller.b", q.b},             {"controller.rp_min_km", q.rpMin},
-      {"controller.penalty_k", q.k},     {"integrator.rtol", o.rtol},
-      {"integrator.atol_position_m", o.atolPosition}, {"integrator.atol_velocity_mps", o.atolVelocity},
-      {"integrator.max_steps", static_cast<double>(o.maxSteps)}, {"output.cadence_s", c.outputCadence},
-      {"events.escape_radius_km", c.events.escapeRadius}, {"spacecraft.lambertian", optics.lambertian},
-      {"errors.navigation_position_sigma_m", c.errors.navPositionSigma},
-      {"errors.navigation_velocity_sigma_mps", c.errors.navVelocitySigma},
-      {"errors.pointing_sigma_deg", c.errors.pointingSigma}};
+  const std::map<std::string, double> members = {{"controller.wp", q.wp},
+                                                 {"controller.m", q.m},
+                                                 {"controller.n", q.n},
+                                                 {"controller.r", q.r},
+                                                 {"controller.b", q.b},
+                                                 {"controller.rp_min_km", q.rpMin},
+                                                 {"controller.penalty_k", q.k},
+                                                 {"integrator.rtol", o.rtol},
+                                                 {"integrator.atol_position_m", o.atolPosition},
+                                                 {"integrator.atol_velocity_mps", o.atolVelocity},
+                                                 {"integrator.max_steps", static_cast<double>(o.maxSteps)},
+                                                 {"output.cadence_s", c.outputCadence},
+                                                 {"events.escape_radius_km", c.events.escapeRadius},
+                                                 {"spacecraft.lambertian", optics.lambertian},
+                                                 {"errors.navigation_position_sigma_m", c.errors.navPositionSigma},
+                                                 {"errors.navigation_velocity_sigma_mps", c.errors.navVelocitySigma},
+                                                 {"errors.pointing_sigma_deg", c.errors.pointingSigma}};
   for (const auto& [path, member] : members) {
     const KeySpec& spec = scenarioKey(path);
     ASSERT_TRUE(spec.fallback.has_value()) << path;
@@ -148,7 +157,8 @@ TEST(ScenarioKeys, TableDefaultsAreTheDefaultsOfTheMembersTheySet) {
   // Every entry with a fallback is either checked above or has no struct default to match.
   int withFallback = 0;
   for (const KeySpec& spec : scenarioKeys()) withFallback += spec.fallback ? 1 : 0;
-  EXPECT_EQ(withFallback, static_cast<int>(members.size()) + 6);  // + f_deg, x_offset_m, slew, guard, c20, c22 (0 or 1 by meaning)
+  EXPECT_EQ(withFallback,
+            static_cast<int>(members.size()) + 6);  // + f_deg, x_offset_m, slew, guard, c20, c22 (0 or 1 by meaning)
 }
 
 TEST(ScenarioKeys, EveryKeyOfTheShippedScenariosIsInTheTable) {
@@ -157,7 +167,8 @@ TEST(ScenarioKeys, EveryKeyOfTheShippedScenariosIsInTheTable) {
     for (const auto& entry : std::filesystem::directory_iterator(test::sourceDir() / folder)) {
       if (entry.path().extension() != ".yaml") continue;
       ++files;
-      const std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& map, const std::string& prefix) {
+      const std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& map,
+                                                                                  const std::string& prefix) {
         for (const auto& kv : map) {
           std::string path = prefix + kv.first.as<std::string>();
           if (path.rfind("initial_state.orbit.", 0) == 0) path = "reference." + path.substr(20);
@@ -177,7 +188,8 @@ TEST(ScenarioKeys, EveryKeyOfTheShippedScenariosIsInTheTable) {
 namespace {
 //! The block of scenarios/README.md between `<!-- NAME: begin -->` and `<!-- NAME: end -->`
 //! against `generated`; SRPGNC_REGEN_DOCS=1 rewrites it instead.
-void expectReadmeBlock(const std::string& name, const std::string& generated, const char* file = "scenarios/README.md") {
+void expectReadmeBlock(const std::string& name, const std::string& generated,
+                       const char* file = "scenarios/README.md") {
   const std::filesystem::path readme = test::sourceDir() / file;
   std::string text = readText(readme);
   const std::string begin = "<!-- " + name + ": begin -->\n", end = "<!-- " + name + ": end -->";
@@ -191,7 +203,8 @@ void expectReadmeBlock(const std::string& name, const std::string& generated, co
     std::printf("rewrote the %s block of %s\n", name.c_str(), readme.string().c_str());
     return;
   }
-  EXPECT_EQ(current, generated) << "run SRPGNC_REGEN_DOCS=1 build/bin/test_io --gtest_filter='ScenarioKeys.*:OutputColumns.*' and read the diff";
+  EXPECT_EQ(current, generated)
+      << "run SRPGNC_REGEN_DOCS=1 build/bin/test_io --gtest_filter='ScenarioKeys.*:OutputColumns.*' and read the diff";
 }
 }  // namespace
 

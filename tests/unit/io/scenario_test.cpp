@@ -106,21 +106,25 @@ TEST(Scenario, ValueOutOfRange) {
 
 TEST(Scenario, MissingFiles) {
   std::string msg = errorOf(edited("body: ../bodies/bennu.yaml", "body: ../bodies/vesta.yaml"));
-  EXPECT_NE(msg.find("key 'body': value '../bodies/vesta.yaml' names a file that does not exist"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("key 'body': value '../bodies/vesta.yaml' names a file that does not exist"), std::string::npos)
+      << msg;
   msg = errorOf(edited("file: ../../data/bennu/bennu_radar_16x16.csv", "file: ../../data/bennu/none.csv"));
   EXPECT_NE(msg.find("key 'gravity.file'"), std::string::npos) << msg;
   EXPECT_THROW((void)loadScenario("/nonexistent/scenario.yaml"), InputError);
 }
 
 TEST(Scenario, InconsistentMu) {
-  const std::string msg = errorOf(edited("file: ../../data/bennu/bennu_radar_16x16.csv", "file: ../../data/eros/eros_856_16x16.csv"));
+  const std::string msg =
+      errorOf(edited("file: ../../data/bennu/bennu_radar_16x16.csv", "file: ../../data/eros/eros_856_16x16.csv"));
   EXPECT_NE(msg.find("has mu = 444016"), std::string::npos) << msg;
 }
 
 TEST(Scenario, OrbitThatHitsTheBodyIsAnImpactEvent) {
   // Start 400 m from the centre with 1 cm/s tangential velocity: it falls onto the body.
-  std::string t = edited("initial_state:\n  type: frozen_periapsis_plus_dv   # reference periapsis, then the insertion error\n  dv_ach_mps: [0.0, 0.005, 0.0]",
-                         "initial_state:\n  type: cartesian\n  r_ach_m: [0.0, 0.0, -400.0]\n  v_ach_mps: [0.0, 0.01, 0.0]");
+  std::string t = edited(
+      "initial_state:\n  type: frozen_periapsis_plus_dv   # reference periapsis, then the insertion error\n  "
+      "dv_ach_mps: [0.0, 0.005, 0.0]",
+      "initial_state:\n  type: cartesian\n  r_ach_m: [0.0, 0.0, -400.0]\n  v_ach_mps: [0.0, 0.01, 0.0]");
   t = t.replace(t.find("duration_day: 35"), 16, "duration_day: 2");
   const Scenario sc = parseScenario(t, "impact.yaml", paperDir());
   const sim::SimResult r = sim::simulate(sc.config);
@@ -146,7 +150,8 @@ TEST(Scenario, EscapeRadiusBelowTheStartIsRejected) {
 
 TEST(Scenario, ControllerVariantDefaultsAreTheDocumentedOnes) {
   // The library has no default (configure() fails unset); the YAML fills the documented one.
-  std::string t = edited("  angle_derivative: exact       # sign(sin(x - x_r)): the exact gradient of the angle distance\n", "");
+  std::string t =
+      edited("  angle_derivative: exact       # sign(sin(x - x_r)): the exact gradient of the angle distance\n", "");
   t = t.replace(t.find("  element_origin: centre"), std::string("  element_origin: centre").size(), "");
   const Scenario sc = parseScenario(t, "s2.yaml", paperDir());
   EXPECT_EQ(sc.config.controller.origin, kDefaultElementOrigin);
@@ -161,8 +166,10 @@ TEST(Scenario, ValuesOutsideTheirPhysicalBoundsNameTheirOwnKey) {
     const char* to;
     const char* key;
   } cases[] = {
-      {"sigma_m2_per_kg: 0.013513513513513514", "sigma_m2_per_kg: 1e308", "'spacecraft.sigma_m2_per_kg': value '1e308'"},
-      {"sigma_m2_per_kg: 0.013513513513513514", "sigma_m2_per_kg: 1e-308", "'spacecraft.sigma_m2_per_kg': value '1e-308'"},
+      {"sigma_m2_per_kg: 0.013513513513513514", "sigma_m2_per_kg: 1e308",
+       "'spacecraft.sigma_m2_per_kg': value '1e308'"},
+      {"sigma_m2_per_kg: 0.013513513513513514", "sigma_m2_per_kg: 1e-308",
+       "'spacecraft.sigma_m2_per_kg': value '1e-308'"},
       {"  alpha_max_deg: 15", "  alpha_max_deg: 5e-324", "'spacecraft.alpha_max_deg': value '5e-324'"},
       {"  a_km: 2.0", "  a_km: 1e308", "'reference.a_km': value '1e308'"},
       {"duration_day: 35", "duration_day: 1e308", "'duration_day': value '1e308'"},
@@ -176,10 +183,14 @@ TEST(Scenario, ValuesOutsideTheirPhysicalBoundsNameTheirOwnKey) {
 
 TEST(Scenario, EscapeGuardBelowTheReferenceApoapsisIsRejectedWhereItIsWritten) {
   // Oracle: the reference apoapsis a_r (1 + e_r) = 2.0 km x 1.0707 = 2.1414 km of S2's block.
-  std::string msg = errorOf(edited("  element_origin: centre", "  element_origin: centre\n  escape_guard_apoapsis_km: 2.1"));
+  std::string msg =
+      errorOf(edited("  element_origin: centre", "  element_origin: centre\n  escape_guard_apoapsis_km: 2.1"));
   EXPECT_NE(msg.find("s2.yaml:"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("'controller.escape_guard_apoapsis_km': value '2.1' must be 0 (off) or above the reference apoapsis 2.1414"),
-            std::string::npos)
+  EXPECT_NE(
+      msg.find(
+          "'controller.escape_guard_apoapsis_km': value '2.1' must be 0 (off) or above the reference apoapsis 2.1414"),
+      std::string::npos)
       << msg;
-  EXPECT_EQ(errorOf(edited("  element_origin: centre", "  element_origin: centre\n  escape_guard_apoapsis_km: 2.2")), "(no error)");
+  EXPECT_EQ(errorOf(edited("  element_origin: centre", "  element_origin: centre\n  escape_guard_apoapsis_km: 2.2")),
+            "(no error)");
 }

@@ -93,7 +93,8 @@ TEST(YamlReader, DuplicateKeysSecondDocumentsAndBadBytesAreErrors) {
   EXPECT_NE(msg.find("utf.yaml:1:9: invalid UTF-8 (byte 0xFF)"), std::string::npos) << msg;
   msg = errorOf([] { (void)YamlMap::loadString("name: \"\xc0\xaf\"\n", "overlong.yaml"); });  // overlong '/'
   EXPECT_NE(msg.find("invalid UTF-8"), std::string::npos) << msg;
-  msg = errorOf([] { (void)YamlMap::loadString("a: " + std::string(5000, '[') + std::string(5000, ']') + "\n", "deep.yaml"); });
+  msg = errorOf(
+      [] { (void)YamlMap::loadString("a: " + std::string(5000, '[') + std::string(5000, ']') + "\n", "deep.yaml"); });
   EXPECT_NE(msg.find("nested deeper than 32 levels"), std::string::npos) << msg;
   msg = errorOf([] { (void)YamlMap::loadString("? [1, 2]\n: 3\n", "key.yaml"); });
   EXPECT_NE(msg.find("a key must be a plain name"), std::string::npos) << msg;

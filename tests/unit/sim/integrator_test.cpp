@@ -42,19 +42,19 @@ double distance(const State6& a, const State6& b) {
 //! One method with the bounds its measured errors set (about 10x above them).
 struct Case {
   Method method;
-  double fixedStep;       //!< [s] (rk4 only)
-  double returnBound;     //!< [m] |r - r0| after 3 periods
-  double energyBound;     //!< [-] relative energy drift after 3 periods
-  double reinitBound;     //!< [m] |r - r_Kepler| after 2000 restarts
+  double fixedStep;    //!< [s] (rk4 only)
+  double returnBound;  //!< [m] |r - r0| after 3 periods
+  double energyBound;  //!< [-] relative energy drift after 3 periods
+  double reinitBound;  //!< [m] |r - r_Kepler| after 2000 restarts
 };
 const Case kCases[] = {
     // method                  step   return  energy  restarts       measured (return, energy, restarts)
-    {Method::kCvodeAdams, 0.0, 4e-5, 7e-9, 0.12},      // 4.0e-6 m, 6.8e-10, 1.2e-2 m
-    {Method::kCvodeBdf, 0.0, 2e-2, 7e-7, 0.4},         // 2.2e-3 m, 7.1e-8, 3.9e-2 m
-    {Method::kErkDp54, 0.0, 2e-4, 7e-9, 5e-8},         // 2.0e-5 m, 6.6e-10, 5.1e-9 m
-    {Method::kErkVerner65, 0.0, 3e-4, 1.2e-8, 8e-10},  // 2.9e-5 m, 1.2e-9, 7.5e-11 m
-    {Method::kErkFehlberg78, 0.0, 5e-5, 1.3e-9, 3e-9}, // 4.3e-6 m, 1.3e-10, 2.5e-10 m
-    {Method::kRk4, 30.0, 7e-9, 1e-14, 5e-9},           // 6.3e-10 m, 8.7e-16, 4.7e-10 m
+    {Method::kCvodeAdams, 0.0, 4e-5, 7e-9, 0.12},       // 4.0e-6 m, 6.8e-10, 1.2e-2 m
+    {Method::kCvodeBdf, 0.0, 2e-2, 7e-7, 0.4},          // 2.2e-3 m, 7.1e-8, 3.9e-2 m
+    {Method::kErkDp54, 0.0, 2e-4, 7e-9, 5e-8},          // 2.0e-5 m, 6.6e-10, 5.1e-9 m
+    {Method::kErkVerner65, 0.0, 3e-4, 1.2e-8, 8e-10},   // 2.9e-5 m, 1.2e-9, 7.5e-11 m
+    {Method::kErkFehlberg78, 0.0, 5e-5, 1.3e-9, 3e-9},  // 4.3e-6 m, 1.3e-10, 2.5e-10 m
+    {Method::kRk4, 30.0, 7e-9, 1e-14, 5e-9},            // 6.3e-10 m, 8.7e-16, 4.7e-10 m
 };
 
 IntegratorOptions optionsFor(const Case& c) {
@@ -83,7 +83,8 @@ TEST_P(EveryMethod, TwoBodyReturnsAfterWholePeriods) {
   };
   const double drift = std::abs(energy(y) - energy(y0)) / std::abs(energy(y0));
   std::printf("%s: 3 periods (%.1f d): |r - r0| = %.3e m, energy drift %.2e, rhs evals %ld\n",
-              nameOf(kIntegratorMethodNames, c.method), 3 * period / 86400, distance(y, y0), drift, integ->stats().rhsEvals);
+              nameOf(kIntegratorMethodNames, c.method), 3 * period / 86400, distance(y, y0), drift,
+              integ->stats().rhsEvals);
   EXPECT_LT(distance(y, y0), c.returnBound);
   EXPECT_LT(drift, c.energyBound);
 }
@@ -147,11 +148,13 @@ TEST_P(EveryMethod, FailingRightHandSideIsANamedError) {
   const Case& c = GetParam();
   orbit::OrbitalElements el;
   const State6 y0 = initial(el);
-  const auto integ = makeIntegrator(optionsFor(c), [](double t, const State6& x, State6& dx) {
-    twoBody(t, x, dx);
-    if (t > 1000.0) dx[3] = NAN;  // injected failure
-    return 0;
-  }, 0, {});
+  const auto integ = makeIntegrator(optionsFor(c),
+                                    [](double t, const State6& x, State6& dx) {
+                                      twoBody(t, x, dx);
+                                      if (t > 1000.0) dx[3] = NAN;  // injected failure
+                                      return 0;
+                                    },
+                                    0, {});
   integ->reset(0.0, y0);
   State6 y{};
   double t = 0.0;
@@ -160,14 +163,16 @@ TEST_P(EveryMethod, FailingRightHandSideIsANamedError) {
     FAIL() << "no error";
   } catch (const NumericalError& ex) {
     const bool cvode = c.method == Method::kCvodeAdams || c.method == Method::kCvodeBdf;
-    EXPECT_NE(std::string(ex.what()).find(cvode ? "CVode failed: CV_" : "ERKStepEvolve failed: ARK_"), std::string::npos)
+    EXPECT_NE(std::string(ex.what()).find(cvode ? "CVode failed: CV_" : "ERKStepEvolve failed: ARK_"),
+              std::string::npos)
         << ex.what();
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::ValuesIn(kCases), [](const ::testing::TestParamInfo<Case>& param) {
-  return std::string(nameOf(kIntegratorMethodNames, param.param.method));
-});
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                           return std::string(nameOf(kIntegratorMethodNames, param.param.method));
+                         });
 
 TEST(Integrators, TooFewStepsIsExitCode3FromTheCli) {
   for (const std::string method : {"cvode_adams", "erk_dp54"}) {
@@ -182,7 +187,8 @@ TEST(Integrators, TooFewStepsIsExitCode3FromTheCli) {
     const auto path = std::filesystem::temp_directory_path() / ("srpgnc_fail_" + method + ".yaml");
     std::ofstream(path) << text;
     const auto outDir = std::filesystem::temp_directory_path() / ("srpgnc_fail_run_" + method);
-    const std::string cmd = std::string(SRPGNC_CLI) + " run " + path.string() + " --out " + outDir.string() + " --quiet 2>&1";
+    const std::string cmd =
+        std::string(SRPGNC_CLI) + " run " + path.string() + " --out " + outDir.string() + " --quiet 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");
     std::string output;
     char buf[512];
@@ -246,13 +252,15 @@ TEST(Integrators, EveryFixedStepPathHasItsOrder) {
     int order;
     double h;  //!< [s] coarse step: errors far above rounding at h/2
   };
-  const OrderCase cases[] = {{Method::kRk4, 4, 0.2}, {Method::kErkDp54, 5, 0.4}, {Method::kErkVerner65, 6, 0.5},
+  const OrderCase cases[] = {{Method::kRk4, 4, 0.2},
+                             {Method::kErkDp54, 5, 0.4},
+                             {Method::kErkVerner65, 6, 0.5},
                              {Method::kErkFehlberg78, 8, 0.8}};
   for (const OrderCase& c : cases) {
     const double coarse = fixedStepError(c.method, c.h, 40.0), fine = fixedStepError(c.method, 0.5 * c.h, 40.0);
     const double ratio = coarse / fine, needed = 0.75 * std::pow(2.0, c.order);
-    std::printf("%s: h %.2f error %.3e, h/2 %.3e, ratio %.1f (order %d: >= %.0f)\n", nameOf(kIntegratorMethodNames, c.method),
-                c.h, coarse, fine, ratio, c.order, needed);
+    std::printf("%s: h %.2f error %.3e, h/2 %.3e, ratio %.1f (order %d: >= %.0f)\n",
+                nameOf(kIntegratorMethodNames, c.method), c.h, coarse, fine, ratio, c.order, needed);
     EXPECT_GE(ratio, needed) << nameOf(kIntegratorMethodNames, c.method);
     EXPECT_GT(fine, 1e-13) << "rounding floor reached: the ratio says nothing";
   }

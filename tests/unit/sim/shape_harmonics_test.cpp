@@ -108,7 +108,8 @@ TEST(ShapeHarmonics, SeriesMatchesThePolyhedronOutsideTheBrillouinSphere) {
   ASSERT_TRUE(sh.configure(c).ok());
   PolyhedronModel model;
   ASSERT_EQ(model.build(m.vertices, m.faces, 4.0).status, Status::kOk);
-  for (const Vec3& dir : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 1, 1).normalized(), Vec3(-1, 2, -0.5).normalized()}) {
+  for (const Vec3& dir :
+       {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 1, 1).normalized(), Vec3(-1, 2, -0.5).normalized()}) {
     const Vec3 r = mp.centroid + 600.0 * dir;  // 2 R
     Vec3 a;
     ASSERT_EQ(sh.acceleration(r - mp.centroid, a), Status::kOk);
@@ -123,10 +124,13 @@ TEST(ShapeHarmonics, RuntimeDegreeAboveTheCapacityIsAStatusNotAnOverflow) {
   const test::TestMesh m = test::cube(100.0);
   ShCoefficients<4> c;
   c.mu = 123.0;
-  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), 5, 200.0, 4.0, c), Status::kInvalidParameter);
+  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), 5, 200.0, 4.0, c),
+            Status::kInvalidParameter);
   EXPECT_EQ(c.mu, 123.0);
-  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), -1, 200.0, 4.0, c), Status::kInvalidParameter);
-  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), 4, 0.0, 4.0, c), Status::kInvalidParameter);
+  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), -1, 200.0, 4.0, c),
+            Status::kInvalidParameter);
+  EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), 4, 0.0, 4.0, c),
+            Status::kInvalidParameter);
   EXPECT_EQ(shCoefficientsFromPolyhedron<4>(m.vertices, m.faces, Vec3::Zero(), 4, 200.0, 4.0, c), Status::kOk);
   EXPECT_NEAR(c.c(0, 0), 1.0, 1e-14);  // and a valid call still gives Cbar00 = 1
 }

@@ -128,17 +128,20 @@ TEST(Simulate, ConfigurationErrorsNameTheField) {
     }
     return "(no error)";
   };
-  EXPECT_NE(message([](SimConfig& c) { c.controller.origin = control::ElementOrigin::kUnset; }).find("controller.origin"),
-            std::string::npos);
+  EXPECT_NE(
+      message([](SimConfig& c) { c.controller.origin = control::ElementOrigin::kUnset; }).find("controller.origin"),
+      std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.duration = NAN; }).find("duration"), std::string::npos);
-  EXPECT_NE(message([](SimConfig& c) { c.r0_ACH = Vec3(100.0, 0.0, 0.0); }).find("starts inside the body"), std::string::npos);
+  EXPECT_NE(message([](SimConfig& c) { c.r0_ACH = Vec3(100.0, 0.0, 0.0); }).find("starts inside the body"),
+            std::string::npos);
   EXPECT_NE(message([](SimConfig& c) {
               c.truth.gravity = GravityModel::kSphericalHarmonics;
               c.truth.field.mu = 4.0;
               c.truth.field.radius = 300.0;
             }).find("below the field's reference radius"),
             std::string::npos);
-  EXPECT_NE(message([](SimConfig& c) { c.truth.gravity = GravityModel::kPolyhedron; }).find("truth.polyhedron"), std::string::npos);
+  EXPECT_NE(message([](SimConfig& c) { c.truth.gravity = GravityModel::kPolyhedron; }).find("truth.polyhedron"),
+            std::string::npos);
   // A body that reaches beyond the impact sphere (found by the fuzzer: a vertex 2e12 m out).
   EXPECT_NE(message([](SimConfig& c) {
               const test::TestMesh cube = test::cube(400.0);  // corners 693 m out, impact radius 290 m
@@ -212,7 +215,8 @@ TEST(TruthDynamics, SlewFollowsTheGreatCircleAtTheRateLimit) {
   // A new command mid-slew starts from where the panel is.
   dyn.hold(200.0, a1, b1);
   dyn.attitudeAt(200.0, alpha, beta);
-  EXPECT_NEAR(std::acos(std::clamp(srp::panelNormalACH(alpha, beta).dot(n1), -1.0, 1.0)), c.truth.maxSlewRate * 100.0, 1e-9);
+  EXPECT_NEAR(std::acos(std::clamp(srp::panelNormalACH(alpha, beta).dot(n1), -1.0, 1.0)), c.truth.maxSlewRate * 100.0,
+              1e-9);
   // The SRP force follows the slewing normal.
   const TimeTerms& terms = dyn.at(250.0);
   dyn.attitudeAt(250.0, alpha, beta);

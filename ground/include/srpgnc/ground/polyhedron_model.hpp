@@ -35,7 +35,7 @@ class PolyhedronModel {
 
   //! The flight-core evaluator over this model's tables (configured by build()).
   [[nodiscard]] const gravity::PolyhedronGravity& gravity() const noexcept { return gravity_; }
-  [[nodiscard]] double volume() const noexcept { return volume_; }    //!< [m^3]
+  [[nodiscard]] double volume() const noexcept { return volume_; }           //!< [m^3]
   [[nodiscard]] const Vec3& centroid() const noexcept { return centroid_; }  //!< [m] mesh frame
   [[nodiscard]] std::size_t faceCount() const noexcept { return faces_.size(); }
   //! [m] largest distance of a vertex from the mesh origin (the circumscribing radius).

@@ -19,9 +19,9 @@ using gravity::ShCoefficients;
 using gravity::shNormalization;
 
 struct MassProperties {
-  double volume = 0.0;                  //!< [m^3]
-  Vec3 centroid = Vec3::Zero();         //!< [m] centre of mass (constant density)
-  Mat3 inertiaPerMass = Mat3::Zero();   //!< [m^2] inertia tensor about the centroid divided by the mass
+  double volume = 0.0;                 //!< [m^3]
+  Vec3 centroid = Vec3::Zero();        //!< [m] centre of mass (constant density)
+  Mat3 inertiaPerMass = Mat3::Zero();  //!< [m^2] inertia tensor about the centroid divided by the mass
 };
 
 //! Volume, centroid and inertia of a closed outward-oriented mesh (exact for the polyhedron).

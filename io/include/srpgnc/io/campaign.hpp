@@ -26,9 +26,9 @@ class CaseRng {
  public:
   CaseRng(std::uint64_t seed, long index) noexcept;
   [[nodiscard]] std::uint64_t next() noexcept;
-  [[nodiscard]] double uniform() noexcept;                 //!< [0, 1)
-  [[nodiscard]] double normal() noexcept;                  //!< N(0, 1)
-  [[nodiscard]] Vec3 isotropic() noexcept;                 //!< unit vector, uniform on the sphere
+  [[nodiscard]] double uniform() noexcept;  //!< [0, 1)
+  [[nodiscard]] double normal() noexcept;   //!< N(0, 1)
+  [[nodiscard]] Vec3 isotropic() noexcept;  //!< unit vector, uniform on the sphere
 
  private:
   std::uint64_t state_;
@@ -44,43 +44,44 @@ struct Distribution {
 };
 
 enum class KeepTrajectories { kNone, kFailures, kAll };
-inline constexpr std::array<EnumName<KeepTrajectories>, 3> kKeepTrajectoriesNames{{
-    {KeepTrajectories::kNone, "none"}, {KeepTrajectories::kFailures, "failures"}, {KeepTrajectories::kAll, "all"}}};
+inline constexpr std::array<EnumName<KeepTrajectories>, 3> kKeepTrajectoriesNames{
+    {{KeepTrajectories::kNone, "none"}, {KeepTrajectories::kFailures, "failures"}, {KeepTrajectories::kAll, "all"}}};
 
 //! What became of a case. kInvalidDraw: the draws made a scenario the reader refuses (its
 //! message names the key and value), counted apart from numerical failures.
 enum class CaseOutcome { kConverged, kBoundNotConverged, kEscape, kImpact, kNumericalFailure, kInvalidDraw };
-inline constexpr std::array<EnumName<CaseOutcome>, 6> kCaseOutcomeNames{{{CaseOutcome::kConverged, "converged"},
-                                                                        {CaseOutcome::kBoundNotConverged, "bound_not_converged"},
-                                                                        {CaseOutcome::kEscape, "escape"},
-                                                                        {CaseOutcome::kImpact, "impact"},
-                                                                        {CaseOutcome::kNumericalFailure, "numerical_failure"},
-                                                                        {CaseOutcome::kInvalidDraw, "invalid_draw"}}};
+inline constexpr std::array<EnumName<CaseOutcome>, 6> kCaseOutcomeNames{
+    {{CaseOutcome::kConverged, "converged"},
+     {CaseOutcome::kBoundNotConverged, "bound_not_converged"},
+     {CaseOutcome::kEscape, "escape"},
+     {CaseOutcome::kImpact, "impact"},
+     {CaseOutcome::kNumericalFailure, "numerical_failure"},
+     {CaseOutcome::kInvalidDraw, "invalid_draw"}}};
 
 struct CampaignSpec {
   std::string name;
-  std::string file;                 //!< the campaign file
-  std::string yamlText;             //!< the campaign file's bytes as they were read (campaign.json echoes them)
+  std::string file;      //!< the campaign file
+  std::string yamlText;  //!< the campaign file's bytes as they were read (campaign.json echoes them)
   //! What defines the cases, as (name, SHA-256) pairs: the program version, the campaign file as
   //! read, the base scenario and every file it reads. The journal's first line records them.
   std::vector<std::pair<std::string, std::string>> inputDigests;
-  std::string baseFile;             //!< the base scenario file
-  YAML::Node baseTree;              //!< its document, file paths made absolute
-  Scenario nominal;                 //!< the base scenario as loaded (nominal values)
+  std::string baseFile;  //!< the base scenario file
+  YAML::Node baseTree;   //!< its document, file paths made absolute
+  Scenario nominal;      //!< the base scenario as loaded (nominal values)
   long cases = 0;
   std::uint64_t seed = 0;
   KeepTrajectories keep = KeepTrajectories::kNone;
   // Dispersions (absent: the base scenario's value).
-  std::optional<Distribution> dvMagnitude_mmps;       //!< insertion error magnitude [mm/s]
+  std::optional<Distribution> dvMagnitude_mmps;  //!< insertion error magnitude [mm/s]
   enum class Direction { kIsotropic, kPerAxis } dvDirection = Direction::kIsotropic;
-  Vec3 dvAxisSigma_mmps = Vec3::Zero();               //!< per-axis normal insertion error [mm/s] (kPerAxis)
-  double positionSigma_m = 0.0;                       //!< [m] per-axis normal insertion position error
+  Vec3 dvAxisSigma_mmps = Vec3::Zero();  //!< per-axis normal insertion error [mm/s] (kPerAxis)
+  double positionSigma_m = 0.0;          //!< [m] per-axis normal insertion position error
   std::optional<Distribution> sigmaScale, rho, s, epsFront, epsBack, muScale, c20Scale, c22Scale;
-  YAML::Node truthGravity;                            //!< a different truth gravity block (or null)
+  YAML::Node truthGravity;  //!< a different truth gravity block (or null)
   double navPositionSigma_m = 0.0, navVelocitySigma_mps = 0.0;
   double navPositionBiasSigma_m = 0.0, navVelocityBiasSigma_mps = 0.0;
   double pointingSigma_deg = 0.0, pointingBiasSigma_deg = 0.0;
-  std::optional<Distribution> epochOffset_day;        //!< drawn in whole seconds
+  std::optional<Distribution> epochOffset_day;  //!< drawn in whole seconds
   std::optional<Distribution> controlPeriod_s;
 };
 
@@ -107,23 +108,24 @@ struct CaseResult {
   double tConverged_day = -1.0;  //!< < 0: not converged
   Vec5 finalMeanErrors = Vec5::Constant(std::nan(""));
   double rMin = 0.0, rMax = 0.0, alphaAtLimit = 0.0, wall = 0.0;
-  std::string message;           //!< the failure, for numerical failures and exceptions
+  std::string message;  //!< the failure, for numerical failures and exceptions
 };
 
 //! Run case K (no file written unless `trajectoryPath` is set: the case's trajectory.csv). Any
 //! failure of the case is its outcome (a row with the message), except an OutputError writing
 //! the trajectory, which is thrown: an output error never changes a case's outcome.
-[[nodiscard]] CaseResult runCase(const CampaignSpec& spec, long k, ScenarioFiles& files, const std::string& trajectoryPath = "");
+[[nodiscard]] CaseResult runCase(const CampaignSpec& spec, long k, ScenarioFiles& files,
+                                 const std::string& trajectoryPath = "");
 
 //! A number column of cases.csv after `outcome`, described once: caseRow, casesHeader, the
 //! Python arrays (srpgnc.campaign) and docs/campaigns.md take them from caseNumberColumns().
 //! Before them: `case`, the drawn values, `outcome`; after them: `message`.
 struct CaseColumn {
-  std::string_view name;     //!< header
-  std::string_view unit;     //!< "day", "m", "-", ...
-  std::string_view meaning;  //!< one line
+  std::string_view name;                         //!< header
+  std::string_view unit;                         //!< "day", "m", "-", ...
+  std::string_view meaning;                      //!< one line
   double (*value)(const CaseResult&) = nullptr;  //!< NaN: an empty cell
-  int decimals = -1;         //!< -1: shortest round-trip form; else fixed decimals (wall_s)
+  int decimals = -1;                             //!< -1: shortest round-trip form; else fixed decimals (wall_s)
 };
 [[nodiscard]] std::span<const CaseColumn> caseNumberColumns() noexcept;
 //! The cases.csv column table of docs/campaigns.md, generated from caseNumberColumns().
@@ -148,8 +150,8 @@ struct CaseColumn {
                                                       std::vector<std::string>& damaged);
 
 //! campaign.json from the results (sorted by K), wall time and worker count.
-[[nodiscard]] std::string campaignJson(const CampaignSpec& spec, const std::vector<CaseResult>& results, double wallSeconds,
-                                       int workers);
+[[nodiscard]] std::string campaignJson(const CampaignSpec& spec, const std::vector<CaseResult>& results,
+                                       double wallSeconds, int workers);
 
 //! Wilson score interval (95 %) of k successes in n trials.
 void wilsonInterval(long k, long n, double& lo, double& hi) noexcept;

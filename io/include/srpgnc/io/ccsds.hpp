@@ -40,7 +40,7 @@ class CcsdsWriter final : public sim::SimObserver {
   bool oem_, aem_;
   ephemeris::HeliocentricOrbit orbit_;
   Mat3 dcmEmeN_;
-  std::string oemData_, aemData_;  //!< data lines; the metadata (start and stop times) needs the last row
+  std::string oemData_, aemData_;      //!< data lines; the metadata (start and stop times) needs the last row
   double tFirst_ = 0.0, tLast_ = 0.0;  //!< [s] first and last sample (OEM)
   long samples_ = 0;
   //! The AEM's rows: the quaternion of the last row (its sign kept continuous), and a knot held

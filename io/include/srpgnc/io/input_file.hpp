@@ -12,8 +12,8 @@ namespace srpgnc::io {
 //! [bytes] the longest line of any input file (the shipped files' longest is under 200).
 inline constexpr std::size_t kMaxLineBytes = 1u << 20;
 //! [bytes] limits per kind of file.
-inline constexpr std::size_t kMaxCoefficientFileBytes = 16u << 20;   //!< a degree-16 file is ~10 KB
-inline constexpr std::size_t kMaxMeshFileBytes = 512u << 20;         //!< millions of facets
+inline constexpr std::size_t kMaxCoefficientFileBytes = 16u << 20;     //!< a degree-16 file is ~10 KB
+inline constexpr std::size_t kMaxMeshFileBytes = 512u << 20;           //!< millions of facets
 inline constexpr std::size_t kMaxJournalBytes = std::size_t{1} << 30;  //!< ~3 million cases
 
 //! Why `path` cannot be read as an input file ("does not exist", "is a FIFO, not a regular

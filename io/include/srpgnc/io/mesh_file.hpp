@@ -15,12 +15,12 @@ namespace srpgnc::io {
 inline constexpr double kMaxMeshElements = 2.0e7;
 
 struct Mesh {
-  std::vector<Vec3> vertices;          //!< [m]
-  std::vector<gravity::Face> faces;    //!< 0-based
+  std::vector<Vec3> vertices;        //!< [m]
+  std::vector<gravity::Face> faces;  //!< 0-based
   std::string file;
-  std::string format;                  //!< "obj", "tab" or "counts"
-  std::size_t mergedVertices = 0;      //!< duplicates merged by coordinate
-  std::size_t unusedVertices = 0;      //!< vertices no face refers to (dropped)
+  std::string format;              //!< "obj", "tab" or "counts"
+  std::size_t mergedVertices = 0;  //!< duplicates merged by coordinate
+  std::size_t unusedVertices = 0;  //!< vertices no face refers to (dropped)
 };
 
 //! Read, merge seam duplicates, drop unused vertices, check (closed, consistently oriented,

@@ -16,12 +16,12 @@ namespace srpgnc::io {
 //! One column of trajectory.csv, described once: the writer, the Python arrays, the golden test
 //! and the column reference of scenarios/README.md all take it from trajectoryColumnTable().
 struct TrajectoryColumn {
-  std::string_view name;                        //!< CSV header
-  std::string_view unit;                        //!< "m", "rad", "-", ...
-  std::string_view meaning;                     //!< one line
-  double (*value)(const sim::Sample&) = nullptr;       //!< a number column
-  const char* (*text)(const sim::Sample&) = nullptr;   //!< or a text column (after the numbers)
-  double goldenAbs = 0.0;  //!< golden-file tolerance [unit], or
+  std::string_view name;                              //!< CSV header
+  std::string_view unit;                              //!< "m", "rad", "-", ...
+  std::string_view meaning;                           //!< one line
+  double (*value)(const sim::Sample&) = nullptr;      //!< a number column
+  const char* (*text)(const sim::Sample&) = nullptr;  //!< or a text column (after the numbers)
+  double goldenAbs = 0.0;                             //!< golden-file tolerance [unit], or
   double goldenRel = 0.0;  //!< relative to the column's largest magnitude (signals spanning decades)
 };
 //! Every column in file order: the numbers, then kTrajectoryTextColumns of text.

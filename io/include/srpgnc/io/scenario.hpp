@@ -17,11 +17,11 @@
 namespace srpgnc::io {
 
 enum class ImpactRadius { kCircumscribing, kMean };
-inline constexpr std::array<EnumName<ImpactRadius>, 2> kImpactRadiusNames{{{ImpactRadius::kCircumscribing, "circumscribing"},
-                                                                           {ImpactRadius::kMean, "mean"}}};
+inline constexpr std::array<EnumName<ImpactRadius>, 2> kImpactRadiusNames{
+    {{ImpactRadius::kCircumscribing, "circumscribing"}, {ImpactRadius::kMean, "mean"}}};
 enum class ControllerKind { kNone, kConstant, kQlaw };
-inline constexpr std::array<EnumName<ControllerKind>, 3> kControllerKindNames{{
-    {ControllerKind::kNone, "none"}, {ControllerKind::kConstant, "constant"}, {ControllerKind::kQlaw, "qlaw"}}};
+inline constexpr std::array<EnumName<ControllerKind>, 3> kControllerKindNames{
+    {{ControllerKind::kNone, "none"}, {ControllerKind::kConstant, "constant"}, {ControllerKind::kQlaw, "qlaw"}}};
 
 //! YAML defaults of the controller variant (the library has none): the variant the capture
 //! study in docs/control.md supports best.
@@ -30,28 +30,28 @@ inline constexpr control::AngleDistanceDerivative kDefaultAngleDerivative = cont
 
 //! An orbit given as a frozen terminator design (Eqs. 21-22) or as explicit elements.
 struct OrbitSpec {
-  bool frozen = true;                       //!< frozen terminator design (else explicit elements)
-  double a = 0.0;                           //!< [m] about the orbit's origin
-  std::optional<double> eccentricity;       //!< tabulated e (frozen); absent: Eq. 21
+  bool frozen = true;                  //!< frozen terminator design (else explicit elements)
+  double a = 0.0;                      //!< [m] about the orbit's origin
+  std::optional<double> eccentricity;  //!< tabulated e (frozen); absent: Eq. 21
   control::FrozenEccentricityForm form = control::FrozenEccentricityForm::kPaperMatching;
-  orbit::OrbitalElements elements{};        //!< explicit elements (ACH axes)
-  double xOffset = 0.0;                     //!< [m] explicit origin offset (explicit elements only)
+  orbit::OrbitalElements elements{};  //!< explicit elements (ACH axes)
+  double xOffset = 0.0;               //!< [m] explicit origin offset (explicit elements only)
 };
 
 struct Scenario {
   std::string name;
-  std::string file;                         //!< where it was read from ("(embedded)" for the default)
+  std::string file;  //!< where it was read from ("(embedded)" for the default)
   std::string description;
   BodyDescription body;
-  std::string gravityFile;                  //!< coefficient file or shape model (resolved path), "" for point mass
+  std::string gravityFile;  //!< coefficient file or shape model (resolved path), "" for point mass
   int gravityDegree = 0;
   ImpactRadius impactRadius = ImpactRadius::kCircumscribing;
   ControllerKind controller = ControllerKind::kQlaw;
-  OrbitSpec reference;                      //!< the target orbit as written
-  double referenceEq21E = 0.0;              //!< [-] e_r of Eq. 21 (for the record when e is tabulated)
-  bool writeOem = false;                    //!< output.oem: trajectory.oem (CCSDS OEM, io/ccsds.hpp)
-  bool writeAem = false;                    //!< output.aem: attitude.aem (CCSDS AEM)
-  sim::SimConfig config;                    //!< what simulate() runs
+  OrbitSpec reference;          //!< the target orbit as written
+  double referenceEq21E = 0.0;  //!< [-] e_r of Eq. 21 (for the record when e is tabulated)
+  bool writeOem = false;        //!< output.oem: trajectory.oem (CCSDS OEM, io/ccsds.hpp)
+  bool writeAem = false;        //!< output.aem: attitude.aem (CCSDS AEM)
+  sim::SimConfig config;        //!< what simulate() runs
 };
 
 //! Files a scenario refers to, read once and shared by the scenarios built with this cache
@@ -61,7 +61,8 @@ class ScenarioFiles {
   [[nodiscard]] BodyDescription body(const std::string& path);
   [[nodiscard]] gravity::ShCoefficients<kMaxGravityDegree> field(const std::string& path, int degree);
   //! The polyhedron of a shape file, centred on its centre of mass; throws InputError naming `where`.
-  [[nodiscard]] std::shared_ptr<const ground::PolyhedronModel> polyhedron(const std::string& path, double mu, const std::string& where);
+  [[nodiscard]] std::shared_ptr<const ground::PolyhedronModel> polyhedron(const std::string& path, double mu,
+                                                                          const std::string& where);
 
  private:
   std::mutex mutex_;

@@ -15,9 +15,9 @@
 namespace srpgnc::io {
 
 struct KeySpec {
-  std::string_view path;           //!< "spacecraft.rho"; the keys of an orbit map are under "reference."
-  std::string_view unit;           //!< unit in the file: "-", "m", "km", "deg", ...; "bool", "path", "map", "choice", "list"
-  double toSi = 1.0;               //!< [SI per file unit] the member's value is toSi * the file's
+  std::string_view path;  //!< "spacecraft.rho"; the keys of an orbit map are under "reference."
+  std::string_view unit;  //!< unit in the file: "-", "m", "km", "deg", ...; "bool", "path", "map", "choice", "list"
+  double toSi = 1.0;      //!< [SI per file unit] the member's value is toSi * the file's
   std::optional<Range> range;      //!< admissible file values of a number or of each number of a list
   std::optional<double> fallback;  //!< [file unit] the value of an absent number; none: required
   std::string_view presence;       //!< how the reference states requirement or default ("required", "0 (off)")

@@ -20,9 +20,9 @@ inline constexpr double kMinReferenceRadius = 1.0;
 inline constexpr double kMaxReferenceRadius = 1.0e6;
 
 struct ShFile {
-  ShCoefficients16 coefficients;             //!< truncated to the requested degree
-  int fileDegree = 0;                        //!< degree stored in the file
-  std::map<std::string, std::string> header; //!< every header entry, for provenance
+  ShCoefficients16 coefficients;              //!< truncated to the requested degree
+  int fileDegree = 0;                         //!< degree stored in the file
+  std::map<std::string, std::string> header;  //!< every header entry, for provenance
 };
 
 //! Write `c` with the given extra header entries (in the order of the map).

@@ -13,9 +13,9 @@ namespace srpgnc::io {
 
 struct ShapeField {
   Mesh mesh;
-  ground::MassProperties mass;       //!< about the mesh origin
-  double maxVertexRadius = 0.0;       //!< [m] about the centre of mass
-  ShCoefficients16 coefficients;      //!< about the centre of mass, mesh axes
+  ground::MassProperties mass;    //!< about the mesh origin
+  double maxVertexRadius = 0.0;   //!< [m] about the centre of mass
+  ShCoefficients16 coefficients;  //!< about the centre of mass, mesh axes
   std::map<std::string, std::string> header;
 };
 

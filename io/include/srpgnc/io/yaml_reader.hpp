@@ -62,7 +62,9 @@ class YamlMap {
   //! Parse a string (embedded scenarios, tests); `name` stands for the file in messages.
   [[nodiscard]] static YamlMap loadString(const std::string& text, const std::string& name);
   //! A map over an already checked document (campaign cases edit the base scenario's tree).
-  [[nodiscard]] static YamlMap fromNode(YAML::Node node, const std::string& name) { return YamlMap(std::move(node), name, ""); }
+  [[nodiscard]] static YamlMap fromNode(YAML::Node node, const std::string& name) {
+    return YamlMap(std::move(node), name, "");
+  }
   [[nodiscard]] const YAML::Node& node() const noexcept { return node_; }
 
   [[nodiscard]] bool has(const std::string& key);

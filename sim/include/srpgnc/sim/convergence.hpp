@@ -19,12 +19,12 @@ inline constexpr double kStrictDa = 10.0;
 inline constexpr double kStrictDe = 0.005;
 
 struct Convergence {
-  double period = 0.0;           //!< [s] the reference orbit period the windows span
+  double period = 0.0;  //!< [s] the reference orbit period the windows span
   bool converged = false;
-  double tConverged = 0.0;       //!< [s] start of the first window
-  double tConfirmed = 0.0;       //!< [s] tConverged + 2 periods: when the criterion is known to hold
+  double tConverged = 0.0;  //!< [s] start of the first window
+  double tConfirmed = 0.0;  //!< [s] tConverged + 2 periods: when the criterion is known to hold
   bool strictConverged = false;
-  double tStrictConverged = 0.0; //!< [s]
+  double tStrictConverged = 0.0;  //!< [s]
   bool finalMeanAvailable = false;
   //! [m, -, rad, rad, rad] mean over the last orbit of the wrapped errors of (a, e, i, omega, raan).
   Vec5 finalMeanErrors = Vec5::Zero();
@@ -49,8 +49,8 @@ class ConvergenceMonitor {
   void judge(Criterion& c, double t, double meanA, double meanE, bool& ok, double& tStart) const;
 
   Vec5 xRef_;
-  std::size_t window_ = 0;          //!< samples per orbit
-  std::vector<Vec5> ring_;          //!< the last window's errors
+  std::size_t window_ = 0;  //!< samples per orbit
+  std::vector<Vec5> ring_;  //!< the last window's errors
   std::size_t next_ = 0, filled_ = 0;
   Vec5 sum_ = Vec5::Zero();
   Criterion loose_{kConvergedDa, kConvergedDe}, strict_{kStrictDa, kStrictDe};

@@ -10,13 +10,13 @@
 namespace srpgnc::sim {
 
 enum class EventKind { kImpact, kEscapeRadius, kEscapeEnergy, kNumericalFailure, kNonFiniteState, kStopped };
-inline constexpr std::array<EnumName<EventKind>, 6> kEventKindNames{{
-    {EventKind::kImpact, "impact"},
-    {EventKind::kEscapeRadius, "escape_radius"},
-    {EventKind::kEscapeEnergy, "escape_energy"},
-    {EventKind::kNumericalFailure, "numerical_failure"},
-    {EventKind::kNonFiniteState, "non_finite_state"},
-    {EventKind::kStopped, "stopped"}}};
+inline constexpr std::array<EnumName<EventKind>, 6> kEventKindNames{
+    {{EventKind::kImpact, "impact"},
+     {EventKind::kEscapeRadius, "escape_radius"},
+     {EventKind::kEscapeEnergy, "escape_energy"},
+     {EventKind::kNumericalFailure, "numerical_failure"},
+     {EventKind::kNonFiniteState, "non_finite_state"},
+     {EventKind::kStopped, "stopped"}}};
 [[nodiscard]] inline const char* toString(EventKind kind) noexcept { return nameOf(kEventKindNames, kind); }
 
 struct Event {
@@ -35,7 +35,8 @@ class EventFunctions {
   [[nodiscard]] EventKind kind(int root) const noexcept { return kKinds[static_cast<std::size_t>(root)]; }
 
  private:
-  static constexpr std::array<EventKind, 3> kKinds{EventKind::kImpact, EventKind::kEscapeRadius, EventKind::kEscapeEnergy};
+  static constexpr std::array<EventKind, 3> kKinds{EventKind::kImpact, EventKind::kEscapeRadius,
+                                                   EventKind::kEscapeEnergy};
   EventConfig config_;
   double mu_;
   int count_;

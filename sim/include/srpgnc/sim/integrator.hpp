@@ -30,11 +30,11 @@ struct IntegratorOptions {
     kRk4,            //!< classical 4th-order Runge-Kutta with a fixed step (studies)
   };
   Method method = Method::kErkDp54;  //!< the work-precision study's choice (docs/runner.md)
-  double rtol = 1e-10;             //!< [-] relative tolerance (adaptive methods)
-  double atolPosition = 1e-7;      //!< [m] absolute tolerance of the position components
-  double atolVelocity = 1e-12;     //!< [m/s] absolute tolerance of the velocity components
-  double fixedStep = 0.0;          //!< [s] > 0: fixed steps for the ERK methods (required by kRk4)
-  long maxSteps = 100000;          //!< maximum internal steps per advance()
+  double rtol = 1e-10;               //!< [-] relative tolerance (adaptive methods)
+  double atolPosition = 1e-7;        //!< [m] absolute tolerance of the position components
+  double atolVelocity = 1e-12;       //!< [m/s] absolute tolerance of the velocity components
+  double fixedStep = 0.0;            //!< [s] > 0: fixed steps for the ERK methods (required by kRk4)
+  long maxSteps = 100000;            //!< maximum internal steps per advance()
   //! [-] largest step growth factor in the first steps after a (re)start. CVODE's default, 10,
   //! overshoots after each control-update restart (in S2 every fourth step failed its error
   //! test); 3 removes those failures and 21 % of the right-hand-side evaluations.
@@ -58,13 +58,13 @@ struct IntegratorStats {
 };
 
 //! Stable names of the integration methods (YAML values and summary.json).
-inline constexpr std::array<EnumName<IntegratorOptions::Method>, 6> kIntegratorMethodNames{{
-    {IntegratorOptions::Method::kCvodeAdams, "cvode_adams"},
-    {IntegratorOptions::Method::kCvodeBdf, "cvode_bdf"},
-    {IntegratorOptions::Method::kErkDp54, "erk_dp54"},
-    {IntegratorOptions::Method::kErkVerner65, "erk_verner65"},
-    {IntegratorOptions::Method::kErkFehlberg78, "erk_fehlberg78"},
-    {IntegratorOptions::Method::kRk4, "rk4"}}};
+inline constexpr std::array<EnumName<IntegratorOptions::Method>, 6> kIntegratorMethodNames{
+    {{IntegratorOptions::Method::kCvodeAdams, "cvode_adams"},
+     {IntegratorOptions::Method::kCvodeBdf, "cvode_bdf"},
+     {IntegratorOptions::Method::kErkDp54, "erk_dp54"},
+     {IntegratorOptions::Method::kErkVerner65, "erk_verner65"},
+     {IntegratorOptions::Method::kErkFehlberg78, "erk_fehlberg78"},
+     {IntegratorOptions::Method::kRk4, "rk4"}}};
 
 //! One integrator of a 6-state first-order system.
 class Integrator {
@@ -91,7 +91,7 @@ class Integrator {
 };
 
 //! The integrator of options.method.
-[[nodiscard]] std::unique_ptr<Integrator> makeIntegrator(const IntegratorOptions& options, Integrator::Rhs rhs, int nRoots,
-                                                         Integrator::Roots roots);
+[[nodiscard]] std::unique_ptr<Integrator> makeIntegrator(const IntegratorOptions& options, Integrator::Rhs rhs,
+                                                         int nRoots, Integrator::Roots roots);
 
 }  // namespace srpgnc::sim

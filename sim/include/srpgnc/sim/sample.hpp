@@ -6,23 +6,24 @@
 namespace srpgnc::sim {
 
 struct Sample {
-  double t = 0.0;                          //!< [s] since the epoch
-  Vec3 r_SA_ACH = Vec3::Zero();            //!< [m] about the centre
-  Vec3 v_SA_ACH = Vec3::Zero();            //!< [m/s] inertial velocity, ACH axes
-  orbit::OrbitalElements elements{};       //!< about the controller's origin (its own signals)
+  double t = 0.0;                     //!< [s] since the epoch
+  Vec3 r_SA_ACH = Vec3::Zero();       //!< [m] about the centre
+  Vec3 v_SA_ACH = Vec3::Zero();       //!< [m/s] inertial velocity, ACH axes
+  orbit::OrbitalElements elements{};  //!< about the controller's origin (its own signals)
   Status elementsStatus = Status::kOk;
   //! About the reference orbit's own origin r - x_offset x_ACH: what convergence is judged on.
   orbit::OrbitalElements elementsRef{};
   Status elementsRefStatus = Status::kOk;
-  double alpha = 0.0, beta = 0.0;          //!< [rad] command in force
+  double alpha = 0.0, beta = 0.0;              //!< [rad] command in force
   double alphaActual = 0.0, betaActual = 0.0;  //!< [rad] the panel's attitude (differs while slewing)
-  Vec3 chi_ACH = Vec3::Zero();             //!< chi the command in force was computed from
-  double V = 0.0;                          //!< Lyapunov function at the row's state (0 when singular)
-  double vDotControl = 0.0;                //!< [V/s] control part of dV/dt at the row's state, command in force (0 in the escape guard)
-  Status controllerStatus = Status::kOk;   //!< controller status at the row's state
-  double dSun = 0.0;                       //!< [m]
-  double g0 = 0.0;                         //!< [m/s^2]
-  double energy = 0.0;                     //!< [m^2/s^2] osculating two-body energy about the centre
+  Vec3 chi_ACH = Vec3::Zero();                 //!< chi the command in force was computed from
+  double V = 0.0;                              //!< Lyapunov function at the row's state (0 when singular)
+  double vDotControl =
+      0.0;  //!< [V/s] control part of dV/dt at the row's state, command in force (0 in the escape guard)
+  Status controllerStatus = Status::kOk;  //!< controller status at the row's state
+  double dSun = 0.0;                      //!< [m]
+  double g0 = 0.0;                        //!< [m/s^2]
+  double energy = 0.0;                    //!< [m^2/s^2] osculating two-body energy about the centre
   control::ControlMode mode = control::ControlMode::kLyapunov;  //!< what the command in force was chosen for
 };
 

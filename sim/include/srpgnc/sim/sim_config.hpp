@@ -34,16 +34,16 @@ class ConfigError : public std::invalid_argument {
 };
 
 enum class GravityModel { kPointMass, kSphericalHarmonics, kPolyhedron };
-inline constexpr std::array<EnumName<GravityModel>, 3> kGravityModelNames{{
-    {GravityModel::kPointMass, "point_mass"},
-    {GravityModel::kSphericalHarmonics, "spherical_harmonics"},
-    {GravityModel::kPolyhedron, "polyhedron"}}};
+inline constexpr std::array<EnumName<GravityModel>, 3> kGravityModelNames{
+    {{GravityModel::kPointMass, "point_mass"},
+     {GravityModel::kSphericalHarmonics, "spherical_harmonics"},
+     {GravityModel::kPolyhedron, "polyhedron"}}};
 
 //! The body as the truth dynamics see it.
 struct BodyModel {
-  double mu = 0.0;                            //!< [m^3/s^2] truth gravitational parameter
-  ephemeris::HeliocentricElements orbit{};    //!< heliocentric orbit (N = ecliptic J2000)
-  frames::BodyRotationParams rotation{};      //!< pole and spin
+  double mu = 0.0;                          //!< [m^3/s^2] truth gravitational parameter
+  ephemeris::HeliocentricElements orbit{};  //!< heliocentric orbit (N = ecliptic J2000)
+  frames::BodyRotationParams rotation{};    //!< pole and spin
 };
 
 struct TruthModel {
@@ -52,18 +52,18 @@ struct TruthModel {
   gravity::ShCoefficients<kMaxGravityDegree> field{};
   //! Polyhedron with its origin at the centre of mass (shared: campaigns reuse one model).
   std::shared_ptr<const ground::PolyhedronModel> polyhedron;
-  bool solarTide = true;                      //!< differential solar gravity
-  bool srp = true;                            //!< optical SRP of the commanded attitude
-  srp::OpticalSrpParams srpParams{};          //!< truth optical properties and sigma
+  bool solarTide = true;              //!< differential solar gravity
+  bool srp = true;                    //!< optical SRP of the commanded attitude
+  srp::OpticalSrpParams srpParams{};  //!< truth optical properties and sigma
   //! [rad/s] the panel normal turns from its attitude to a new command along the great circle
   //! at this rate (and the SRP force follows it); 0: at once (the paper's zero-order hold).
   double maxSlewRate = 0.0;
 };
 
 struct EventConfig {
-  double impactRadius = 0.0;                  //!< [m] r below it is an impact, >= the field's reference radius
-  double escapeRadius = 10000.0;              //!< [m] r above it is an escape
-  bool escapeOnPositiveEnergy = true;         //!< osculating two-body energy > 0 is an escape
+  double impactRadius = 0.0;           //!< [m] r below it is an impact, >= the field's reference radius
+  double escapeRadius = 10000.0;       //!< [m] r above it is an escape
+  bool escapeOnPositiveEnergy = true;  //!< osculating two-body energy > 0 is an escape
 };
 
 //! Errors between the truth and what the controller sees or does (campaigns): Gaussian
@@ -71,12 +71,12 @@ struct EventConfig {
 //! pointing errors of the executed panel normal with a constant bias. Deterministic in `seed`.
 struct ErrorModel {
   std::uint64_t seed = 0;
-  double navPositionSigma = 0.0;             //!< [m] per axis, white, each update
-  double navVelocitySigma = 0.0;             //!< [m/s] per axis, white, each update
-  Vec3 navPositionBias_ACH = Vec3::Zero();   //!< [m] constant, ACH axes
-  Vec3 navVelocityBias_ACH = Vec3::Zero();   //!< [m/s] constant, ACH axes
-  double pointingSigma = 0.0;                //!< [rad] per axis perpendicular to the normal, each update
-  Vec3 pointingBias_ACH = Vec3::Zero();      //!< [rad] constant small rotation (its part perpendicular to the normal acts)
+  double navPositionSigma = 0.0;            //!< [m] per axis, white, each update
+  double navVelocitySigma = 0.0;            //!< [m/s] per axis, white, each update
+  Vec3 navPositionBias_ACH = Vec3::Zero();  //!< [m] constant, ACH axes
+  Vec3 navVelocityBias_ACH = Vec3::Zero();  //!< [m/s] constant, ACH axes
+  double pointingSigma = 0.0;               //!< [rad] per axis perpendicular to the normal, each update
+  Vec3 pointingBias_ACH = Vec3::Zero();  //!< [rad] constant small rotation (its part perpendicular to the normal acts)
   [[nodiscard]] bool any() const noexcept {
     return navPositionSigma > 0.0 || navVelocitySigma > 0.0 || pointingSigma > 0.0 || !navPositionBias_ACH.isZero() ||
            !navVelocityBias_ACH.isZero() || !pointingBias_ACH.isZero();
@@ -84,21 +84,21 @@ struct ErrorModel {
 };
 
 struct SimConfig {
-  time::Epoch epoch;                          //!< [s TDB] start of the run
-  double duration = 0.0;                      //!< [s] > 0
+  time::Epoch epoch;      //!< [s TDB] start of the run
+  double duration = 0.0;  //!< [s] > 0
   BodyModel body{};
   TruthModel truth{};
-  Vec3 r0_ACH = Vec3::Zero();                 //!< [m] initial position about the centre, ACH axes at the epoch
-  Vec3 v0_ACH = Vec3::Zero();                 //!< [m/s] initial inertial velocity, ACH axes
+  Vec3 r0_ACH = Vec3::Zero();  //!< [m] initial position about the centre, ACH axes at the epoch
+  Vec3 v0_ACH = Vec3::Zero();  //!< [m/s] initial inertial velocity, ACH axes
   //! Controller (knowledge: its own mu and srp), with the reference and x_offset. The
   //! convergence verdict uses controller.reference about controller.xOffset (docs/design.md §7).
   control::ControllerParams controller{};
-  double controlPeriod = 300.0;               //!< [s] zero-order-hold period
-  double outputCadence = 600.0;               //!< [s] sample spacing
+  double controlPeriod = 300.0;  //!< [s] zero-order-hold period
+  double outputCadence = 600.0;  //!< [s] sample spacing
   IntegratorOptions integrator{};
   EventConfig events{};
-  ErrorModel errors{};                        //!< navigation and pointing errors (none by default)
-  bool keepSamples = true;                    //!< SimResult::samples holds every sample (off: stream only)
+  ErrorModel errors{};      //!< navigation and pointing errors (none by default)
+  bool keepSamples = true;  //!< SimResult::samples holds every sample (off: stream only)
   //! Open-loop replay: when set, update k holds (alpha, beta) = (*commandSchedule)[k] [rad]
   //! instead of the controller's command (the controller still runs for the diagnostics). The
   //! schedule must cover every update; used to compare integrators on one command sequence.

@@ -34,22 +34,22 @@ class SimObserver {
 };
 
 struct SimResult {
-  std::vector<Sample> samples;            //!< every sample when config.keepSamples
+  std::vector<Sample> samples;  //!< every sample when config.keepSamples
   std::vector<Event> events;
   Convergence convergence{};
   IntegratorStats solver{};
   ControlStats control{};
-  orbit::OrbitalElements initialCentre{};     //!< initial elements about the body centre
-  orbit::OrbitalElements initialController{}; //!< initial elements about the controller origin
-  orbit::OrbitalElements initialReference{};  //!< initial elements about the reference origin
-  double dEpoch = 0.0;                    //!< [m] Sun distance at the epoch
-  double g0Epoch = 0.0;                   //!< [m/s^2] truth g0 at the epoch
-  double tEnd = 0.0;                      //!< [s] last sample
-  double rMin = 0.0, rMax = 0.0;          //!< [m] over the samples
+  orbit::OrbitalElements initialCentre{};      //!< initial elements about the body centre
+  orbit::OrbitalElements initialController{};  //!< initial elements about the controller origin
+  orbit::OrbitalElements initialReference{};   //!< initial elements about the reference origin
+  double dEpoch = 0.0;                         //!< [m] Sun distance at the epoch
+  double g0Epoch = 0.0;                        //!< [m/s^2] truth g0 at the epoch
+  double tEnd = 0.0;                           //!< [s] last sample
+  double rMin = 0.0, rMax = 0.0;               //!< [m] over the samples
   long sampleCount = 0;
   long insideReferenceSphereEvaluations = 0;
   double wallSeconds = 0.0;
-  bool complete = true;                   //!< false when stopped by the observer
+  bool complete = true;  //!< false when stopped by the observer
 
   //! A numerical failure or a non-finite state: the run's numbers stop there (exit code 3).
   [[nodiscard]] bool failed() const noexcept;

@@ -15,7 +15,7 @@ namespace srpgnc::sim {
 //! The time-only terms at one t.
 struct TimeTerms {
   double t = std::numeric_limits<double>::quiet_NaN();  //!< [s] since the epoch
-  ephemeris::HeliocentricState sun{};                    //!< body relative to the Sun
+  ephemeris::HeliocentricState sun{};                   //!< body relative to the Sun
   Mat3 dcm_ACH_N = Mat3::Identity();
   Mat3 dcm_ACAF_N = Mat3::Identity();
 };
@@ -72,12 +72,12 @@ class TruthDynamics {
   gravity::ShGravity<kMaxGravityDegree> sh_;
   double alpha_ = 0.0, beta_ = 0.0;  //!< the command held (the end of a slew)
   struct Slew {
-    bool started = false;     //!< a first attitude has been held
-    double t0 = 0.0;          //!< [s] start of the slew
-    double duration = 0.0;    //!< [s] angle / rate (0: no slew under way)
-    Vec3 from = Vec3::Zero();  //!< panel normal at t0 (ACH)
+    bool started = false;        //!< a first attitude has been held
+    double t0 = 0.0;             //!< [s] start of the slew
+    double duration = 0.0;       //!< [s] angle / rate (0: no slew under way)
+    Vec3 from = Vec3::Zero();    //!< panel normal at t0 (ACH)
     Vec3 across = Vec3::Zero();  //!< unit vector normal to `from` towards the target, in their plane
-    double rate = 0.0;        //!< [rad/s]
+    double rate = 0.0;           //!< [rad/s]
   } slew_;
   mutable TimeTerms cache_;
   struct Segment {

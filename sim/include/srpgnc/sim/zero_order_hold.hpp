@@ -15,10 +15,10 @@ inline constexpr std::size_t kStatusCount = static_cast<std::size_t>(Status::kNo
 
 struct ControlStats {
   long updates = 0;
-  long alphaAtLimit = 0;                     //!< updates with alpha = alpha_max (control on)
-  long escapeGuardUpdates = 0;               //!< updates commanded by the escape guard
-  long deadbandUpdates = 0;                  //!< updates flown Sun-facing by the deadband
-  double slewAngle = 0.0;                    //!< [rad] sum of the angles between successive commanded normals
+  long alphaAtLimit = 0;                          //!< updates with alpha = alpha_max (control on)
+  long escapeGuardUpdates = 0;                    //!< updates commanded by the escape guard
+  long deadbandUpdates = 0;                       //!< updates flown Sun-facing by the deadband
+  double slewAngle = 0.0;                         //!< [rad] sum of the angles between successive commanded normals
   std::array<long, kStatusCount> statusCounts{};  //!< updates per controller Status (cause kept)
   [[nodiscard]] long count(Status s) const noexcept { return statusCounts[static_cast<std::size_t>(s)]; }
   //! [-] n of the updates as a fraction of them (0 before any update).
