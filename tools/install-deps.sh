@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake ninja-build libeigen3-dev libsundials-dev libyaml-cpp-dev
           libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-numpy
-          libopenmpi-dev openmpi-bin dpkg-dev file pkgconf
+          libopenmpi-dev openmpi-bin dpkg-dev file pkgconf clang-format
           libcli11-dev nlohmann-json3-dev pybind11-dev python3-pybind11 python3-dev
           python3-pytest python3-jsonschema python3-venv python3-yaml)
 missing=()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The README's test command (what CI runs): install dependencies, then two builds, each running
-# its part of the ctest suite:
+# The README's test command (what CI runs): install dependencies, check the layout of the C++
+# files (clang-format), then two builds, each running its part of the ctest suite:
 #   1. build/        Release, warnings as errors (the product as shipped): every test;
 #   2. build-check/  AddressSanitizer and UndefinedBehaviorSanitizer, asserts kept (tests at -O0,
 #                    the libraries and the executable at -O1), the flight core in its portable
@@ -17,6 +17,11 @@ bash tools/install-deps.sh || exit 1
 
 release=0
 start=$(date +%s)
+# The layout first (.clang-format): every tracked C++ file as clang-format writes it.
+if ! git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror; then
+  echo "test.sh: clang-format: the files above differ from .clang-format's layout (clang-format -i FILE)"
+  release=1
+fi
 bash tools/build.sh && ctest --preset release --parallel "$(nproc)" || release=1
 release_s=$(( $(date +%s) - start ))
 echo "test.sh: release leg $([ $release = 0 ] && echo passed || echo FAILED) in $release_s s"

@@ -77,7 +77,7 @@ class ShGravity {
   static constexpr int kRows = N + 3;  // the gradient needs degree N + 2
   using Table = std::array<double, static_cast<std::size_t>(kRows* kRows)>;
   [[nodiscard]] static constexpr std::size_t idx(int n, int m) noexcept {
-    return static_cast<std::size_t>(n * kRows + m);
+    return static_cast<std::size_t>(n) * static_cast<std::size_t>(kRows) + static_cast<std::size_t>(m);
   }
 
   //! Row n of V, W (m = 0..n) from rows n - 1 and n - 2 (n <= N + 2).
@@ -125,7 +125,7 @@ class ShGravity {
   static constexpr int kRowStride = ((N + 2 + kLanes - 1) / kLanes) * kLanes;  // j = 0..N+1, padded
   using RowTable = std::array<double, static_cast<std::size_t>((N + 2) * kRowStride)>;
   [[nodiscard]] static constexpr std::size_t ridx(int k, int j) noexcept {
-    return static_cast<std::size_t>(k * kRowStride + j);
+    return static_cast<std::size_t>(k) * static_cast<std::size_t>(kRowStride) + static_cast<std::size_t>(j);
   }
   alignas(32) RowTable xv_{}, xw_{}, yv_{}, yw_{}, zv_{}, zw_{};
 
