@@ -6,6 +6,7 @@
 // shape, heterogeneous density, different frame).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "srpgnc/io/shape_field.hpp"
 #include "srpgnc/ground/polyhedron_model.hpp"
 #include "srpgnc/gravity/point_mass.hpp"
+#include "srpgnc/gravity/sh_gravity.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
@@ -153,4 +155,39 @@ TEST(GravityFields, ToolReportsBadInput) {
   EXPECT_THROW((void)computeShapeField("/nonexistent.obj", 16, 4.0, 0.0), InputError);
   EXPECT_THROW((void)computeShapeField(bennuShape(), 17, 4.0, 0.0), InputError);
   EXPECT_THROW((void)computeShapeField(bennuShape(), 4, -1.0, 0.0), InputError);
+}
+
+TEST(GravityFields, BennuSeriesAgainstBasilisk) {
+  // Oracle: an external tool. Basilisk 2.12.1's SphericalHarmonicsGravityModel (Pines'
+  // formulation, PyPI wheel bsk) evaluated the committed 16x16 Bennu file at 63 points from
+  // 1.05 R to 20 R and on the poles; tools/external/basilisk_sh_reference.py wrote
+  // tests/regression/external/bennu_radar_16x16_basilisk.csv with that provenance. Measured
+  // agreement: 1.3e-15 relative at worst.
+  const ShFile f = readShFile(committed("data/bennu/bennu_radar_16x16.csv"));
+  gravity::ShGravity<16> g;
+  ASSERT_TRUE(g.configure(f.coefficients).ok());
+  std::ifstream in(committed("tests/regression/external/bennu_radar_16x16_basilisk.csv"));
+  ASSERT_TRUE(in) << "the committed Basilisk reference is missing";
+  std::string line;
+  int points = 0;
+  double worst = 0.0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'x') continue;
+    std::stringstream ss(line);
+    std::array<double, 6> v{};
+    for (double& x : v) {
+      std::string cell;
+      std::getline(ss, cell, ',');
+      x = std::stod(cell);
+    }
+    const Vec3 r(v[0], v[1], v[2]), basilisk(v[3], v[4], v[5]);
+    Vec3 a;
+    ASSERT_EQ(g.acceleration(r, a), Status::kOk) << r.transpose();
+    const double rel = (a - basilisk).norm() / basilisk.norm();
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, 1e-13) << "r = " << r.transpose();
+    ++points;
+  }
+  EXPECT_EQ(points, 63);
+  std::printf("degree 16 against Basilisk 2.12.1 at %d points: %.2e relative at worst\n", points, worst);
 }
