@@ -14,6 +14,7 @@
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/input_file.hpp"
+#include "srpgnc/io/scenario_keys.hpp"
 #include "srpgnc/io/sha256.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/version.hpp"
@@ -23,6 +24,9 @@ namespace srpgnc::io {
 namespace fs = std::filesystem;
 
 namespace {
+
+//! The admissible file values of a scenario key a dispersion draws (srpgnc/io/scenario_keys.hpp).
+Range rangeOf(std::string_view path) { return *scenarioKey(path).range; }
 
 std::string num(double v) {
   char buf[40];
@@ -218,13 +222,13 @@ CampaignSpec loadCampaign(const std::string& file) {
     }
     if (auto m = d->optionalMap("truth")) {
       c.sigmaScale = readDistribution(*m, "sigma_scale", Range::closed(0.0, 100.0), 1.0);
-      c.rho = readDistribution(*m, "rho", Range::closed(0.0, 1.0), srpNominal.rho);
-      c.s = readDistribution(*m, "s", Range::closed(0.0, 1.0), srpNominal.s);
-      c.epsFront = readDistribution(*m, "eps_front", Range::closed(0.0, 1.0), srpNominal.epsFront);
-      c.epsBack = readDistribution(*m, "eps_back", Range::closed(0.0, 1.0), srpNominal.epsBack);
+      c.rho = readDistribution(*m, "rho", rangeOf("truth.rho"), srpNominal.rho);
+      c.s = readDistribution(*m, "s", rangeOf("truth.s"), srpNominal.s);
+      c.epsFront = readDistribution(*m, "eps_front", rangeOf("truth.eps_front"), srpNominal.epsFront);
+      c.epsBack = readDistribution(*m, "eps_back", rangeOf("truth.eps_back"), srpNominal.epsBack);
       c.muScale = readDistribution(*m, "mu_scale", Range::closed(0.01, 100.0), 1.0);
-      c.c20Scale = readDistribution(*m, "c20_scale", Range::closed(0.0, 10.0), 1.0);
-      c.c22Scale = readDistribution(*m, "c22_scale", Range::closed(0.0, 10.0), 1.0);
+      c.c20Scale = readDistribution(*m, "c20_scale", rangeOf("truth.c20_scale"), 1.0);
+      c.c22Scale = readDistribution(*m, "c22_scale", rangeOf("truth.c22_scale"), 1.0);
       if (m->has("gravity")) {
         c.truthGravity = YAML::Clone(m->node()["gravity"]);
         YAML::Node wrapper;
@@ -235,8 +239,9 @@ CampaignSpec loadCampaign(const std::string& file) {
       m->finish();
     }
     if (auto m = d->optionalMap("navigation")) {
-      c.navPositionSigma_m = m->optionalDouble("position_sigma_m", 0.0, Range::closed(0.0, 1e4));
-      c.navVelocitySigma_mps = m->optionalDouble("velocity_sigma_mps", 0.0, Range::closed(0.0, 10.0));
+      c.navPositionSigma_m = m->optionalDouble("position_sigma_m", 0.0, rangeOf("errors.navigation_position_sigma_m"));
+      c.navVelocitySigma_mps =
+          m->optionalDouble("velocity_sigma_mps", 0.0, rangeOf("errors.navigation_velocity_sigma_mps"));
       c.navPositionBiasSigma_m = m->optionalDouble("position_bias_sigma_m", 0.0, Range::closed(0.0, 1e4));
       c.navVelocityBiasSigma_mps = m->optionalDouble("velocity_bias_sigma_mps", 0.0, Range::closed(0.0, 10.0));
       m->finish();
@@ -248,7 +253,7 @@ CampaignSpec loadCampaign(const std::string& file) {
     }
     c.epochOffset_day = readDistribution(*d, "epoch_offset_day", Range::closed(-3650.0, 3650.0), 0.0);
     c.controlPeriod_s =
-        readDistribution(*d, "control_period_s", Range::closed(1.0, 86400.0), c.nominal.config.controlPeriod);
+        readDistribution(*d, "control_period_s", rangeOf("control_period_s"), c.nominal.config.controlPeriod);
     d->finish();
   }
   root.finish();
