@@ -170,6 +170,196 @@ Scenario parseScenario(const std::string& text, const std::string& name, const s
   return buildScenario(YamlMap::loadString(text, name), baseDir);
 }
 
+namespace {
+
+//! The spacecraft block: the optics of the truth (and, in a scenario, of the knowledge), the
+//! slew limit and the cone.
+void readSpacecraft(YamlMap& m, sim::SimConfig& cfg) {
+  if (m.has("sigma_m2_per_kg")) {
+    cfg.truth.srpParams.sigma = num(m, "spacecraft.sigma_m2_per_kg");
+    if (m.has("area_m2") || m.has("mass_kg"))
+      m.fail("sigma_m2_per_kg", "conflicts with area_m2/mass_kg: give one or the other");
+  } else {
+    if (!m.has("area_m2") && !m.has("mass_kg")) {
+      throw InputError(m.where("sigma_m2_per_kg") + ": give sigma_m2_per_kg, or area_m2 and mass_kg");
+    }
+    const double area = num(m, "spacecraft.area_m2");
+    cfg.truth.srpParams.sigma = area / num(m, "spacecraft.mass_kg");
+  }
+  srp::OpticalSrpParams& optics = cfg.truth.srpParams;
+  optics.rho = num(m, "spacecraft.rho");
+  optics.s = num(m, "spacecraft.s");
+  optics.epsFront = num(m, "spacecraft.eps_front");
+  optics.epsBack = num(m, "spacecraft.eps_back");
+  optics.lambertian = num(m, "spacecraft.lambertian");
+  // Slowest limit accepted: 1 deg a day; below it (5e-324 underflowed to "at once") no
+  // command would ever be reached. Checked on the file's value, before it can underflow.
+  const KeySpec& slew = scenarioKey("spacecraft.max_slew_rate_deg_s");
+  const double slew_deg_s = m.optionalDouble(std::string(leafKey(slew)), *slew.fallback, *slew.range);
+  if (slew_deg_s != 0.0 && slew_deg_s < 1.0 / 86400.0) {
+    m.fail("max_slew_rate_deg_s", "must be 0 (no limit) or at least 1.16e-05 deg/s (1 deg a day)");
+  }
+  cfg.truth.maxSlewRate = slew.toSi * slew_deg_s;
+  cfg.controller.alphaMax = num(m, "spacecraft.alpha_max_deg");
+  m.finish();
+}
+
+//! The initial state block, after the reference (a frozen start defaults to its periapsis).
+void readInitialState(YamlMap& m, Scenario& sc) {
+  sim::SimConfig& cfg = sc.config;
+  const std::string type = m.requireChoice("type", {"frozen_periapsis_plus_dv", "elements", "cartesian"});
+  if (type == "cartesian") {
+    cfg.r0_ACH = vec3(m, "initial_state.r_ach_m");
+    cfg.v0_ACH = vec3(m, "initial_state.v_ach_mps");
+  } else {
+    const bool periapsis = type == "frozen_periapsis_plus_dv";
+    OrbitSpec initial;
+    if (m.has("orbit")) {
+      YamlMap o = m.requireMap("orbit");
+      initial = readOrbit(o);
+      if (periapsis && !initial.frozen)
+        m.fail("orbit", "must be a frozen_terminator orbit for type frozen_periapsis_plus_dv");
+      if (!periapsis && initial.frozen) m.fail("orbit", "must be of type elements for type elements");
+    } else if (periapsis) {
+      initial = sc.reference;  // the reference orbit's periapsis
+      if (!initial.frozen) m.fail("type", "needs a frozen reference orbit or an 'orbit' map");
+    } else {
+      throw InputError(m.where("orbit") + ": missing required key 'initial_state.orbit'");
+    }
+    const ResolvedOrbit init = resolveOrbit(initial, sc, m, m.has("orbit") ? "orbit" : "type");
+    orbit::OrbitalElements el = init.elements;
+    if (periapsis) el.f = 0.0;
+    if (orbit::cartesianFromElements(el, sc.body.mu, cfg.r0_ACH, cfg.v0_ACH) != Status::kOk) {
+      m.fail(m.has("orbit") ? "orbit" : "type", "the elements do not give a valid state");
+    }
+    cfg.r0_ACH += Vec3(init.xOffset, 0.0, 0.0);
+  }
+  if (has(m, "initial_state.dv_ach_mps")) cfg.v0_ACH += vec3(m, "initial_state.dv_ach_mps");
+  if (has(m, "initial_state.dr_ach_m")) cfg.r0_ACH += vec3(m, "initial_state.dr_ach_m");
+  m.finish();
+}
+
+//! The controller block, after the spacecraft and the reference.
+void readController(YamlMap& m, Scenario& sc) {
+  sim::SimConfig& cfg = sc.config;
+  sc.controller = m.requireEnum("type", kControllerKindNames);
+  control::ControllerParams& p = cfg.controller;
+  p.mu = sc.body.mu;  // knowledge = truth for a scenario; campaigns disperse the truth
+  p.srp = cfg.truth.srpParams;
+  p.controlEnabled = sc.controller != ControllerKind::kNone;
+  p.gain = sc.controller == ControllerKind::kConstant ? control::GainKind::kConstant : control::GainKind::kQlaw;
+  // The YAML default of both variant choices is the one docs/control.md's measurements support.
+  p.origin = m.optionalEnum("element_origin", kDefaultElementOrigin, control::kElementOriginNames);
+  p.qlaw.angleDerivative = kDefaultAngleDerivative;
+  if (sc.controller == ControllerKind::kConstant) {
+    if (m.has("k")) {
+      const std::vector<double> k = readNumbers(m, scenarioKey("controller.k"), 5);
+      for (std::size_t j = 0; j < 5; ++j) p.constantGain.k[j] = k[j];
+    }
+    p.constantGain.aUnit = m.optionalChoice("a_unit", "km", {"km", "m"}) == "km" ? kmToM(1.0) : 1.0;
+  } else {
+    control::QlawParams& q = p.qlaw;
+    q.wp = num(m, "controller.wp");
+    if (has(m, "controller.w")) {
+      const std::vector<double> w = readNumbers(m, scenarioKey("controller.w"), 5);
+      for (std::size_t j = 0; j < 5; ++j) q.w[j] = w[j];
+    }
+    q.m = num(m, "controller.m");
+    q.n = num(m, "controller.n");
+    if (std::fmod(q.n, 2.0) != 0.0) m.fail("n", "must be an even number");
+    q.r = num(m, "controller.r");
+    q.b = num(m, "controller.b");
+    q.rpMin = num(m, "controller.rp_min_km");
+    q.k = num(m, "controller.penalty_k");
+    q.angleDerivative =
+        m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
+    q.bestRates = m.optionalEnum("best_rates", control::BestCaseRates::kPetropoulos, control::kBestCaseRatesNames);
+  }
+  // 0: off (the paper's law); above the reference apoapsis, or it would fight stationkeeping.
+  p.escapeGuardApoapsis = num(m, "controller.escape_guard_apoapsis_km");
+  const double referenceApoapsis = p.reference.a * (1.0 + p.reference.e);
+  if (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= referenceApoapsis) {
+    m.fail("escape_guard_apoapsis_km",
+           "must be 0 (off) or above the reference apoapsis " + std::to_string(mToKm(referenceApoapsis)) + " km");
+  }
+  if (p.escapeGuardApoapsis > 0.0 && sc.controller == ControllerKind::kNone) {
+    m.fail("escape_guard_apoapsis_km", "steers the spacecraft: it needs a controller (type is none)");
+  }
+  if (auto band = m.optionalMap("deadband")) {
+    p.deadband.bandA = num(*band, "controller.deadband.a_m");
+    p.deadband.bandE = num(*band, "controller.deadband.e");
+    band->finish();
+  }
+  m.finish();
+}
+
+//! Truth that differs from what the controller knows (campaigns write these; each key optional).
+void readTruth(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioFiles& files) {
+  sim::SimConfig& cfg = sc.config;
+  srp::OpticalSrpParams& t = cfg.truth.srpParams;
+  t.sigma = numOr(m, "truth.sigma_m2_per_kg", t.sigma);
+  t.rho = numOr(m, "truth.rho", t.rho);
+  t.s = numOr(m, "truth.s", t.s);
+  t.epsFront = numOr(m, "truth.eps_front", t.epsFront);
+  t.epsBack = numOr(m, "truth.eps_back", t.epsBack);
+  if (t.epsFront + t.epsBack <= 0.0) m.fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
+  if (auto g = m.optionalMap("gravity")) {
+    readGravity(*g, sc, baseDir, files, sc.body.mu, cfg.truth);
+    g->finish();
+  }
+  const double mu = numOr(m, "truth.mu_m3_per_s2", cfg.body.mu);
+  if (mu != cfg.body.mu) {
+    // The truth body is heavier or lighter: the field keeps its normalized coefficients.
+    if (cfg.truth.gravity == sim::GravityModel::kPolyhedron) {
+      cfg.truth.polyhedron = files.polyhedron(sc.gravityFile, mu, m.where("mu_m3_per_s2"));
+    }
+    cfg.truth.field.mu = mu;
+    cfg.body.mu = mu;
+  }
+  const double c20 = num(m, "truth.c20_scale");
+  const double c22 = num(m, "truth.c22_scale");
+  if ((c20 != 1.0 || c22 != 1.0) && cfg.truth.gravity != sim::GravityModel::kSphericalHarmonics) {
+    m.fail(c20 != 1.0 ? "c20_scale" : "c22_scale", "applies to a spherical-harmonic truth field only");
+  }
+  if (cfg.truth.field.degree >= 2) {
+    cfg.truth.field.c(2, 0) *= c20;
+    cfg.truth.field.c(2, 2) *= c22;
+    cfg.truth.field.s(2, 2) *= c22;
+  }
+  m.finish();
+}
+
+//! Navigation and pointing errors.
+void readErrors(YamlMap& m, sim::ErrorModel& e) {
+  e.seed = m.optionalUint64("seed", 0);
+  e.navPositionSigma = num(m, "errors.navigation_position_sigma_m");
+  e.navVelocitySigma = num(m, "errors.navigation_velocity_sigma_mps");
+  if (has(m, "errors.navigation_position_bias_m")) e.navPositionBias_ACH = vec3(m, "errors.navigation_position_bias_m");
+  if (has(m, "errors.navigation_velocity_bias_mps"))
+    e.navVelocityBias_ACH = vec3(m, "errors.navigation_velocity_bias_mps");
+  e.pointingSigma = num(m, "errors.pointing_sigma_deg");
+  if (has(m, "errors.pointing_bias_deg")) e.pointingBias_ACH = vec3(m, "errors.pointing_bias_deg");
+  m.finish();
+}
+
+void readIntegrator(YamlMap& m, sim::IntegratorOptions& o) {
+  o.method = m.optionalEnum("method", o.method, sim::kIntegratorMethodNames);
+  o.rtol = num(m, "integrator.rtol");
+  o.atolPosition = num(m, "integrator.atol_position_m");
+  o.atolVelocity = num(m, "integrator.atol_velocity_mps");
+  if (has(m, "integrator.fixed_step_s") || o.method == sim::IntegratorOptions::Method::kRk4) {
+    o.fixedStep = num(m, "integrator.fixed_step_s");
+    if (o.method == sim::IntegratorOptions::Method::kCvodeAdams ||
+        o.method == sim::IntegratorOptions::Method::kCvodeBdf) {
+      m.fail("fixed_step_s", "applies to the erk_* methods and rk4 only (CVODE chooses its own steps)");
+    }
+  }
+  o.maxSteps = m.optionalInt("max_steps", static_cast<int>(o.maxSteps), 1, 100000000);
+  m.finish();
+}
+
+}  // namespace
+
 Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* filesIn) {
   ScenarioFiles ownFiles;
   ScenarioFiles& files = filesIn != nullptr ? *filesIn : ownFiles;
@@ -189,33 +379,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   // Spacecraft.
   {
     YamlMap m = root.requireMap("spacecraft");
-    if (m.has("sigma_m2_per_kg")) {
-      cfg.truth.srpParams.sigma = num(m, "spacecraft.sigma_m2_per_kg");
-      if (m.has("area_m2") || m.has("mass_kg"))
-        m.fail("sigma_m2_per_kg", "conflicts with area_m2/mass_kg: give one or the other");
-    } else {
-      if (!m.has("area_m2") && !m.has("mass_kg")) {
-        throw InputError(m.where("sigma_m2_per_kg") + ": give sigma_m2_per_kg, or area_m2 and mass_kg");
-      }
-      const double area = num(m, "spacecraft.area_m2");
-      cfg.truth.srpParams.sigma = area / num(m, "spacecraft.mass_kg");
-    }
-    srp::OpticalSrpParams& optics = cfg.truth.srpParams;
-    optics.rho = num(m, "spacecraft.rho");
-    optics.s = num(m, "spacecraft.s");
-    optics.epsFront = num(m, "spacecraft.eps_front");
-    optics.epsBack = num(m, "spacecraft.eps_back");
-    optics.lambertian = num(m, "spacecraft.lambertian");
-    // Slowest limit accepted: 1 deg a day; below it (5e-324 underflowed to "at once") no
-    // command would ever be reached. Checked on the file's value, before it can underflow.
-    const KeySpec& slew = scenarioKey("spacecraft.max_slew_rate_deg_s");
-    const double slew_deg_s = m.optionalDouble(std::string(leafKey(slew)), *slew.fallback, *slew.range);
-    if (slew_deg_s != 0.0 && slew_deg_s < 1.0 / 86400.0) {
-      m.fail("max_slew_rate_deg_s", "must be 0 (no limit) or at least 1.16e-05 deg/s (1 deg a day)");
-    }
-    cfg.truth.maxSlewRate = slew.toSi * slew_deg_s;
-    cfg.controller.alphaMax = num(m, "spacecraft.alpha_max_deg");
-    m.finish();
+    readSpacecraft(m, sc.config);
   }
 
   // Gravity.
@@ -246,157 +410,21 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   // Initial state.
   {
     YamlMap m = root.requireMap("initial_state");
-    const std::string type = m.requireChoice("type", {"frozen_periapsis_plus_dv", "elements", "cartesian"});
-    if (type == "cartesian") {
-      cfg.r0_ACH = vec3(m, "initial_state.r_ach_m");
-      cfg.v0_ACH = vec3(m, "initial_state.v_ach_mps");
-    } else {
-      const bool periapsis = type == "frozen_periapsis_plus_dv";
-      OrbitSpec initial;
-      if (m.has("orbit")) {
-        YamlMap o = m.requireMap("orbit");
-        initial = readOrbit(o);
-        if (periapsis && !initial.frozen)
-          m.fail("orbit", "must be a frozen_terminator orbit for type frozen_periapsis_plus_dv");
-        if (!periapsis && initial.frozen) m.fail("orbit", "must be of type elements for type elements");
-      } else if (periapsis) {
-        initial = sc.reference;  // the reference orbit's periapsis
-        if (!initial.frozen) m.fail("type", "needs a frozen reference orbit or an 'orbit' map");
-      } else {
-        throw InputError(m.where("orbit") + ": missing required key 'initial_state.orbit'");
-      }
-      const ResolvedOrbit init = resolveOrbit(initial, sc, m, m.has("orbit") ? "orbit" : "type");
-      orbit::OrbitalElements el = init.elements;
-      if (periapsis) el.f = 0.0;
-      if (orbit::cartesianFromElements(el, sc.body.mu, cfg.r0_ACH, cfg.v0_ACH) != Status::kOk) {
-        m.fail(m.has("orbit") ? "orbit" : "type", "the elements do not give a valid state");
-      }
-      cfg.r0_ACH += Vec3(init.xOffset, 0.0, 0.0);
-    }
-    if (has(m, "initial_state.dv_ach_mps")) cfg.v0_ACH += vec3(m, "initial_state.dv_ach_mps");
-    if (has(m, "initial_state.dr_ach_m")) cfg.r0_ACH += vec3(m, "initial_state.dr_ach_m");
-    m.finish();
+    readInitialState(m, sc);
   }
 
   // Controller.
   {
     YamlMap m = root.requireMap("controller");
-    sc.controller = m.requireEnum("type", kControllerKindNames);
-    control::ControllerParams& p = cfg.controller;
-    p.mu = sc.body.mu;  // knowledge = truth for a scenario; campaigns disperse the truth
-    p.srp = cfg.truth.srpParams;
-    p.controlEnabled = sc.controller != ControllerKind::kNone;
-    p.gain = sc.controller == ControllerKind::kConstant ? control::GainKind::kConstant : control::GainKind::kQlaw;
-    // The YAML default of both variant choices is the one docs/control.md's measurements support.
-    p.origin = m.optionalEnum("element_origin", kDefaultElementOrigin, control::kElementOriginNames);
-    p.qlaw.angleDerivative = kDefaultAngleDerivative;
-    if (sc.controller == ControllerKind::kConstant) {
-      if (m.has("k")) {
-        const std::vector<double> k = readNumbers(m, scenarioKey("controller.k"), 5);
-        for (std::size_t j = 0; j < 5; ++j) p.constantGain.k[j] = k[j];
-      }
-      p.constantGain.aUnit = m.optionalChoice("a_unit", "km", {"km", "m"}) == "km" ? kmToM(1.0) : 1.0;
-    } else {
-      control::QlawParams& q = p.qlaw;
-      q.wp = num(m, "controller.wp");
-      if (has(m, "controller.w")) {
-        const std::vector<double> w = readNumbers(m, scenarioKey("controller.w"), 5);
-        for (std::size_t j = 0; j < 5; ++j) q.w[j] = w[j];
-      }
-      q.m = num(m, "controller.m");
-      q.n = num(m, "controller.n");
-      if (std::fmod(q.n, 2.0) != 0.0) m.fail("n", "must be an even number");
-      q.r = num(m, "controller.r");
-      q.b = num(m, "controller.b");
-      q.rpMin = num(m, "controller.rp_min_km");
-      q.k = num(m, "controller.penalty_k");
-      q.angleDerivative =
-          m.optionalEnum("angle_derivative", kDefaultAngleDerivative, control::kAngleDistanceDerivativeNames);
-      q.bestRates = m.optionalEnum("best_rates", control::BestCaseRates::kPetropoulos, control::kBestCaseRatesNames);
-    }
-    // 0: off (the paper's law); above the reference apoapsis, or it would fight stationkeeping.
-    p.escapeGuardApoapsis = num(m, "controller.escape_guard_apoapsis_km");
-    const double referenceApoapsis = p.reference.a * (1.0 + p.reference.e);
-    if (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= referenceApoapsis) {
-      m.fail("escape_guard_apoapsis_km",
-             "must be 0 (off) or above the reference apoapsis " + std::to_string(mToKm(referenceApoapsis)) + " km");
-    }
-    if (p.escapeGuardApoapsis > 0.0 && sc.controller == ControllerKind::kNone) {
-      m.fail("escape_guard_apoapsis_km", "steers the spacecraft: it needs a controller (type is none)");
-    }
-    if (auto band = m.optionalMap("deadband")) {
-      p.deadband.bandA = num(*band, "controller.deadband.a_m");
-      p.deadband.bandE = num(*band, "controller.deadband.e");
-      band->finish();
-    }
-    m.finish();
+    readController(m, sc);
   }
   cfg.controlPeriod = num(root, "control_period_s");
 
   // Truth that differs from what the controller knows (campaigns write these; each key optional).
-  if (auto m = root.optionalMap("truth")) {
-    srp::OpticalSrpParams& t = cfg.truth.srpParams;
-    t.sigma = numOr(*m, "truth.sigma_m2_per_kg", t.sigma);
-    t.rho = numOr(*m, "truth.rho", t.rho);
-    t.s = numOr(*m, "truth.s", t.s);
-    t.epsFront = numOr(*m, "truth.eps_front", t.epsFront);
-    t.epsBack = numOr(*m, "truth.eps_back", t.epsBack);
-    if (t.epsFront + t.epsBack <= 0.0) m->fail("eps_front", "and eps_back must not both be 0 (Eq. 2)");
-    if (auto g = m->optionalMap("gravity")) {
-      readGravity(*g, sc, baseDir, files, sc.body.mu, cfg.truth);
-      g->finish();
-    }
-    const double mu = numOr(*m, "truth.mu_m3_per_s2", cfg.body.mu);
-    if (mu != cfg.body.mu) {
-      // The truth body is heavier or lighter: the field keeps its normalized coefficients.
-      if (cfg.truth.gravity == sim::GravityModel::kPolyhedron) {
-        cfg.truth.polyhedron = files.polyhedron(sc.gravityFile, mu, m->where("mu_m3_per_s2"));
-      }
-      cfg.truth.field.mu = mu;
-      cfg.body.mu = mu;
-    }
-    const double c20 = num(*m, "truth.c20_scale");
-    const double c22 = num(*m, "truth.c22_scale");
-    if ((c20 != 1.0 || c22 != 1.0) && cfg.truth.gravity != sim::GravityModel::kSphericalHarmonics) {
-      m->fail(c20 != 1.0 ? "c20_scale" : "c22_scale", "applies to a spherical-harmonic truth field only");
-    }
-    if (cfg.truth.field.degree >= 2) {
-      cfg.truth.field.c(2, 0) *= c20;
-      cfg.truth.field.c(2, 2) *= c22;
-      cfg.truth.field.s(2, 2) *= c22;
-    }
-    m->finish();
-  }
-  if (auto m = root.optionalMap("errors")) {
-    sim::ErrorModel& e = cfg.errors;
-    e.seed = m->optionalUint64("seed", 0);
-    e.navPositionSigma = num(*m, "errors.navigation_position_sigma_m");
-    e.navVelocitySigma = num(*m, "errors.navigation_velocity_sigma_mps");
-    if (has(*m, "errors.navigation_position_bias_m"))
-      e.navPositionBias_ACH = vec3(*m, "errors.navigation_position_bias_m");
-    if (has(*m, "errors.navigation_velocity_bias_mps"))
-      e.navVelocityBias_ACH = vec3(*m, "errors.navigation_velocity_bias_mps");
-    e.pointingSigma = num(*m, "errors.pointing_sigma_deg");
-    if (has(*m, "errors.pointing_bias_deg")) e.pointingBias_ACH = vec3(*m, "errors.pointing_bias_deg");
-    m->finish();
-  }
+  if (auto m = root.optionalMap("truth")) readTruth(*m, sc, baseDir, files);
+  if (auto m = root.optionalMap("errors")) readErrors(*m, sc.config.errors);
 
-  if (auto m = root.optionalMap("integrator")) {
-    sim::IntegratorOptions& o = cfg.integrator;
-    o.method = m->optionalEnum("method", o.method, sim::kIntegratorMethodNames);
-    o.rtol = num(*m, "integrator.rtol");
-    o.atolPosition = num(*m, "integrator.atol_position_m");
-    o.atolVelocity = num(*m, "integrator.atol_velocity_mps");
-    if (has(*m, "integrator.fixed_step_s") || o.method == sim::IntegratorOptions::Method::kRk4) {
-      o.fixedStep = num(*m, "integrator.fixed_step_s");
-      if (o.method == sim::IntegratorOptions::Method::kCvodeAdams ||
-          o.method == sim::IntegratorOptions::Method::kCvodeBdf) {
-        m->fail("fixed_step_s", "applies to the erk_* methods and rk4 only (CVODE chooses its own steps)");
-      }
-    }
-    o.maxSteps = m->optionalInt("max_steps", static_cast<int>(o.maxSteps), 1, 100000000);
-    m->finish();
-  }
+  if (auto m = root.optionalMap("integrator")) readIntegrator(*m, sc.config.integrator);
   if (auto m = root.optionalMap("output")) {
     cfg.outputCadence = num(*m, "output.cadence_s");
     sc.writeOem = m->optionalBool("oem", false);
