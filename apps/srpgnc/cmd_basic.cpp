@@ -31,14 +31,14 @@ int commandEphemeris(const EphemerisOptions& o) {
 
   ephemeris::HeliocentricOrbit orbit;
   if (const ParamStatus st = orbit.configure(body.orbit); !st.ok()) {
-    throw InputError(body.file + ": heliocentric_orbit." + st.field + " " + st.rule);
+    throw InputError(body.file + ": " + paramStatusText("heliocentric_orbit", st));
   }
   ephemeris::HeliocentricState state;
   orbit.evaluate(epoch, state);
   const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(state);
   frames::BodyFixedFrame spin;
   if (const ParamStatus st = spin.configure(body.rotation); !st.ok()) {
-    throw InputError(body.file + ": pole." + st.field + " " + st.rule);
+    throw InputError(body.file + ": " + paramStatusText("pole", st));
   }
   const double pressure = srp::solarPressure(state.d);
 

@@ -35,7 +35,7 @@ BodyDescription loadBodyFile(const std::string& file) {
   orbit.finish();
   ephemeris::HeliocentricOrbit helio;
   if (const ParamStatus st = helio.configure(el); !st.ok()) {
-    throw InputError(file + ": heliocentric_orbit: " + st.field + " " + st.rule);
+    throw InputError(file + ": " + paramStatusText("heliocentric_orbit", st));
   }
 
   YamlMap pole = root.requireMap("pole");
@@ -55,7 +55,7 @@ BodyDescription loadBodyFile(const std::string& file) {
   pole.finish();
   frames::BodyFixedFrame frame;
   if (const ParamStatus st = frame.configure(rot); !st.ok()) {
-    throw InputError(file + ": pole: " + st.field + " " + st.rule);
+    throw InputError(file + ": " + paramStatusText("pole", st));
   }
   root.allow("provenance");
   root.finish();

@@ -78,7 +78,7 @@ void appendNumbers(std::string& line, const double* v, int n) {
 CcsdsWriter::CcsdsWriter(const Scenario& scenario, const std::string& dir, bool oem, bool aem)
     : scenario_(scenario), dir_(dir), oem_(oem), aem_(aem), dcmEmeN_(dcmEme2000FromEclipticJ2000()) {
   if (const ParamStatus st = orbit_.configure(scenario.config.body.orbit); !st.ok()) {
-    throw InputError(scenario.body.file + ": heliocentric_orbit." + st.field + " " + st.rule);
+    throw InputError(scenario.body.file + ": " + paramStatusText("heliocentric_orbit", st));
   }
 }
 

@@ -93,7 +93,7 @@ ResolvedOrbit resolveOrbit(const OrbitSpec& spec, const Scenario& sc, YamlMap& m
   control::FrozenReference ref;
   if (const ParamStatus st = control::designFrozenReference(d, sc.body.mu, sc.config.truth.srpParams, scratch, ref);
       !st.ok()) {
-    map.fail(key, std::string("frozen orbit design failed: ") + st.field + " " + st.rule);
+    map.fail(key, "frozen orbit design failed: " + paramStatusText("", st));
   }
   out.elements = ref.elements;
   out.xOffset = ref.xOffset;

@@ -210,7 +210,7 @@ class PyShGravity {
     }
     const io::ShFile file = io::readShFile(path, degree);
     if (const ParamStatus st = field_.configure(file.coefficients); !st.ok()) {
-      throw py::value_error(path + ": " + std::string(st.field) + " " + st.rule);
+      throw py::value_error(path + ": " + io::paramStatusText("", st));
     }
   }
   Array acceleration(const Array& r) const {
@@ -356,7 +356,7 @@ srp::OpticalSrpParams srpParams(const py::dict& d) {
 Array opticalSrpAcceleration(const Array& alpha, const Array& beta, const Array& d, const py::dict& params) {
   srp::OpticalSrp model;
   if (const ParamStatus st = model.configure(srpParams(params)); !st.ok()) {
-    throw py::value_error(std::string("params.") + st.field + ": " + st.rule);
+    throw py::value_error(io::paramStatusText("params", st));
   }
   const std::size_t n = static_cast<std::size_t>(alpha.size());
   if (beta.size() != alpha.size() || d.size() != alpha.size())
@@ -389,9 +389,9 @@ class PyController {
     const io::Scenario sc = scenarioOf(pathOrText, isText, baseDir);
     params_ = sc.config.controller;
     if (const ParamStatus st = controller_.configure(params_); !st.ok())
-      throw py::value_error(std::string("controller.") + st.field + ": " + st.rule);
+      throw py::value_error(io::paramStatusText("controller", st));
     if (const ParamStatus st = orbit_.configure(sc.config.body.orbit); !st.ok())
-      throw py::value_error(std::string("body orbit.") + st.field + ": " + st.rule);
+      throw py::value_error(io::paramStatusText("heliocentric_orbit", st));
     epoch_ = sc.config.epoch;
     r0_ACH_ = sc.config.r0_ACH;
     v0_ACH_ = sc.config.v0_ACH;

@@ -4,7 +4,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "srpgnc/core/status.hpp"
+
 namespace srpgnc::io {
+
+//! The one text of a core configure() status: "PREFIX.field rule" ("heliocentric_orbit.e must
+//! be in [0, 1)"); PREFIX names the block the parameters came from ("" for none).
+[[nodiscard]] inline std::string paramStatusText(const std::string& prefix, const ParamStatus& st) {
+  return prefix + (prefix.empty() ? "" : ".") + st.field + " " + st.rule;
+}
 
 class InputError : public std::runtime_error {
  public:
