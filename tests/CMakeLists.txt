@@ -51,7 +51,7 @@ srpgnc_add_test_exe(test_control LABEL unit SOURCES
     unit/control/deadband_test.cpp)
 # Brute-force oracles (attitude grids, shape quadratures): their cost is the test's own loops,
 # compiled like the product (-O1 in the sanitizer leg instead of -O0: 42 s to a few seconds).
-set_source_files_properties(unit/control/attitude_law_test.cpp unit/sim/shape_harmonics_test.cpp
+set_source_files_properties(unit/control/attitude_law_test.cpp unit/control/qlaw_gain_test.cpp unit/sim/shape_harmonics_test.cpp
                             PROPERTIES COMPILE_OPTIONS "${SRPGNC_PRODUCT_COMPILE_OPTIONS}")
 # Allocation counting replaces the global operator new: its own executable.
 srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
