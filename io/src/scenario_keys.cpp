@@ -36,7 +36,7 @@ const std::array kKeys = {
     KeySpec{"spacecraft.eps_front", "-", 1.0, kUnitRange, {}, "required; not both 0 with eps_back", "front emissivity (Eq. 2)"},
     KeySpec{"spacecraft.eps_back", "-", 1.0, kUnitRange, {}, "required", "back emissivity (Eq. 2)"},
     KeySpec{"spacecraft.lambertian", "-", 1.0, kUnitRange, kLambertianCoefficient, "2/3", "diffuse coefficient B_L"},
-    KeySpec{"spacecraft.alpha_max_deg", "deg", kDegToRad, bounds::kAlphaMax_deg, {}, "required", "maximum pitch of the panel normal from the Sun line", "controller.alphaMax"},
+    KeySpec{"spacecraft.alpha_max_deg", "deg", kDegToRad, bounds::kAlphaMax_deg, {}, "required", "maximum pitch of the panel normal from the Sun line", "controller.alpha_max"},
     KeySpec{"spacecraft.max_slew_rate_deg_s", "deg/s", kDegToRad, Range::closed(0.0, 180.0), 0.0, "0 (at once)", "the panel normal turns to each new command along the great circle at this rate, and the truth SRP force follows it (docs/control.md); 0 or at least 1.16e-5 (1 deg a day)", "truth.maxSlewRate"},
 
     KeySpec{"gravity", "map", 1.0, {}, {}, "required", "the body's gravity field"},
@@ -72,20 +72,20 @@ const std::array kKeys = {
     KeySpec{"controller.element_origin", "choice", 1.0, {}, {}, "`centre`", "controller elements about the body `centre` or the `shifted` origin of the reference (docs/design.md §7)"},
     KeySpec{"controller.k", "list", 1.0, bounds::kGain, {}, "constant: [1, 1, 1, 1, 1]", "diagonal of K (5 numbers)"},
     KeySpec{"controller.a_unit", "choice", 1.0, {}, {}, "constant: `km`", "unit of da in dx (`km` or `m`)"},
-    KeySpec{"controller.wp", "-", 1.0, bounds::kGain, 0.0, "qlaw: 0", "penalty weight W_p (Table 3)", "controller.qlaw.wp"},
+    KeySpec{"controller.wp", "-", 1.0, bounds::kGain, 0.0, "qlaw: 0", "penalty weight W_p (Table 3)", "controller.wp"},
     KeySpec{"controller.w", "list", 1.0, bounds::kGain, {}, "qlaw: [1, 1, 1, 1, 1]", "weights W_1..W_5 (Table 3; 5 numbers)"},
-    KeySpec{"controller.m", "-", 1.0, bounds::kShape, 3.0, "qlaw: 3", "S_a scale (Table 3)", "controller.qlaw.m"},
-    KeySpec{"controller.n", "-", 1.0, bounds::kShape, 4.0, "qlaw: 4", "S_a exponent (Table 3), an even number", "controller.qlaw.n"},
-    KeySpec{"controller.r", "-", 1.0, bounds::kShape, 2.0, "qlaw: 2", "S_a root (Table 3)", "controller.qlaw.r"},
-    KeySpec{"controller.b", "-", 1.0, bounds::kBlend, 0.01, "qlaw: 0.01", "omega blending of the best-case rates (Table 3)", "controller.qlaw.b"},
-    KeySpec{"controller.rp_min_km", "km", kKm, bounds::kOrbitA_km, 0.283, "qlaw: 0.283", "minimum periapsis radius of the penalty (Table 3)", "controller.qlaw.rpMin"},
-    KeySpec{"controller.penalty_k", "-", 1.0, bounds::kShape0, 100.0, "qlaw: 100", "penalty steepness (no effect at wp = 0)", "controller.qlaw.k"},
+    KeySpec{"controller.m", "-", 1.0, bounds::kShape, 3.0, "qlaw: 3", "S_a scale (Table 3)", "controller.m"},
+    KeySpec{"controller.n", "-", 1.0, bounds::kShape, 4.0, "qlaw: 4", "S_a exponent (Table 3), an even number", "controller.n"},
+    KeySpec{"controller.r", "-", 1.0, bounds::kShape, 2.0, "qlaw: 2", "S_a root (Table 3)", "controller.r"},
+    KeySpec{"controller.b", "-", 1.0, bounds::kBlend, 0.01, "qlaw: 0.01", "omega blending of the best-case rates (Table 3)", "controller.b"},
+    KeySpec{"controller.rp_min_km", "km", kKm, bounds::kOrbitA_km, 0.283, "qlaw: 0.283", "minimum periapsis radius of the penalty (Table 3)", "controller.rp_min"},
+    KeySpec{"controller.penalty_k", "-", 1.0, bounds::kShape0, 100.0, "qlaw: 100", "penalty steepness (no effect at wp = 0)", "controller.k"},
     KeySpec{"controller.angle_derivative", "choice", 1.0, {}, {}, "qlaw: `exact`", "`paper` (literal Eq. 15: 1) or `exact` (sign(sin(x - x_r))); the default is the capture study's choice (docs/control.md)"},
     KeySpec{"controller.best_rates", "choice", 1.0, {}, {}, "qlaw: `petropoulos`", "`petropoulos` (Eq. 19, the paper) or `srp_aware` (the best rate the SRP cone gives towards the target, maximised over the orbit; docs/control.md)"},
     KeySpec{"controller.escape_guard_apoapsis_km", "km", kKm, Range::closed(0.0, 1e4), 0.0, "0 (off)", "escape guard (docs/control.md): while the osculating orbit about the centre is unbound or its apoapsis radius exceeds this, command the attitude that removes orbital energy fastest; above the reference apoapsis, and only with a controller", "controller.escapeGuardApoapsis"},
-    KeySpec{"controller.deadband", "map", 1.0, {}, {}, "absent (off)", "fly Sun-facing while the one-orbit mean errors about the reference origin are within `a_m` and `e` (docs/control.md)"},
-    KeySpec{"controller.deadband.a_m", "m", 1.0, Range::positive(), {}, "required in the map", "band of the mean a error", "controller.deadband.bandA"},
-    KeySpec{"controller.deadband.e", "-", 1.0, Range::positive(), {}, "required in the map", "band of the mean e error", "controller.deadband.bandE"},
+    KeySpec{"controller.deadband", "map", 1.0, {}, {}, "absent (off)", "fly Sun-facing while the one-orbit mean errors about the reference origin are within `a_m` and `e` (docs/control.md)", "controller.deadband"},
+    KeySpec{"controller.deadband.a_m", "m", 1.0, Range::positive(), {}, "required in the map", "band of the mean a error"},
+    KeySpec{"controller.deadband.e", "-", 1.0, Range::positive(), {}, "required in the map", "band of the mean e error"},
 
     KeySpec{"truth", "map", 1.0, {}, {}, "absent: the truth is the knowledge", "truth that differs from what the controller knows"},
     KeySpec{"truth.sigma_m2_per_kg", "m^2/kg", 1.0, bounds::kSigma_m2PerKg, {}, "the spacecraft's", "the true sigma where it differs from the controller's knowledge (campaigns)"},
@@ -109,9 +109,9 @@ const std::array kKeys = {
 
     KeySpec{"integrator", "map", 1.0, {}, {}, "absent: the defaults below", "the integrator of the truth dynamics"},
     KeySpec{"integrator.method", "choice", 1.0, {}, {}, "`erk_dp54`", "`erk_dp54` (ARKODE ERKStep, Dormand-Prince 5(4)), `erk_verner65`, `erk_fehlberg78`, `cvode_adams` (CVODE Adams-Moulton, fixed point), `cvode_bdf` (CVODE BDF, Newton, dense), `rk4` (classical, fixed step); docs/runner.md's work-precision study chose the default"},
-    KeySpec{"integrator.rtol", "-", 1.0, Range::closed(1e-14, 1e-3), 1e-10, "1e-10", "relative tolerance", "integrator.rtol"},
-    KeySpec{"integrator.atol_position_m", "m", 1.0, bounds::kAtol, 1e-7, "1e-7", "absolute tolerance of each position component", "integrator.atolPosition"},
-    KeySpec{"integrator.atol_velocity_mps", "m/s", 1.0, bounds::kAtol, 1e-12, "1e-12", "absolute tolerance of each velocity component", "integrator.atolVelocity"},
+    KeySpec{"integrator.rtol", "-", 1.0, Range::closed(1e-14, 1e-3), 1e-10, "1e-10", "relative tolerance"},
+    KeySpec{"integrator.atol_position_m", "m", 1.0, bounds::kAtol, 1e-7, "1e-7", "absolute tolerance of each position component"},
+    KeySpec{"integrator.atol_velocity_mps", "m/s", 1.0, bounds::kAtol, 1e-12, "1e-12", "absolute tolerance of each velocity component"},
     KeySpec{"integrator.fixed_step_s", "s", 1.0, Range{1e-3, 86400.0, true, true}, {}, "rk4: required", "fixed step for `rk4` or an `erk_*` method (no error control); an error for CVODE", "integrator.fixedStep"},
     KeySpec{"integrator.max_steps", "-", 1.0, Range::closed(1.0, 1e8), 100000.0, "100000", "solver steps per output interval before a TOO_MUCH_WORK failure (exit 3; an integer)"},
     KeySpec{"output", "map", 1.0, {}, {}, "absent: the defaults below", "what is written"},
@@ -127,7 +127,8 @@ const std::array kKeys = {
 
 std::string markdownRange(const KeySpec& k) {
   if (!k.range) return "";
-  return ", " + k.range->describe().substr(k.range->describe().rfind("in ", 0) == 0 ? 3 : 0);
+  const std::string text = k.range->describe();
+  return ", " + text.substr(text.rfind("in ", 0) == 0 ? 3 : 0);
 }
 
 }  // namespace

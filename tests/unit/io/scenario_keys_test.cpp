@@ -15,6 +15,7 @@
 
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/scenario.hpp"
+#include "srpgnc/core/capacity.hpp"
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/io/scenario_keys.hpp"
@@ -159,6 +160,56 @@ TEST(ScenarioKeys, TableDefaultsAreTheDefaultsOfTheMembersTheySet) {
   for (const KeySpec& spec : scenarioKeys()) withFallback += spec.fallback ? 1 : 0;
   EXPECT_EQ(withFallback,
             static_cast<int>(members.size()) + 6);  // + f_deg, x_offset_m, slew, guard, c20, c22 (0 or 1 by meaning)
+}
+
+TEST(ScenarioKeys, EveryMemberIsTheFieldTheSimulationLayerNames) {
+  // Oracle: sim::checkRunnable (the core's configure() calls behind it). Each key with a member
+  // gets the S2 configuration with that parameter made invalid directly in SimConfig (past the
+  // reader's bounds); the ConfigError must name exactly the table's member, which is what maps
+  // the error back to the key. Every member of the table is exercised.
+  const Scenario sc = parseScenario(test::s2ScenarioText(35.0), "s2.yaml", paperDir());
+  const std::map<std::string, std::function<void(sim::SimConfig&)>> breakers = {
+      {"duration_day", [](sim::SimConfig& c) { c.duration = -1.0; }},
+      {"control_period_s", [](sim::SimConfig& c) { c.controlPeriod = 0.0; }},
+      {"output.cadence_s", [](sim::SimConfig& c) { c.outputCadence = 0.0; }},
+      {"spacecraft.alpha_max_deg", [](sim::SimConfig& c) { c.controller.alphaMax = 2.0; }},
+      {"spacecraft.max_slew_rate_deg_s", [](sim::SimConfig& c) { c.truth.maxSlewRate = -1.0; }},
+      {"gravity.degree", [](sim::SimConfig& c) { c.truth.field.degree = kMaxGravityDegree + 1; }},
+      {"controller.wp", [](sim::SimConfig& c) { c.controller.qlaw.wp = -1.0; }},
+      {"controller.m", [](sim::SimConfig& c) { c.controller.qlaw.m = 0.0; }},
+      {"controller.n", [](sim::SimConfig& c) { c.controller.qlaw.n = 3.0; }},
+      {"controller.r", [](sim::SimConfig& c) { c.controller.qlaw.r = 0.0; }},
+      {"controller.b", [](sim::SimConfig& c) { c.controller.qlaw.b = -1.0; }},
+      {"controller.rp_min_km", [](sim::SimConfig& c) { c.controller.qlaw.rpMin = 0.0; }},
+      {"controller.penalty_k", [](sim::SimConfig& c) { c.controller.qlaw.k = -1.0; }},
+      {"controller.escape_guard_apoapsis_km", [](sim::SimConfig& c) { c.controller.escapeGuardApoapsis = 1.0; }},
+      {"controller.deadband", [](sim::SimConfig& c) { c.controller.deadband.bandA = 50.0; }},
+      {"integrator.fixed_step_s",
+       [](sim::SimConfig& c) {
+         c.integrator.method = sim::IntegratorOptions::Method::kRk4;
+         c.integrator.fixedStep = 0.0;
+       }},
+      {"events.escape_radius_km", [](sim::SimConfig& c) { c.events.escapeRadius = 1.0; }},
+      {"events.impact_radius", [](sim::SimConfig& c) { c.events.impactRadius = 0.0; }},
+  };
+  std::size_t members = 0;
+  for (const KeySpec& spec : scenarioKeys()) {
+    if (spec.member.empty()) continue;
+    ++members;
+    const auto breaker = breakers.find(std::string(spec.path));
+    ASSERT_NE(breaker, breakers.end()) << spec.path << ": a member without a case here";
+    sim::SimConfig c = sc.config;
+    breaker->second(c);
+    std::string field = "(no error)";
+    try {
+      sim::checkRunnable(c);
+    } catch (const sim::ConfigError& ex) {
+      field = ex.field();
+    }
+    EXPECT_EQ(field, spec.member) << spec.path;
+    EXPECT_EQ(scenarioKeyOfMember(field), &spec) << spec.path;
+  }
+  EXPECT_EQ(members, breakers.size());
 }
 
 TEST(ScenarioKeys, EveryKeyOfTheShippedScenariosIsInTheTable) {

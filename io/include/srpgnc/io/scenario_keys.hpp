@@ -22,7 +22,7 @@ struct KeySpec {
   std::optional<double> fallback;  //!< [file unit] the value of an absent number; none: required
   std::string_view presence;       //!< how the reference states requirement or default ("required", "0 (off)")
   std::string_view doc;            //!< one line
-  std::string_view member = {};    //!< the sim::SimConfig field a configuration error names, if any
+  std::string_view member = {};    //!< the field a sim::ConfigError names for this key, if any
 };
 
 //! The whole table, in the order of the reference.
