@@ -50,13 +50,14 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
   const std::size_t nDraws = drawColumns(spec).size();
   const bool toFiles = !o.outDir.empty();
   std::map<long, std::pair<CaseResult, std::string>> known;  // by case: result and row
+  CampaignProgress progress;                                 // its `damaged` is filled on resume, before the first case
   const fs::path journal = toFiles ? fs::path(o.outDir) / "cases.partial.csv" : fs::path();
   std::ofstream out;
   if (toFiles) {
     // Resume: the intact rows of the journal, written for the same inputs, are done; a damaged
     // line's case runs again (readJournal).
     if (o.resume) {
-      for (const auto& [k, line] : readJournal(journal.string(), spec, run.damaged))
+      for (const auto& [k, line] : readJournal(journal.string(), spec, progress.damaged))
         known[k] = {resultOfRow(line, nDraws), line};
     }
     std::error_code ec;
@@ -76,9 +77,7 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   std::atomic<std::size_t> next{0};
   std::mutex lock;
-  CampaignProgress progress;
   progress.pending = pending.size();
-  progress.damaged = run.damaged;
   if (o.onStart) o.onStart(progress);
   // The first output error (the journal, a kept trajectory) stops handing out cases; it is
   // thrown after the cases in flight (nothing after it would be saved).

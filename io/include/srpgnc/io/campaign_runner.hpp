@@ -18,7 +18,7 @@ struct CampaignProgress {
   std::size_t pending = 0;               //!< cases this run has to do
   std::map<CaseOutcome, long> outcomes;  //!< of the finished ones
   double elapsed = 0.0;                  //!< [s] since the first case started
-  std::vector<std::string> damaged;      //!< journal lines left out on resume, described
+  std::vector<std::string> damaged;      //!< journal lines left out on resume, described (known at onStart)
 };
 
 struct CampaignRunOptions {
@@ -43,11 +43,10 @@ struct CampaignRun {
   //! Every case known in case order: the journal's kept rows and the ones run now. Cases run
   //! here (or by `remote`) have every field; resumed ones the outcome and convergence time.
   std::vector<CaseResult> results;
-  std::vector<std::string> rows;     //!< their cases.csv rows (without the newline)
-  std::size_t ran = 0;               //!< cases run in this call
-  double wall = 0.0;                 //!< [s] of this call's cases
-  bool stopped = false;              //!< stopRequested() ended it early
-  std::vector<std::string> damaged;  //!< journal lines left out on resume, described
+  std::vector<std::string> rows;  //!< their cases.csv rows (without the newline)
+  std::size_t ran = 0;            //!< cases run in this call
+  double wall = 0.0;              //!< [s] of this call's cases
+  bool stopped = false;           //!< stopRequested() ended it early
 };
 
 //! Case K (runCase) with its trajectory kept as the spec's keep_trajectories says, in
