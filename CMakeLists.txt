@@ -79,6 +79,7 @@ set(SRPGNC_CORE_SOURCES
     src/srp/optical_srp.cpp
     src/srp/shadow.cpp
     src/srp/facet_srp.cpp
+    src/srp/body_light.cpp
     src/orbit/elements.cpp
     src/orbit/gauss_equations.cpp
     src/control/attitude_law.cpp

@@ -4,7 +4,8 @@
 srpgnc_add_layer(ground SOURCES
     src/polyhedron_model.cpp
     src/shape_harmonics.cpp
-    src/shape_shadow.cpp)
+    src/shape_shadow.cpp
+    src/shape_light.cpp)
 target_link_libraries(srpgnc_ground PUBLIC srpgnc::srpgnc PRIVATE $<BUILD_INTERFACE:srpgnc_product_options>)
 # File by file, like the core (CMakeLists.txt).
 set_target_properties(srpgnc_ground PROPERTIES UNITY_BUILD OFF)

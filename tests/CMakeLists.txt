@@ -56,13 +56,14 @@ srpgnc_add_test_exe(test_frames LABEL unit SOURCES
     unit/frames/ach_frame_test.cpp
     unit/frames/body_fixed_frame_test.cpp)
 srpgnc_add_test_exe(test_srp LABEL unit SOURCES unit/srp/optical_srp_test.cpp unit/srp/shadow_test.cpp
-    unit/srp/facet_srp_test.cpp)
+    unit/srp/facet_srp_test.cpp unit/srp/body_light_test.cpp)
 srpgnc_add_test_exe(test_gravity LABEL unit LIBS srpgnc::ground SOURCES
     unit/gravity/point_mass_test.cpp
     unit/gravity/solar_tide_test.cpp
     unit/gravity/sh_gravity_test.cpp
     unit/gravity/polyhedron_gravity_test.cpp
-    unit/gravity/shape_shadow_test.cpp)
+    unit/gravity/shape_shadow_test.cpp
+    unit/gravity/shape_light_test.cpp)
 srpgnc_add_test_exe(test_orbit LABEL unit SOURCES
     unit/orbit/elements_test.cpp
     unit/orbit/gauss_equations_test.cpp)
@@ -113,7 +114,8 @@ srpgnc_add_test_exe(test_sim LABEL unit LIBS srpgnc::io SOURCES
     unit/sim/convergence_test.cpp
     unit/sim/simulate_test.cpp
     unit/sim/shape_harmonics_test.cpp
-    unit/sim/shadow_sim_test.cpp)
+    unit/sim/shadow_sim_test.cpp
+    unit/sim/body_light_sim_test.cpp)
 add_dependencies(test_sim srpgnc_cli)
 
 # Packaging: install, then find_package(srpgnc) from a separate project.

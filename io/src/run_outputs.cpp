@@ -253,6 +253,13 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                  {"time_in_shadow_day", secondsToDays(r.timeInShadow)},
                  {"time_in_umbra_day", secondsToDays(r.timeInUmbra)},
                  {"entries", r.shadowEntries}};
+  const srp::BodyLightParams& light = cfg.truth.bodyLightParams;
+  const bool lit = cfg.truth.bodyLight != sim::BodyLightModel::kNone;
+  j["body_light"] = {
+      {"model", nameOf(sim::kBodyLightModelNames, cfg.truth.bodyLight)},
+      {"bond_albedo", lit ? light.bondAlbedo : 0.0},
+      {"phase_law", nameOf(sim::kPhaseLawNames, light.phaseLaw)},
+      {"thermal", lit ? std::string(nameOf(sim::kThermalModelNames, light.thermal)) : std::string("none")}};
   j["control_updates"] = r.control.updates;
   j["alpha_at_limit_fraction"] = r.control.fraction(r.control.alphaAtLimit);
   j["escape_guard_fraction"] = r.control.fraction(r.control.escapeGuardUpdates);

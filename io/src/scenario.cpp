@@ -342,6 +342,26 @@ void readTruth(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioFil
   if (cfg.truth.shadow != sim::ShadowModel::kSphere && has(m, "truth.shadow_radius_m")) {
     m.fail("shadow_radius_m", "applies with `shadow: sphere` only");
   }
+  cfg.truth.bodyLight = m.optionalEnum("body_light", cfg.truth.bodyLight, sim::kBodyLightModelNames);
+  srp::BodyLightParams& light = cfg.truth.bodyLightParams;
+  if (cfg.truth.bodyLight != sim::BodyLightModel::kNone) {
+    light.radius = sc.body.radiusMean;
+    light.bondAlbedo = num(m, "truth.bond_albedo");
+    light.phaseLaw = m.optionalEnum("phase_law", light.phaseLaw, sim::kPhaseLawNames);
+    light.thermal = m.optionalEnum("thermal", light.thermal, sim::kThermalModelNames);
+    if (light.phaseLaw == srp::PhaseLaw::kLinear) {
+      light.phaseSlope = num(m, "truth.phase_slope_mag_per_deg");
+    } else if (has(m, "truth.phase_slope_mag_per_deg")) {
+      m.fail("phase_slope_mag_per_deg", "applies with `phase_law: linear` only");
+    }
+    if (light.phaseLaw == srp::PhaseLaw::kLinear && cfg.truth.bodyLight == sim::BodyLightModel::kShape) {
+      m.fail("phase_law", "`linear` applies with `body_light: point` only (the faces of `shape` are Lambertian)");
+    }
+  } else {
+    for (const char* key : {"bond_albedo", "phase_law", "phase_slope_mag_per_deg", "thermal"}) {
+      if (m.has(key)) m.fail(key, "applies with `body_light: point` or `shape` only");
+    }
+  }
   const double c20 = num(m, "truth.c20_scale");
   const double c22 = num(m, "truth.c22_scale");
   if ((c20 != 1.0 || c22 != 1.0) && cfg.truth.gravity != sim::GravityModel::kSphericalHarmonics) {

@@ -112,6 +112,11 @@ const std::array kKeys = {
     KeySpec{"truth.mass_kg", "kg", 1.0, Range::positive(), {}, "required with facets", "spacecraft mass (the facets' force over it)", "truth.mass"},
     KeySpec{"truth.shadow", "choice", 1.0, {}, {}, "`none`", "the body's shadow on the SRP force: `none` (full sunlight everywhere, as the paper) or `sphere` (umbra and penumbra of a sphere with the Sun's finite disc; docs/dynamics.md) or `shape` (the polyhedron of a `polyhedron` truth gravity, the solar disc sampled by 256 rays)", "truth.shadow"},
     KeySpec{"truth.shadow_radius_m", "m", 1.0, Range::positive(), {}, "sphere: the body's mean radius", "radius of the shadowing sphere", "truth.shadowRadius"},
+    KeySpec{"truth.body_light", "choice", 1.0, {}, {}, "`none`", "light from the body on the spacecraft (reflected sunlight and thermal emission; docs/dynamics.md): `none` (as the paper) or `point` (a sphere of the body's mean radius seen as a point source at its centre, closed forms) or `shape` (summed over the faces of the polyhedron of a `polyhedron` truth gravity)", "truth.bodyLight"},
+    KeySpec{"truth.bond_albedo", "-", 1.0, kUnitRange, {}, "required with `body_light`", "Bond albedo A of the body (Bennu: 0.016)", "truth.bodyLightParams.bondAlbedo"},
+    KeySpec{"truth.phase_law", "choice", 1.0, {}, {}, "`lambert`", "phase law of the reflected light of `point`: `lambert` (a Lambertian sphere) or `linear` (10^(-0.4 beta phase), scaled by its phase integral to the Bond albedo)"},
+    KeySpec{"truth.phase_slope_mag_per_deg", "mag/deg", 180.0 / kPi, Range::closed(0.0, 0.1), {}, "required with `linear`", "beta of the linear phase law (asteroids: about 0.04)", "truth.bodyLightParams.phaseSlope"},
+    KeySpec{"truth.thermal", "choice", 1.0, {}, {}, "`equilibrium`", "the body's thermal emission: `none`, `equilibrium` (each element re-emits at once what it absorbs, day side only: zero thermal inertia) or `isothermal` (one temperature over the whole surface: a fast rotator)"},
 
     KeySpec{"errors", "map", 1.0, {}, {}, "absent: none", "navigation and pointing errors the controller and the panel suffer"},
     KeySpec{"errors.seed", "-", 1.0, {}, {}, "0", "seed of the error draws (a non-negative 64-bit integer)"},

@@ -46,6 +46,12 @@ void checkConfig(const SimConfig& c) {
     require(c.truth.shadowRadius < c.r0_ACH.norm(), "truth.shadowRadius",
             cat("(", str(c.truth.shadowRadius), " m) must be below the initial radius ", str(c.r0_ACH.norm()), " m"));
   }
+  if (c.truth.bodyLight == BodyLightModel::kShape) {
+    require(c.truth.gravity == GravityModel::kPolyhedron && c.truth.polyhedron != nullptr, "truth.bodyLight",
+            "`shape` sums the faces of the polyhedron of a polyhedral truth gravity: there is none");
+    require(c.truth.bodyLightParams.phaseLaw == srp::PhaseLaw::kLambert, "truth.bodyLightParams.phaseLaw",
+            "must be Lambert with `shape` (each face is a Lambertian source)");
+  }
   switch (c.truth.gravity) {
     case GravityModel::kPointMass:
       break;

@@ -30,6 +30,17 @@ TruthDynamics::TruthDynamics(const SimConfig& config) : config_(&config), mu_(co
   }
   if (config.truth.gravity == GravityModel::kSphericalHarmonics)
     require(sh_.configure(config.truth.field), "truth.field");
+  if (config.truth.bodyLight != BodyLightModel::kNone) {
+    require(bodyLight_.configure(config.truth.bodyLightParams), "truth.bodyLightParams");
+    if (config.truth.bodyLight == BodyLightModel::kShape)
+      shapeLight_.emplace(ground::ShapeLight::fromModel(*config.truth.polyhedron));
+    if (config.truth.facets.empty()) {
+      const srp::Facet plate = srp::plateFacet(config.truth.srpParams);
+      require(lightResponse_.configure({&plate, 1}, 1.0), "truth.srpParams");
+    } else {
+      lightResponse_ = facets_;
+    }
+  }
 }
 
 void TruthDynamics::hold(double t, double alpha, double beta) noexcept {
@@ -124,6 +135,28 @@ void TruthDynamics::shadowRoots(double t, const Vec3& r_N, double* g) const noex
   g[1] = b.umbra;
 }
 
+Vec3 TruthDynamics::bodyLightAccelerationN(double t, const Vec3& r_N, double alpha, double beta) const noexcept {
+  const TruthModel& truth = config_->truth;
+  if (truth.bodyLight == BodyLightModel::kNone) return Vec3::Zero();
+  const TimeTerms& c = at(t);
+  const Mat3 dcm_P_N = srp::panelFrameACH(alpha, beta) * c.dcm_ACH_N;
+  const double pressure = srp::solarPressure(c.sun.d);  // [N/m^2] of the Sun at the body
+  const Vec3 sun_N = -c.sun.r_AO_N / c.sun.d;
+  Vec3 a_P = Vec3::Zero();
+  if (truth.bodyLight == BodyLightModel::kPoint) {
+    const double r = r_N.norm();
+    const double ratio = bodyLight_.irradiance(r_N, sun_N).total();
+    if (r > 0.0) a_P = lightResponse_.accelerationP(dcm_P_N * Vec3(-r_N / r), pressure * ratio);
+  } else {
+    const Mat3 dcm_P_B = dcm_P_N * c.dcm_ACAF_N.transpose();
+    shapeLight_->forEachSource(c.dcm_ACAF_N * r_N, c.dcm_ACAF_N * sun_N, truth.bodyLightParams,
+                               [&](const Vec3& source_B, double ratio) {
+                                 a_P += lightResponse_.accelerationP(dcm_P_B * source_B, pressure * ratio);
+                               });
+  }
+  return dcm_P_N.transpose() * a_P;
+}
+
 Vec3 TruthDynamics::acceleration(double t, const Vec3& r_N) const noexcept {
   const TimeTerms& c = at(t);
   const TruthModel& truth = config_->truth;
@@ -151,6 +184,7 @@ Vec3 TruthDynamics::acceleration(double t, const Vec3& r_N) const noexcept {
     double alpha = 0.0, beta = 0.0;
     attitudeAt(t, alpha, beta);  // the held command, or the slewing normal's attitude
     a_N += sunlitFraction(t, r_N) * (c.dcm_ACH_N.transpose() * srpAccelerationACH(alpha, beta, c.sun.d));
+    a_N += bodyLightAccelerationN(t, r_N, alpha, beta);
   }
   return a_N;
 }

@@ -49,22 +49,39 @@ ParamStatus FacetSrp::configure(std::span<const Facet> facets, double mass) noex
   return {};
 }
 
-Vec3 FacetSrp::accelerationACH(double alpha, double beta, double d) const noexcept {
-  // In P axes: the direction to the Sun is -x_ACH.
-  const Mat3 dcm_P_ACH = panelFrameACH(alpha, beta);
-  const Vec3 sun_P = -dcm_P_ACH.col(0);
+Facet plateFacet(const OpticalSrpParams& plate) noexcept {
+  Facet f;
+  f.area = plate.sigma;
+  f.normal_P = Vec3::UnitZ();
+  f.rho = plate.rho;
+  f.s = plate.s;
+  f.epsFront = plate.epsFront;
+  f.epsBack = plate.epsBack;
+  f.bFront = plate.lambertian;
+  f.bBack = plate.lambertian;
+  f.twoSided = true;
+  return f;
+}
+
+Vec3 FacetSrp::accelerationP(const Vec3& source_P, double pressure) const noexcept {
   Vec3 force_P = Vec3::Zero();  // [m^2] per unit pressure
   for (std::size_t k = 0; k < count_; ++k) {
     const Entry& e = facets_[k];
-    const double cosFront = e.normal_P.dot(sun_P);
+    const double cosFront = e.normal_P.dot(source_P);
     const bool front = cosFront > 0.0;
     if (!front && !(e.twoSided && cosFront < 0.0)) continue;  // unlit (or seen edge-on)
     const Vec3 n = front ? e.normal_P : Vec3(-e.normal_P);
     const double ct = front ? cosFront : -cosFront;
     const OpticalCoefficients& c = front ? e.front : e.back;
-    force_P -= e.area * ct * (c.c3 * sun_P + (c.c1 * ct + c.c2) * n);
+    force_P -= e.area * ct * (c.c3 * source_P + (c.c1 * ct + c.c2) * n);
   }
-  return (solarPressure(d) / mass_) * (dcm_P_ACH.transpose() * force_P);
+  return (pressure / mass_) * force_P;
+}
+
+Vec3 FacetSrp::accelerationACH(double alpha, double beta, double d) const noexcept {
+  // In P axes: the direction to the Sun is -x_ACH.
+  const Mat3 dcm_P_ACH = panelFrameACH(alpha, beta);
+  return dcm_P_ACH.transpose() * accelerationP(-dcm_P_ACH.col(0), solarPressure(d));
 }
 
 }  // namespace srpgnc::srp

@@ -26,6 +26,11 @@ struct Facet {
   bool twoSided = false;                   //!< lit from behind too (the back then faces the Sun, eps and B swapped)
 };
 
+//! The paper's flat plate of `plate` as one facet of area sigma (per kilogram: configure with a
+//! mass of 1 kg): the panel normal, the plate's optics, lit from behind too with the same rho
+//! and s (the paper's Eq. 3 is the front's; the back faces only light from the body).
+[[nodiscard]] Facet plateFacet(const OpticalSrpParams& plate) noexcept;
+
 class FacetSrp {
  public:
   static constexpr std::size_t kMaxFacets = 32;
@@ -37,6 +42,12 @@ class FacetSrp {
   //! P(d)/m sum over lit sides of -A cos(theta) [C3 s^ + (C1 cos(theta) + C2) n], s^ = -x_ACH the
   //! direction to the Sun, n the lit side's normal, cos(theta) = n . s^ > 0.
   [[nodiscard]] Vec3 accelerationACH(double alpha, double beta, double d) const noexcept;
+
+  //! [m/s^2] in P axes: the acceleration of light arriving from the unit direction source_P (P
+  //! axes, towards the source) at pressure [N/m^2] (irradiance over c): each side facing the
+  //! source feels Eq. 3 with cos(theta) = n . source_P. The Sun's is accelerationACH; the body's
+  //! light (srp/body_light.hpp) arrives from the body.
+  [[nodiscard]] Vec3 accelerationP(const Vec3& source_P, double pressure) const noexcept;
 
   [[nodiscard]] std::size_t count() const noexcept { return count_; }
 

@@ -69,6 +69,9 @@ YAML::Node contextFor(const std::string& path) {
         "{mass_kg: 10, facets: [{area_m2: 1, normal: [0, 0, 1], rho: 0.5, s: 0.5, eps_front: 0.5, eps_back: 0.5}]}");
   }
   if (path == "truth.shadow_radius_m") root["truth"] = YAML::Load("{shadow: sphere}");
+  if (path == "truth.bond_albedo") root["truth"] = YAML::Load("{body_light: point}");
+  if (path == "truth.phase_slope_mag_per_deg")
+    root["truth"] = YAML::Load("{body_light: point, bond_albedo: 0.016, phase_law: linear}");
   if (path == "initial_state.r_ach_m" || path == "initial_state.v_ach_mps") {
     root["initial_state"] = YAML::Load("{type: cartesian, r_ach_m: [0, 0, -1900], v_ach_mps: [0, 0.05, 0]}");
   }
@@ -223,6 +226,19 @@ TEST(ScenarioKeys, EveryMemberIsTheFieldTheSimulationLayerNames) {
          c.truth.mass = 0.0;
        }},
       {"truth.shadow", [](sim::SimConfig& c) { c.truth.shadow = sim::ShadowModel::kShape; }},
+      {"truth.body_light", [](sim::SimConfig& c) { c.truth.bodyLight = sim::BodyLightModel::kShape; }},
+      {"truth.bond_albedo",
+       [](sim::SimConfig& c) {
+         c.truth.bodyLight = sim::BodyLightModel::kPoint;
+         c.truth.bodyLightParams.radius = 245.0;
+         c.truth.bodyLightParams.bondAlbedo = 2.0;
+       }},
+      {"truth.phase_slope_mag_per_deg",
+       [](sim::SimConfig& c) {
+         c.truth.bodyLight = sim::BodyLightModel::kPoint;
+         c.truth.bodyLightParams.radius = 245.0;
+         c.truth.bodyLightParams.phaseSlope = -1.0;
+       }},
       {"truth.shadow_radius_m",
        [](sim::SimConfig& c) {
          c.truth.shadow = sim::ShadowModel::kSphere;

@@ -226,3 +226,31 @@ TEST(Scenario, OneFacetTruthFliesTheFlatPlate) {
                 .find("normal"),
             std::string::npos);
 }
+
+TEST(Scenario, BodyLightKeysReachTheTruthModel) {
+  // Oracle: the keys' units (mag/deg to mag/rad: 180/pi) and the body file's mean radius as the
+  // point source's sphere; each key out of its context names itself.
+  const Scenario sc = parseScenario(test::s2ScenarioText(2.0) +
+                                        "truth:\n  body_light: point\n  bond_albedo: 0.016\n  phase_law: linear\n"
+                                        "  phase_slope_mag_per_deg: 0.04\n  thermal: isothermal\n",
+                                    "s2.yaml", test::paperDir());
+  const sim::TruthModel& t = sc.config.truth;
+  EXPECT_EQ(t.bodyLight, sim::BodyLightModel::kPoint);
+  EXPECT_EQ(t.bodyLightParams.bondAlbedo, 0.016);
+  EXPECT_EQ(t.bodyLightParams.phaseLaw, srp::PhaseLaw::kLinear);
+  EXPECT_NEAR(t.bodyLightParams.phaseSlope, 0.04 * 180.0 / kPi, 1e-15);
+  EXPECT_EQ(t.bodyLightParams.thermal, srp::ThermalModel::kIsothermal);
+  EXPECT_EQ(t.bodyLightParams.radius, sc.body.radiusMean);
+  const Scenario plain = parseScenario(
+      test::s2ScenarioText(2.0) + "truth:\n  body_light: point\n  bond_albedo: 0.016\n", "s2.yaml", test::paperDir());
+  EXPECT_EQ(plain.config.truth.bodyLightParams.phaseLaw, srp::PhaseLaw::kLambert);         // the table's default
+  EXPECT_EQ(plain.config.truth.bodyLightParams.thermal, srp::ThermalModel::kEquilibrium);  // the table's default
+  const auto error = [](const std::string& truth) { return scenarioError(test::s2ScenarioText(2.0) + truth); };
+  EXPECT_NE(error("truth:\n  body_light: point\n").find("truth.bond_albedo"), std::string::npos);
+  EXPECT_NE(error("truth:\n  bond_albedo: 0.016\n").find("truth.bond_albedo"), std::string::npos);
+  EXPECT_NE(error("truth:\n  body_light: point\n  bond_albedo: 0.016\n  phase_slope_mag_per_deg: 0.04\n")
+                .find("truth.phase_slope_mag_per_deg"),
+            std::string::npos);
+  EXPECT_NE(error("truth:\n  body_light: shape\n  bond_albedo: 0.016\n").find("shape"), std::string::npos);
+  EXPECT_NE(error("truth:\n  body_light: glow\n").find("truth.body_light"), std::string::npos);
+}

@@ -17,6 +17,7 @@
 #include "srpgnc/gravity/sh_gravity.hpp"
 #include "srpgnc/ground/polyhedron_model.hpp"
 #include "srpgnc/sim/integrator.hpp"
+#include "srpgnc/srp/body_light.hpp"
 #include "srpgnc/srp/facet_srp.hpp"
 
 namespace srpgnc::sim {
@@ -47,6 +48,19 @@ enum class ShadowModel { kNone, kSphere, kShape };
 inline constexpr std::array<EnumName<ShadowModel>, 3> kShadowModelNames{
     {{ShadowModel::kNone, "none"}, {ShadowModel::kSphere, "sphere"}, {ShadowModel::kShape, "shape"}}};
 
+//! Light from the body on the spacecraft (docs/dynamics.md): none (the paper), a point source at
+//! the body centre with the closed forms of a sphere (srp/body_light.hpp), or the sum over the
+//! faces of the polyhedron of a polyhedral truth gravity (ground/shape_light.hpp).
+enum class BodyLightModel { kNone, kPoint, kShape };
+inline constexpr std::array<EnumName<BodyLightModel>, 3> kBodyLightModelNames{
+    {{BodyLightModel::kNone, "none"}, {BodyLightModel::kPoint, "point"}, {BodyLightModel::kShape, "shape"}}};
+inline constexpr std::array<EnumName<srp::PhaseLaw>, 2> kPhaseLawNames{
+    {{srp::PhaseLaw::kLambert, "lambert"}, {srp::PhaseLaw::kLinear, "linear"}}};
+inline constexpr std::array<EnumName<srp::ThermalModel>, 3> kThermalModelNames{
+    {{srp::ThermalModel::kNone, "none"},
+     {srp::ThermalModel::kEquilibrium, "equilibrium"},
+     {srp::ThermalModel::kIsothermal, "isothermal"}}};
+
 //! The body as the truth dynamics see it.
 struct BodyModel {
   double mu = 0.0;                          //!< [m^3/s^2] truth gravitational parameter
@@ -72,6 +86,10 @@ struct TruthModel {
   double mass = 0.0;  //!< [kg] of the faceted spacecraft
   ShadowModel shadow = ShadowModel::kNone;
   double shadowRadius = 0.0;  //!< [m] radius of the shadowing sphere (> 0 with the sphere model)
+  //! Reflected sunlight and thermal emission of the body on the spacecraft's facets (or on the
+  //! flat plate of srpParams, lit from behind too: srp::plateFacet).
+  BodyLightModel bodyLight = BodyLightModel::kNone;
+  srp::BodyLightParams bodyLightParams{};  //!< radius: of the point source's sphere
 };
 
 struct EventConfig {

@@ -8,6 +8,7 @@
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/frames/body_fixed_frame.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
+#include "srpgnc/ground/shape_light.hpp"
 #include "srpgnc/ground/shape_shadow.hpp"
 #include "srpgnc/sim/sim_config.hpp"
 #include "srpgnc/srp/facet_srp.hpp"
@@ -49,6 +50,10 @@ class TruthDynamics {
   //! beta) at Sun distance d: the facets' sum (truth.facets) or the flat plate's Eq. 3.
   [[nodiscard]] Vec3 srpAccelerationACH(double alpha, double beta, double d) const noexcept;
 
+  //! [m/s^2] in N: the acceleration of the body's light (truth.bodyLight) at (t, r_N) on the
+  //! spacecraft's facets in the attitude (alpha, beta); zero without the model.
+  [[nodiscard]] Vec3 bodyLightAccelerationN(double t, const Vec3& r_N, double alpha, double beta) const noexcept;
+
   //! [-] the visible fraction of the solar disc at (t, r_N): 1 without a shadow model.
   [[nodiscard]] double sunlitFraction(double t, const Vec3& r_N) const noexcept;
   //! Root functions of the shadow's boundaries (penumbra, umbra; srp::shadowBoundaries) of the
@@ -85,8 +90,11 @@ class TruthDynamics {
   frames::BodyFixedFrame spin_;
   srp::OpticalSrp srp_;
   srp::FacetSrp facets_;
-  std::optional<ground::ShapeShadow> shape_;  //!< truth.shadow = shape
-  double shadowSphere_ = 0.0;                 //!< [m] the sphere of the shadow's cones (the shape's circumscribing one)
+  std::optional<ground::ShapeShadow> shape_;      //!< truth.shadow = shape
+  srp::BodyLight bodyLight_;                      //!< truth.bodyLight = point
+  std::optional<ground::ShapeLight> shapeLight_;  //!< truth.bodyLight = shape
+  srp::FacetSrp lightResponse_;                   //!< the facets (or the plate) the body's light acts on
+  double shadowSphere_ = 0.0;  //!< [m] the sphere of the shadow's cones (the shape's circumscribing one)
   gravity::ShGravity<kMaxGravityDegree> sh_;
   double alpha_ = 0.0, beta_ = 0.0;  //!< the command held (the end of a slew)
   struct Slew {
