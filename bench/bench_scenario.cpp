@@ -3,6 +3,9 @@
 // evaluations, steps, control updates and the wall time per RHS evaluation.
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
@@ -124,5 +127,45 @@ static void BM_BodyFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BodyFrame);
+
+// The truth right-hand side of S2 (16x16 field, tide, SRP) per evaluation with each truth model
+// of docs/dynamics.md added: the ratio to `plate` is the model's cost (docs/dynamics.md, the
+// targets). As in a run: inside one control segment (the Sun from its Hermite interpolant),
+// a new t at every call (the time-only terms recomputed, as at each stage).
+namespace {
+const char* const kTruthVariants[] = {
+    "",                                          // 0: plate
+    "truth:\n  shadow: sphere\n",                // 1
+    "truth:\n  mass_kg: 1115.4464\n  facets:\n"  // 2: the box-wing (7 facets)
+    "    - {area_m2: 9.12, normal: [0, 0, 1], rho: 0.25, s: 0.8, eps_front: 0.85, eps_back: 0.8, two_sided: true}\n"
+    "    - {area_m2: 5.9536, normal: [0, 0, 1], rho: 0.6, s: 0.3, eps_front: 0.6, eps_back: 0.0}\n"
+    "    - {area_m2: 5.9536, normal: [0, 0, -1], rho: 0.6, s: 0.3, eps_front: 0.6, eps_back: 0.0}\n"
+    "    - {area_m2: 7.686, normal: [1, 0, 0], rho: 0.6, s: 0.3, eps_front: 0.6, eps_back: 0.0}\n"
+    "    - {area_m2: 7.686, normal: [-1, 0, 0], rho: 0.6, s: 0.3, eps_front: 0.6, eps_back: 0.0}\n"
+    "    - {area_m2: 7.686, normal: [0, 1, 0], rho: 0.6, s: 0.3, eps_front: 0.6, eps_back: 0.0}\n"
+    "    - {area_m2: 7.686, normal: [0, -1, 0], rho: 0.6, s: 0.3, eps_front: 0.6, eps_back: 0.0}\n",
+    "truth:\n  body_light: point\n  bond_albedo: 0.016\n",  // 3
+};
+}  // namespace
+
+static void BM_TruthRhs(benchmark::State& state) {
+  const std::string dir = std::string(SRPGNC_SOURCE_DIR) + "/scenarios/paper";
+  std::ifstream in(dir + "/s2_stationkeeping_qlaw.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const io::Scenario sc =
+      io::parseScenario(text.str() + kTruthVariants[state.range(0)], "s2_stationkeeping_qlaw.yaml", dir);
+  sim::TruthDynamics dynamics(sc.config);
+  dynamics.hold(0.0, 0.2, 1.1);
+  dynamics.beginSegment(0.0, 300.0);
+  sim::State6 y{1200.0, -500.0, 1500.0, 0.01, 0.03, -0.02}, dy{};
+  long k = 0;
+  for (auto _ : state) {
+    const double t = 300.0 * static_cast<double>(++k % 1000) / 1000.0;
+    (void)dynamics.rhs(t, y, dy);
+    benchmark::DoNotOptimize(dy);
+  }
+}
+BENCHMARK(BM_TruthRhs)->ArgName("model")->DenseRange(0, 3);
 
 BENCHMARK_MAIN();

@@ -52,6 +52,7 @@ ShapeShadow ShapeShadow::fromModel(const PolyhedronModel& model) {
 
 double ShapeShadow::sunlitFraction(const Vec3& r_SB, const Vec3& r_OB, double sunRadius) const noexcept {
   // Past the circumscribing sphere's penumbra cone no ray can be blocked.
+  if (srp::clearOfShadow(r_SB, r_OB, rMax_, sunRadius)) return 1.0;
   if (srp::shadowBoundaries(srp::shadowAngles(r_SB, r_OB, rMax_, sunRadius)).penumbra >= 0.0) return 1.0;
   const Vec3 axis = (r_OB - r_SB).normalized();
   const Vec3 u = axis.unitOrthogonal(), w = axis.cross(u);

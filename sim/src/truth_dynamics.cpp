@@ -115,8 +115,20 @@ const TimeTerms& TruthDynamics::at(double t) const noexcept {
   return cache_;
 }
 
+const Mat3& TruthDynamics::panelFrame(double alpha, double beta) const noexcept {
+  if (alpha != panel_.alpha || beta != panel_.beta) {
+    panel_.dcm_P_ACH = srp::panelFrameACH(alpha, beta);
+    panel_.alpha = alpha;
+    panel_.beta = beta;
+  }
+  return panel_.dcm_P_ACH;
+}
+
 Vec3 TruthDynamics::srpAccelerationACH(double alpha, double beta, double d) const noexcept {
-  return facets_.count() > 0 ? facets_.accelerationACH(alpha, beta, d) : srp_.accelerationACH(alpha, beta, d);
+  if (facets_.count() == 0) return srp_.accelerationACH(alpha, beta, d);
+  // FacetSrp::accelerationACH with the frame of the attitude held (the Sun along -x_ACH).
+  const Mat3& dcm_P_ACH = panelFrame(alpha, beta);
+  return dcm_P_ACH.transpose() * facets_.accelerationP(-dcm_P_ACH.col(0), srp::solarPressure(d));
 }
 
 double TruthDynamics::sunlitFraction(double t, const Vec3& r_N) const noexcept {
@@ -124,6 +136,8 @@ double TruthDynamics::sunlitFraction(double t, const Vec3& r_N) const noexcept {
   // The Sun from the body centre is -r_AO (r_AO: the body from the Sun).
   const TimeTerms& c = at(t);
   if (shape_) return shape_->sunlitFraction(c.dcm_ACAF_N * r_N, c.dcm_ACAF_N * -c.sun.r_AO_N, kSunRadius);
+  if (srp::clearOfShadow(r_N, -c.sun.r_AO_N, shadowSphere_, kSunRadius))
+    return 1.0;  // most of an orbit: no trigonometry
   return srp::sunlitFraction(srp::shadowAngles(r_N, -c.sun.r_AO_N, shadowSphere_, kSunRadius));
 }
 
@@ -139,7 +153,7 @@ Vec3 TruthDynamics::bodyLightAccelerationN(double t, const Vec3& r_N, double alp
   const TruthModel& truth = config_->truth;
   if (truth.bodyLight == BodyLightModel::kNone) return Vec3::Zero();
   const TimeTerms& c = at(t);
-  const Mat3 dcm_P_N = srp::panelFrameACH(alpha, beta) * c.dcm_ACH_N;
+  const Mat3 dcm_P_N = panelFrame(alpha, beta) * c.dcm_ACH_N;
   const double pressure = srp::solarPressure(c.sun.d);  // [N/m^2] of the Sun at the body
   const Vec3 sun_N = -c.sun.r_AO_N / c.sun.d;
   Vec3 a_P = Vec3::Zero();

@@ -7,12 +7,11 @@
 
 namespace srpgnc::srp {
 
-double lambertPhase(double phase) noexcept {
-  return (std::sin(phase) + (kPi - phase) * std::cos(phase)) / kPi;
-}
+double lambertPhase(double phase) noexcept { return (std::sin(phase) + (kPi - phase) * std::cos(phase)) / kPi; }
 
 ParamStatus BodyLight::configure(const BodyLightParams& p) noexcept {
-  if (!(std::isfinite(p.radius) && p.radius > 0.0)) return {Status::kInvalidParameter, "radius", "must be finite and > 0"};
+  if (!(std::isfinite(p.radius) && p.radius > 0.0))
+    return {Status::kInvalidParameter, "radius", "must be finite and > 0"};
   if (!(p.bondAlbedo >= 0.0 && p.bondAlbedo <= 1.0)) {
     return {Status::kInvalidParameter, "bondAlbedo", "must be in [0, 1]"};
   }

@@ -19,6 +19,21 @@ ShadowAngles shadowAngles(const Vec3& r_SB, const Vec3& r_OB, double bodyRadius,
   return g;
 }
 
+bool clearOfShadow(const Vec3& r_SB, const Vec3& r_OB, double bodyRadius, double sunRadius) noexcept {
+  const double d = r_OB.norm();
+  const double sinF = (sunRadius + bodyRadius) / d;
+  if (!(sinF < 1.0)) return false;
+  const double behind = -r_SB.dot(r_OB) / d;  // along the anti-Sun axis from the body centre
+  // Sunward of the circle where the cone touches the body (R sin f towards the Sun), the body is
+  // behind the spacecraft, not between it and the Sun.
+  if (behind < -bodyRadius * sinF) return true;
+  const double fromApex = bodyRadius / sinF + behind;
+  const double off2 = std::max(0.0, r_SB.squaredNorm() - behind * behind);  // squared distance from the axis
+  const double coneRadius = fromApex * sinF / std::sqrt(1.0 - sinF * sinF);
+  const double limit = coneRadius * (1.0 + 1e-4) + 1e-3;
+  return off2 > limit * limit;
+}
+
 double sunlitFraction(const ShadowAngles& g) noexcept {
   const double a = g.sun, b = g.body, c = g.separation;
   if (c >= a + b) return 1.0;                      // no overlap

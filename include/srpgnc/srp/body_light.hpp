@@ -29,10 +29,10 @@ enum class ThermalModel {
 };
 
 struct BodyLightParams {
-  double radius = 0.0;                              //!< [m] R of the sphere, > 0
-  double bondAlbedo = 0.0;                          //!< [-] A, in [0, 1]
-  PhaseLaw phaseLaw = PhaseLaw::kLambert;           //!< of the reflected light
-  double phaseSlope = 0.0;                          //!< [mag/rad] beta of kLinear, in [0, 10]
+  double radius = 0.0;                     //!< [m] R of the sphere, > 0
+  double bondAlbedo = 0.0;                 //!< [-] A, in [0, 1]
+  PhaseLaw phaseLaw = PhaseLaw::kLambert;  //!< of the reflected light
+  double phaseSlope = 0.0;                 //!< [mag/rad] beta of kLinear, in [0, 10]
   ThermalModel thermal = ThermalModel::kEquilibrium;
 };
 

@@ -38,4 +38,11 @@ struct ShadowBoundaries {
   return {g.separation - (g.sun + g.body), g.separation - (d < 0.0 ? -d : d)};
 }
 
+//! True where the spacecraft at r_SB is clear of the penumbra cone (with a margin of 1e-4 of its
+//! radius plus 1 mm), without a trigonometric function: the cone of the internal tangents to the
+//! Sun and the body, apex x0 = R d/(R_sun + R) sunward of the body centre, half-angle f with
+//! sin f = (R_sun + R)/d, behind the circle where it touches the body. Where it is true the
+//! sunlit fraction is exactly 1 (the cone is c = a + b), so callers may skip shadowAngles().
+[[nodiscard]] bool clearOfShadow(const Vec3& r_SB, const Vec3& r_OB, double bodyRadius, double sunRadius) noexcept;
+
 }  // namespace srpgnc::srp

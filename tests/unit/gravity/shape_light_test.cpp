@@ -79,7 +79,7 @@ TEST(ShapeLight, NearAnIsothermalSphereTheMomentsAreClosedForms) {
   const ground::ShapeLight shape(mesh.vertices, mesh.faces);
   const double radius = areaRadius(mesh);
   srp::BodyLightParams p = litParams(srp::ThermalModel::kIsothermal);
-  p.bondAlbedo = 0.0;  // no reflected light: the emission alone, uniform
+  p.bondAlbedo = 0.0;                                          // no reflected light: the emission alone, uniform
   const double radiance = (1.0 - p.bondAlbedo) / (4.0 * kPi);  // over E, all faces
   const Vec3 sun(0.0, 0.0, 1.0);
   for (const double r : {2.0 * kLitRadius, 8.0 * kLitRadius}) {

@@ -95,8 +95,9 @@ TEST(BodyLight, FallsAsTheInverseSquareAndVanishesWithoutItsSources) {
   const BodyIrradiance night = light.irradiance(Vec3(0.0, 0.0, -1000.0), sun);
   EXPECT_NEAR(night.reflected, 0.0, 1e-18);
   EXPECT_NEAR(night.thermal, 0.0, 1e-17);  // Phi_L(pi) = 0 to rounding of sin(pi)
-  EXPECT_EQ(configuredLight(PhaseLaw::kLambert, 0.0, ThermalModel::kNone, 0.2).irradiance(Vec3(1000, 0, 0), sun).thermal,
-            0.0);
+  EXPECT_EQ(
+      configuredLight(PhaseLaw::kLambert, 0.0, ThermalModel::kNone, 0.2).irradiance(Vec3(1000, 0, 0), sun).thermal,
+      0.0);
 }
 
 TEST(BodyLight, RejectsParametersOutsideTheirRanges) {

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/srp/shadow.hpp"
@@ -102,4 +104,34 @@ TEST(Shadow, FractionIsContinuousAtBothBoundariesAndTheRootsChangeSignThere) {
     EXPECT_LT(gIn, 0.0);
     EXPECT_GT(gOut, 0.0);
   }
+}
+
+TEST(Shadow, ClearOfTheConeMeansFullyLitAndTheTestIsTight) {
+  // Oracle: the fraction itself (c >= a + b is the internal tangent cone). Points all around the
+  // body out to 60 km (past the umbra's end and the annular region): wherever the quick test says
+  // clear, the fraction is exactly 1; and it says clear for every point whose penumbra root is
+  // above 1e-3 of the Sun's and the body's angular radii (tight: no trigonometry skipped where the
+  // formula would return 1 far from the cone).
+  const Vec3 sun(kSunDistance, 0.0, 0.0);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), logR(std::log(260.0), std::log(60000.0));
+  int clear = 0, near = 0;
+  for (int k = 0; k < 200000; ++k) {
+    Vec3 dir(u(rng), u(rng), u(rng));
+    if (dir.norm() < 1e-3) continue;
+    // Half the draws close to the anti-Sun axis, where the cone is.
+    if (k % 2 == 0) dir = Vec3(-1.0, 0.02 * dir.y(), 0.02 * dir.z());
+    const Vec3 r = std::exp(logR(rng)) * dir.normalized();
+    const ShadowAngles g = shadowAngles(r, sun, kBodyRadius, kSunRadius);
+    const bool quick = clearOfShadow(r, sun, kBodyRadius, kSunRadius);
+    if (quick) {
+      ++clear;
+      ASSERT_EQ(sunlitFraction(g), 1.0) << r.transpose();
+    } else if (shadowBoundaries(g).penumbra > 1e-3 * (g.sun + g.body)) {
+      ++near;
+    }
+  }
+  std::printf("clear by the quick test: %d; lit beyond the margin but not clear: %d\n", clear, near);
+  EXPECT_GT(clear, 100000);
+  EXPECT_EQ(near, 0);
 }

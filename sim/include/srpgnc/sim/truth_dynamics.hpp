@@ -106,6 +106,12 @@ class TruthDynamics {
     double rate = 0.0;           //!< [rad/s]
   } slew_;
   mutable TimeTerms cache_;
+  //! The panel frame of the last attitude asked (held between commands: its trigonometry once).
+  mutable struct PanelFrame {
+    double alpha = std::numeric_limits<double>::quiet_NaN(), beta = 0.0;
+    Mat3 dcm_P_ACH = Mat3::Identity();
+  } panel_;
+  [[nodiscard]] const Mat3& panelFrame(double alpha, double beta) const noexcept;
   struct Segment {
     double t0 = 0.0, t1 = -1.0;  //!< [s] empty until beginSegment()
     ephemeris::HeliocentricState s0{}, s1{};
