@@ -82,8 +82,10 @@ set(SRPGNC_CORE_SOURCES
     src/srp/body_light.cpp
     src/orbit/elements.cpp
     src/orbit/gauss_equations.cpp
+    src/orbit/stark.cpp
     src/control/attitude_law.cpp
     src/control/constant_gain.cpp
+    src/control/energy_removal.cpp
     src/control/qlaw_gain.cpp
     src/control/frozen_terminator_orbit.cpp
     src/control/orbit_controller.cpp

@@ -30,9 +30,11 @@ option(SRPGNC_BUILD_STUDIES "Build the studies behind docs/ (capture_study, work
 if(SRPGNC_BUILD_STUDIES)
   add_executable(capture_study EXCLUDE_FROM_ALL studies/capture_study.cpp)
   target_link_libraries(capture_study PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
+  add_executable(escape_predictor EXCLUDE_FROM_ALL studies/escape_predictor.cpp)
+  target_link_libraries(escape_predictor PRIVATE srpgnc::io srpgnc_warnings)
   add_executable(work_precision EXCLUDE_FROM_ALL studies/work_precision.cpp)
   target_link_libraries(work_precision PRIVATE srpgnc::io srpgnc_warnings)
-  add_custom_target(studies DEPENDS capture_study work_precision)
+  add_custom_target(studies DEPENDS capture_study escape_predictor work_precision)
 endif()
 
 # Install: the executable, and under share/srpgnc the shipped scenarios, campaigns, body files,

@@ -55,7 +55,7 @@ srpgnc_add_test_exe(test_ephemeris LABEL unit SOURCES
 srpgnc_add_test_exe(test_frames LABEL unit SOURCES
     unit/frames/ach_frame_test.cpp
     unit/frames/body_fixed_frame_test.cpp)
-srpgnc_add_test_exe(test_srp LABEL unit SOURCES unit/srp/optical_srp_test.cpp unit/srp/shadow_test.cpp
+srpgnc_add_test_exe(test_srp LABEL unit SOURCES unit/srp/optical_srp_test.cpp
     unit/srp/facet_srp_test.cpp unit/srp/body_light_test.cpp)
 srpgnc_add_test_exe(test_gravity LABEL unit LIBS srpgnc::ground SOURCES
     unit/gravity/point_mass_test.cpp
@@ -68,19 +68,25 @@ srpgnc_add_test_exe(test_orbit LABEL unit SOURCES
     unit/orbit/elements_test.cpp
     unit/orbit/gauss_equations_test.cpp)
 srpgnc_add_test_exe(test_control LABEL unit SOURCES
-    unit/control/attitude_law_test.cpp
-    unit/control/qlaw_gain_test.cpp
     unit/control/constant_gain_test.cpp
     unit/control/frozen_terminator_orbit_test.cpp
     unit/control/orbit_controller_test.cpp
-    unit/control/deadband_test.cpp)
-# Brute-force oracles (attitude grids, shape quadratures): their cost is the test's own loops,
-# compiled like the product (-O1 in the sanitizer leg instead of -O0: 42 s to a few seconds).
-# (Their own optimisation level: the shared precompiled headers do not apply to them.)
-set_source_files_properties(unit/control/attitude_law_test.cpp unit/control/qlaw_gain_test.cpp unit/sim/shape_harmonics_test.cpp
-                            unit/srp/shadow_test.cpp
-                            PROPERTIES COMPILE_OPTIONS "${SRPGNC_PRODUCT_COMPILE_OPTIONS}"
-                                       SKIP_PRECOMPILE_HEADERS ON)
+    unit/control/deadband_test.cpp
+    unit/control/energy_removal_test.cpp)
+# Brute-force oracles (attitude grids, shape quadratures, the shadow's ray trace, integrated
+# Stark orbits): their cost is
+# their own loops, which the sanitizer leg's unoptimised, instrumented build runs 10-20x slower
+# (and compiled them apart, at -O1, for 45 CPU-seconds). The release leg runs them, with the
+# physics verdicts; the sanitizer leg leaves both out: the code they check runs in its unit and
+# closed-loop tests there.
+if(SRPGNC_BUILD_PHYSICS_TESTS)
+  srpgnc_add_test_exe(test_oracles LABEL unit LIBS srpgnc::ground SOURCES
+      unit/control/attitude_law_test.cpp
+      unit/control/qlaw_gain_test.cpp
+      unit/srp/shadow_test.cpp
+      unit/orbit/stark_test.cpp
+      unit/sim/shape_harmonics_test.cpp)
+endif()
 # Allocation counting replaces the global operator new: its own executable.
 srpgnc_add_test_exe(test_no_allocation LABEL unit SOURCES unit/control/no_allocation_test.cpp)
 
@@ -113,7 +119,6 @@ srpgnc_add_test_exe(test_sim LABEL unit LIBS srpgnc::io SOURCES
     unit/sim/integrator_test.cpp
     unit/sim/convergence_test.cpp
     unit/sim/simulate_test.cpp
-    unit/sim/shape_harmonics_test.cpp
     unit/sim/shadow_sim_test.cpp
     unit/sim/body_light_sim_test.cpp)
 add_dependencies(test_sim srpgnc_cli)

@@ -20,10 +20,6 @@ from plot_common import save  # noqa: E402
 
 COLOURS = {"converged": "tab:green", "bound_not_converged": "tab:orange", "escape": "tab:red",
            "impact": "tab:purple", "numerical_failure": "black", "invalid_draw": "tab:gray"}
-FIXED = {"case", "outcome", "t_converged_day", "final_da_m", "final_de", "final_di_rad", "final_domega_rad",
-         "final_draan_rad", "r_min_m", "r_max_m", "alpha_at_limit_fraction", "wall_s", "message"}
-
-
 def number(text):
     """A cases.csv value as a float (NaN when empty or not a number)."""
     try:
@@ -82,7 +78,10 @@ def main() -> int:
     fig.suptitle(f"{os.path.basename(os.path.normpath(folder))}: convergence time of the {len(times)} converged of {len(rows)} cases")
     save(fig, os.path.join(folder, "convergence_time.png"))
     # 3. Outcome against each dispersed parameter.
-    params = [k for k in rows[0].keys() if k not in FIXED and not k.startswith("dv_") or k == "dv_mmps"]
+    # The drawn values are the columns between `case` and `outcome` (docs/campaigns.md).
+    keys = list(rows[0].keys())
+    drawn = keys[keys.index("case") + 1:keys.index("outcome")]
+    params = [k for k in drawn if not k.startswith("dv_") or k == "dv_mmps"]
     params = [p for p in params if varies([number(r[p]) for r in rows])]
     if params:
         cols = min(3, len(params))

@@ -7,8 +7,9 @@
 #                    form (SRPGNC_PORTABLE: plain C++20, no GCC vectors, no AVX2 dispatch)
 #                    (any sanitizer report fails the test that caused it): everything memory
 #                    errors can affect (unit tests, fuzzing, the golden run, the campaign and
-#                    CLI process tests), not the packaging checks nor the 35-day physics
-#                    verdicts (labels packaging, physics), whose code paths the others cover.
+#                    CLI process tests), not the packaging checks, the 35-day physics
+#                    verdicts (labels packaging, physics) nor the brute-force oracles
+#                    (test_oracles), whose code paths the others cover.
 # Both legs always run; the script fails when either failed, and says which.
 # SRPGNC_TEST_LEGS=release runs the first only (a quick local check).
 set -uo pipefail
@@ -29,10 +30,12 @@ if [ "${SRPGNC_TEST_LEGS:-all}" = "release" ]; then exit $release; fi
 
 check=0
 start=$(date +%s)
-# The sanitizer preset (CMakePresets.json): Debug (-O0; -g1, the line tables the sanitizers'
-# stack traces need; asserts live) for the tests, which compiles fast; -O1 for the libraries
-# and the executable, whose code every test runs hot (SRPGNC_PRODUCT_COMPILE_OPTIONS). Not built there: the physics verdicts, the second
-# -fno-exceptions compile of the core, benchmarks, studies, Python. GCC 12 with the sanitizers
+# The sanitizer preset (CMakePresets.json): Debug (-O0; -g1, line tables for the sanitizers'
+# stack traces; asserts live) for the tests, which compiles fast; -O1 -g0 for the libraries and
+# the executable, whose code every test runs hot (SRPGNC_PRODUCT_COMPILE_OPTIONS; without line
+# tables a report names their functions, not lines: -g1 cost 17 % of their compile time). Not
+# built there: the physics verdicts and the brute-force oracles, the second -fno-exceptions
+# compile of the core, benchmarks, studies, Python. GCC 12 with the sanitizers
 # warns maybe-uninitialized inside std::function (std::regex) at -O1: a false positive of the
 # instrumented inlining, not of the code, silenced in the preset.
 cmake --preset sanitizer > /dev/null &&

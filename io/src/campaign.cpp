@@ -439,6 +439,7 @@ CaseResult runCase(const CampaignSpec& c, long k, ScenarioFiles& files, const st
     r.rMax = res.rMax;
     r.alphaAtLimit = res.control.fraction(res.control.alphaAtLimit);
     r.timeInShadow_day = secondsToDays(res.timeInShadow);
+    r.starkMargin = res.starkMarginInitial;
   } catch (const OutputError&) {
     throw;  // the case's trajectory could not be written: the campaign's fault, not the case's outcome
   } catch (const InputError& ex) {  // the drawn values make a scenario the reader refuses
@@ -469,6 +470,7 @@ const std::array kCaseColumns = {
     CaseColumn{"r_max_m", "m", "largest distance from the centre", [](const CaseResult& r) { return r.rMax; }},
     CaseColumn{"alpha_at_limit_fraction", "-", "fraction of control updates with the pitch at alpha_max", [](const CaseResult& r) { return r.alphaAtLimit; }},
     CaseColumn{"time_in_shadow_day", "day", "time with part of the solar disc hidden by the body (`truth.shadow`; 0 without a shadow model)", [](const CaseResult& r) { return r.timeInShadow_day; }},
+    CaseColumn{"stark_margin_m2ps2", "m^2/s^2", "E* - E of the insertion state in the Stark model (docs/capture.md): < 0, energy it must lose to be confined; -1: no energy confines it", [](const CaseResult& r) { return r.starkMargin; }},
     CaseColumn{"wall_s", "s", "the case's wall time (the one column that differs between identical runs)", [](const CaseResult& r) { return r.wall; }, 4},
 };
 // clang-format on

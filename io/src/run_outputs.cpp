@@ -52,6 +52,8 @@ const std::array kTrajectoryColumns = {
     TrajectoryColumn{"f_rad", "rad", "true anomaly of the controller's elements", [](const sim::Sample& s) { return s.elements.f; }, nullptr, 1e-8, 0.0},
     TrajectoryColumn{"r_m", "m", "distance from the centre", [](const sim::Sample& s) { return s.r_SA_ACH.norm(); }, nullptr, 1e-3, 0.0},
     TrajectoryColumn{"energy_m2ps2", "m^2/s^2", "osculating two-body energy about the centre", [](const sim::Sample& s) { return s.energy; }, nullptr, 1e-12, 0.0},
+    TrajectoryColumn{"stark_margin_m2ps2", "m^2/s^2", "E* - E in the Stark model (point mass + the Sun-facing SRP force; docs/capture.md): > 0 with `stark_confined` 1, the energy the orbit may gain and stay confined; < 0, the energy it must lose; -1 where no energy confines it", [](const sim::Sample& s) { return s.starkMargin; }, nullptr, 1e-12, 0.0},
+    TrajectoryColumn{"stark_confined", "-", "1 when the Stark model confines the state (the barrier exists beyond it), else 0", [](const sim::Sample& s) { return s.starkConfined ? 1.0 : 0.0; }, nullptr, 0.5, 0.0},
     TrajectoryColumn{"vdot_control", "V/s", "control part of dV/dt at the row's state under the command in force (0 while `control_mode` is the escape guard, which steers no V)", [](const sim::Sample& s) { return s.vDotControl; }, nullptr, 0.0, 1e-6},
     TrajectoryColumn{"a_ref_m", "m", "osculating a of r - x_offset x_ACH (the reference orbit's own origin), ACH axes: what convergence is judged on", [](const sim::Sample& s) { return s.elementsRef.a; }, nullptr, 1e-3, 0.0},
     TrajectoryColumn{"e_ref", "-", "e about the reference origin", [](const sim::Sample& s) { return s.elementsRef.e; }, nullptr, 1e-9, 0.0},
@@ -253,6 +255,9 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                  {"time_in_shadow_day", secondsToDays(r.timeInShadow)},
                  {"time_in_umbra_day", secondsToDays(r.timeInUmbra)},
                  {"entries", r.shadowEntries}};
+  j["stark"] = {{"initial_margin_m2ps2", r.starkMarginInitial},
+                {"initial_confined", r.starkConfinedInitial},
+                {"min_margin_m2ps2", r.starkMarginMin}};
   const srp::BodyLightParams& light = cfg.truth.bodyLightParams;
   const bool lit = cfg.truth.bodyLight != sim::BodyLightModel::kNone;
   j["body_light"] = {

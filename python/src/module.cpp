@@ -27,6 +27,7 @@
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/io/sh_file.hpp"
 #include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/orbit/stark.hpp"
 #include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/version.hpp"
 
@@ -283,6 +284,25 @@ Array elementsFromCartesian(const Array& states, double mu) {
   return out;
 }
 
+//! (n, 6) states in ACH axes -> (n, 3): the Stark margin E* - E (-inf where no energy confines),
+//! 1.0 when confined (else 0.0), and the separation constant b1 (orbit/stark.hpp), with the force
+//! F along +x_ACH.
+Array starkConfinement(const Array& states, double mu, double force) {
+  checked("mu", mu, io::bounds::kMu_m3ps2, "m^3/s^2");
+  if (!(std::isfinite(force) && force > 0.0)) throw py::value_error("force: must be finite and > 0 m/s^2");
+  Array out = newArray(rowsOf(states, 6, "states"), 3);
+  double* o = out.mutable_data();
+  forEachRow<6>(states, "states", " (non-finite, or r = 0)", [&](std::size_t k, const double* s) {
+    const Vec3 r(s[0], s[1], s[2]);
+    if (!(r.norm() > 0.0)) return Status::kNonFinite;
+    const orbit::StarkConfinement c = orbit::starkConfinement(r, Vec3(s[3], s[4], s[5]), mu, force, Vec3::UnitX());
+    const double row[3] = {c.margin, c.confined ? 1.0 : 0.0, c.b1};
+    std::copy(row, row + 3, o + 3 * k);
+    return Status::kOk;
+  });
+  return out;
+}
+
 Array cartesianFromElements(const Array& elements, double mu) {
   checked("mu", mu, io::bounds::kMu_m3ps2, "m^3/s^2");
   Array out = newArray(rowsOf(elements, 6, "elements"), 6);
@@ -533,6 +553,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("run_campaign", &runCampaign, py::arg("file"), py::arg("cases"), py::arg("jobs"));
   m.def("elements_from_cartesian", &elementsFromCartesian, py::arg("states"), py::arg("mu"));
   m.def("cartesian_from_elements", &cartesianFromElements, py::arg("elements"), py::arg("mu"));
+  m.def("stark_confinement", &starkConfinement, py::arg("states"), py::arg("mu"), py::arg("force"));
   m.def("optical_srp_acceleration", &opticalSrpAcceleration, py::arg("alpha"), py::arg("beta"), py::arg("d"),
         py::arg("params"));
   m.def("frozen_terminator_orbit", &frozenTerminatorOrbit, py::arg("scenario"), py::arg("is_text"),

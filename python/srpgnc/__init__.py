@@ -8,7 +8,7 @@ prints (file, line, key and value).
 
 High level:   run(scenario), campaign(file), data_dir()
 Low level:    ShGravity, PolyhedronGravity, elements_from_cartesian, cartesian_from_elements,
-              optical_srp_acceleration, frozen_terminator_orbit, solar_pressure
+              optical_srp_acceleration, frozen_terminator_orbit, solar_pressure, stark_confinement
 Controller:   OrbitController(scenario).step(t, r_N, v_N)
 """
 from __future__ import annotations
@@ -25,7 +25,7 @@ from . import _core
 __version__: str = _core.__version__
 __all__ = ["run", "RunResult", "campaign", "CampaignResult", "data_dir", "ShGravity", "PolyhedronGravity",
            "elements_from_cartesian", "cartesian_from_elements", "optical_srp_acceleration",
-           "frozen_terminator_orbit", "solar_pressure", "OrbitController"]
+           "frozen_terminator_orbit", "solar_pressure", "stark_confinement", "OrbitController"]
 
 Scenario = Union[str, os.PathLike, Mapping[str, Any]]
 
@@ -216,6 +216,17 @@ def cartesian_from_elements(elements, mu: float) -> np.ndarray:
     elements = np.asarray(elements, dtype=float)
     out = _core.cartesian_from_elements(elements, float(mu))
     return out.reshape(elements.shape)
+
+
+def stark_confinement(states, mu: float, force: float) -> dict[str, np.ndarray]:
+    """Confinement of states (N, 6) = (r [m], v [m/s]) in ACH axes in the Stark model: a point
+    mass mu [m^3/s^2] and the Sun-facing SRP force [m/s^2] along +x_ACH (docs/capture.md).
+    Returns ``margin`` [m^2/s^2] (E* - E: > 0 the energy the orbit may gain and stay confined,
+    < 0 the energy it must lose; -inf where no energy confines it), ``confined`` (bool) and
+    ``b1`` [m^3/s^2] (the separation constant of xi = r + x)."""
+    states = np.asarray(states, dtype=float)
+    out = _core.stark_confinement(states.reshape(-1, 6), float(mu), float(force))
+    return {"margin": out[:, 0], "confined": out[:, 1] > 0.5, "b1": out[:, 2]}
 
 
 def true_anomaly_from_mean(mean_anomaly, e: float) -> np.ndarray:

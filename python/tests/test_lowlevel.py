@@ -152,3 +152,25 @@ def test_true_anomaly_from_mean_solves_keplers_equation():
         assert np.max(np.abs(residual)) < 1e-12, (e, np.max(np.abs(residual)))
     with pytest.raises(ValueError, match="e"):
         srpgnc.true_anomaly_from_mean(m, 1.0)
+
+
+def test_stark_confinement_at_the_saddle_and_from_python_own_formula():
+    # Oracle: at rest on the axis at x = sqrt(mu/F) (the saddle of -mu/r - F x) the margin is 0;
+    # slightly nearer the body at rest it is confined, and the separation constant of a general
+    # state equals the parabolic-coordinate formula written here with numpy.
+    F = 1.1e-7
+    x = np.sqrt(MU / F)
+    out = srpgnc.stark_confinement([[x, 0, 0, 0, 0, 0], [0.9 * x, 0, 0, 0, 0, 0]], MU, F)
+    assert abs(out["margin"][0]) < 1e-15
+    assert out["confined"][1] and out["margin"][1] > 0
+    s = np.array([[1500.0, -900.0, 1200.0, 0.01, 0.03, -0.02]])
+    r, v = s[0, :3], s[0, 3:]
+    rn = np.linalg.norm(r)
+    xi = rn + r[0]
+    E = 0.5 * v @ v - MU / rn - F * r[0]
+    L = np.cross(r, v)[0]
+    xidot = r @ v / rn + v[0]
+    b1 = rn**2 * xidot**2 / (2 * xi) + L**2 / (2 * xi) - E * xi - 0.5 * F * xi**2
+    np.testing.assert_allclose(srpgnc.stark_confinement(s, MU, F)["b1"], [b1], rtol=1e-12)
+    with pytest.raises(ValueError, match="force"):
+        srpgnc.stark_confinement(s, MU, -1.0)

@@ -31,6 +31,8 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
   s.dSun = d;
   s.g0 = now.g0;
   s.energy = orbit::twoBodyEnergy(s.r_SA_ACH, s.v_SA_ACH, dynamics.mu());
+  s.starkMargin = std::isfinite(now.stark.margin) ? now.stark.margin : kNoStarkBarrier;
+  s.starkConfined = now.stark.confined;
   return s;
 }
 
@@ -42,7 +44,7 @@ bool allFinite(const Sample& s) noexcept {
       if (!std::isfinite(x)) return false;
     }
   }
-  const double scalars[] = {s.t, s.alpha, s.beta, s.V, s.vDotControl, s.dSun, s.g0, s.sunlit, s.energy};
+  const double scalars[] = {s.t, s.alpha, s.beta, s.V, s.vDotControl, s.dSun, s.g0, s.sunlit, s.energy, s.starkMargin};
   for (double x : scalars) {
     if (!std::isfinite(x)) return false;
   }

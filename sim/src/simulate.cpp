@@ -47,6 +47,11 @@ class SampleRecorder {
     }
     const double r = s.r_SA_ACH.norm();
     result_.rMin = result_.sampleCount == 0 ? r : std::min(result_.rMin, r);
+    if (result_.sampleCount == 0) {
+      result_.starkMarginInitial = result_.starkMarginMin = s.starkMargin;
+      result_.starkConfinedInitial = s.starkConfined;
+    }
+    result_.starkMarginMin = std::min(result_.starkMarginMin, s.starkMargin);
     result_.rMax = std::max(result_.rMax, r);
     result_.tEnd = t;
     ++result_.sampleCount;

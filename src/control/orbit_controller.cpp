@@ -67,6 +67,8 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
       elementsFromCartesian(out.r_SA_ACH - controllerOrigin_ACH(params_), out.v_SA_ACH, params_.mu, out.elements);
   if (out.elementsStatus == Status::kNonFinite) return Status::kNonFinite;
   out.energy = orbit::twoBodyEnergy(out.r_SA_ACH, out.v_SA_ACH, params_.mu);
+  out.stark = orbit::starkConfinement(out.r_SA_ACH, out.v_SA_ACH, params_.mu, out.g0 * srp_.coefficients().sum(),
+                                      Vec3::UnitX());
 
   // Escape guard: unbound, or apoapsis r_a = -mu/E - r_p... written without elements as
   // r_a = a (1 + e) with a = -mu / (2E), e from the angular momentum (h^2 = mu a (1 - e^2)).

@@ -11,6 +11,7 @@
 #include "srpgnc/control/qlaw_gain.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/orbit/stark.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
 #include "srpgnc/core/enum_table.hpp"
 #include "srpgnc/time/epoch.hpp"
@@ -86,6 +87,9 @@ struct ControllerOutput {
   Vec3 a_srp_ACH = Vec3::Zero();              //!< [m/s^2] SRP acceleration of the command
   ControlMode mode = ControlMode::kLyapunov;  //!< what the command was chosen for
   double energy = 0.0;                        //!< [m^2/s^2] osculating two-body energy about the centre
+  //! Confinement of the state in the Stark model (orbit/stark.hpp): mu and the Sun-facing force
+  //! g0 (C1 + C2 + C3) along +x_ACH, from the controller's knowledge.
+  orbit::StarkConfinement stark{};
 };
 
 //! [m] origin of the reference orbit in ACH axes: x_offset x_ACH from the body centre (Eq. 22).

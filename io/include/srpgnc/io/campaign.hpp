@@ -109,6 +109,7 @@ struct CaseResult {
   Vec5 finalMeanErrors = Vec5::Constant(std::nan(""));
   double rMin = 0.0, rMax = 0.0, alphaAtLimit = 0.0, wall = 0.0;
   double timeInShadow_day = 0.0;  //!< part of the solar disc hidden (truth.shadow)
+  double starkMargin = 0.0;       //!< [m^2/s^2] the Stark model's margin at the insertion state
   std::string message;            //!< the failure, for numerical failures and exceptions
 };
 

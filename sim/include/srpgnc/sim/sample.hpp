@@ -5,6 +5,9 @@
 
 namespace srpgnc::sim {
 
+//! [m^2/s^2] the Stark margin written where none exists (orbit energies here are ~1e-3).
+inline constexpr double kNoStarkBarrier = -1.0;
+
 struct Sample {
   double t = 0.0;                     //!< [s] since the epoch
   Vec3 r_SA_ACH = Vec3::Zero();       //!< [m] about the centre
@@ -25,6 +28,10 @@ struct Sample {
   double g0 = 0.0;                        //!< [m/s^2]
   double sunlit = 1.0;                    //!< [-] visible fraction of the solar disc (truth.shadow)
   double energy = 0.0;                    //!< [m^2/s^2] osculating two-body energy about the centre
+  //! [m^2/s^2] E* - E of the Stark model at the row's state (ControllerOutput::stark):
+  //! kNoStarkBarrier where no energy confines the orbit at its b1 and L.
+  double starkMargin = 0.0;
+  bool starkConfined = false;                                   //!< the Stark model confines the row's state
   control::ControlMode mode = control::ControlMode::kLyapunov;  //!< what the command in force was chosen for
 };
 

@@ -46,6 +46,9 @@ struct SimResult {
   double g0Epoch = 0.0;                        //!< [m/s^2] truth g0 at the epoch
   double tEnd = 0.0;                           //!< [s] last sample
   double rMin = 0.0, rMax = 0.0;               //!< [m] over the samples
+  //! The Stark model's margin (Sample::starkMargin) at the first sample and its least over the samples.
+  double starkMarginInitial = 0.0, starkMarginMin = 0.0;
+  bool starkConfinedInitial = false;  //!< the Stark model confines the initial state
   long sampleCount = 0;
   long insideReferenceSphereEvaluations = 0;
   //! The body's shadow (truth.shadow), from the integrator's stops at its boundaries:
