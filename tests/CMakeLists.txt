@@ -66,7 +66,8 @@ srpgnc_add_test_exe(test_gravity LABEL unit LIBS srpgnc::ground SOURCES
     unit/gravity/shape_light_test.cpp)
 srpgnc_add_test_exe(test_orbit LABEL unit SOURCES
     unit/orbit/elements_test.cpp
-    unit/orbit/gauss_equations_test.cpp)
+    unit/orbit/gauss_equations_test.cpp
+    unit/orbit/stark_gradient_test.cpp)
 srpgnc_add_test_exe(test_control LABEL unit SOURCES
     unit/control/constant_gain_test.cpp
     unit/control/frozen_terminator_orbit_test.cpp

@@ -86,8 +86,7 @@ int main(int argc, char** argv) {
       orbit::OrbitalElements el;
       (void)orbit::elementsFromCartesian(cfg.r0_ACH, cfg.v0_ACH, mu, el);
       control::EnergyRemoval w;
-      const bool bound =
-          control::energyRemovalPerOrbit(el, mu, law, srp.coefficients(), g0, 360, w) == Status::kOk;
+      const bool bound = control::energyRemovalPerOrbit(el, mu, law, srp.coefficients(), g0, 360, w) == Status::kOk;
       int cls = 2;
       double ratio = std::numeric_limits<double>::infinity();
       if (c.confined) {

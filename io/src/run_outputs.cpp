@@ -54,7 +54,7 @@ const std::array kTrajectoryColumns = {
     TrajectoryColumn{"energy_m2ps2", "m^2/s^2", "osculating two-body energy about the centre", [](const sim::Sample& s) { return s.energy; }, nullptr, 1e-12, 0.0},
     TrajectoryColumn{"stark_margin_m2ps2", "m^2/s^2", "E* - E in the Stark model (point mass + the Sun-facing SRP force; docs/capture.md): > 0 with `stark_confined` 1, the energy the orbit may gain and stay confined; < 0, the energy it must lose; -1 where no energy confines it", [](const sim::Sample& s) { return s.starkMargin; }, nullptr, 1e-12, 0.0},
     TrajectoryColumn{"stark_confined", "-", "1 when the Stark model confines the state (the barrier exists beyond it), else 0", [](const sim::Sample& s) { return s.starkConfined ? 1.0 : 0.0; }, nullptr, 0.5, 0.0},
-    TrajectoryColumn{"vdot_control", "V/s", "control part of dV/dt at the row's state under the command in force (0 while `control_mode` is the escape guard, which steers no V)", [](const sim::Sample& s) { return s.vDotControl; }, nullptr, 0.0, 1e-6},
+    TrajectoryColumn{"vdot_control", "V/s", "control part of dV/dt at the row's state under the command in force (0 while `control_mode` is the escape guard or the Stark rescue, which steer no V)", [](const sim::Sample& s) { return s.vDotControl; }, nullptr, 0.0, 1e-6},
     TrajectoryColumn{"a_ref_m", "m", "osculating a of r - x_offset x_ACH (the reference orbit's own origin), ACH axes: what convergence is judged on", [](const sim::Sample& s) { return s.elementsRef.a; }, nullptr, 1e-3, 0.0},
     TrajectoryColumn{"e_ref", "-", "e about the reference origin", [](const sim::Sample& s) { return s.elementsRef.e; }, nullptr, 1e-9, 0.0},
     TrajectoryColumn{"i_ref_rad", "rad", "i about the reference origin", [](const sim::Sample& s) { return s.elementsRef.i; }, nullptr, 1e-9, 0.0},
@@ -64,7 +64,7 @@ const std::array kTrajectoryColumns = {
     TrajectoryColumn{"beta_actual_rad", "rad", "clock angle of the panel", [](const sim::Sample& s) { return s.betaActual; }, nullptr, 1e-7, 0.0},
     TrajectoryColumn{"sunlit", "-", "visible fraction of the solar disc, the factor on the SRP force (`truth.shadow`; 1 without a shadow model)", [](const sim::Sample& s) { return s.sunlit; }, nullptr, 1e-9, 0.0},
     TrajectoryColumn{"elements_status", "-", "`ok`, `near_circular`, `near_equatorial`, `hyperbolic`, ... (the controller's elements)", nullptr, [](const sim::Sample& s) { return toString(s.elementsStatus); }},
-    TrajectoryColumn{"control_mode", "-", "what the command in force was chosen for: `lyapunov` (the Q-law / constant-gain law), `escape_guard` (`controller.escape_guard_apoapsis_km`) or `deadband` (`controller.deadband`)", nullptr, [](const sim::Sample& s) { return nameOf(control::kControlModeNames, s.mode); }},
+    TrajectoryColumn{"control_mode", "-", "what the command in force was chosen for: `lyapunov` (the Q-law / constant-gain law), `escape_guard` (`controller.escape_guard_apoapsis_km`), `deadband` (`controller.deadband`) or `stark_rescue` (`controller.stark_rescue_margin_m2ps2`)", nullptr, [](const sim::Sample& s) { return nameOf(control::kControlModeNames, s.mode); }},
 };
 // clang-format on
 
@@ -268,6 +268,7 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
   j["control_updates"] = r.control.updates;
   j["alpha_at_limit_fraction"] = r.control.fraction(r.control.alphaAtLimit);
   j["escape_guard_fraction"] = r.control.fraction(r.control.escapeGuardUpdates);
+  j["stark_rescue_fraction"] = r.control.fraction(r.control.starkRescueUpdates);
   j["deadband_fraction"] = r.control.fraction(r.control.deadbandUpdates);
   j["attitude_activity_deg_per_day"] = r.tEnd > 0.0 ? radToDeg(r.control.slewAngle) / secondsToDays(r.tEnd) : 0.0;
   j["controller_status_counts"] = statusCountsJson(r.control);
@@ -294,6 +295,8 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                  {"sigma_m2_per_kg", cfg.truth.srpParams.sigma},
                  {"alpha_max_deg", radToDeg(cp.alphaMax)},
                  {"escape_guard_apoapsis_km", mToKm(cp.escapeGuardApoapsis)},
+                 {"stark_rescue", cp.starkRescue},
+                 {"stark_rescue_margin_m2ps2", cp.starkRescueMargin},
                  {"max_slew_rate_deg_s", radToDeg(cfg.truth.maxSlewRate)},
                  {"best_rates", nameOf(control::kBestCaseRatesNames, cp.qlaw.bestRates)},
                  {"deadband_a_m", cp.deadband.bandA},

@@ -285,6 +285,9 @@ void readController(YamlMap& m, Scenario& sc) {
   if (p.escapeGuardApoapsis > 0.0 && sc.controller == ControllerKind::kNone) {
     m.fail("escape_guard_apoapsis_km", "steers the spacecraft: it needs a controller (type is none)");
   }
+  // The Stark rescue: on unless the file says false (a controller of type none steers nothing).
+  p.starkRescue = m.optionalBool("stark_rescue", p.starkRescue) && sc.controller != ControllerKind::kNone;
+  p.starkRescueMargin = num(m, "controller.stark_rescue_margin_m2ps2");
   if (auto band = m.optionalMap("deadband")) {
     p.deadband.bandA = num(*band, "controller.deadband.a_m");
     p.deadband.bandE = num(*band, "controller.deadband.e");

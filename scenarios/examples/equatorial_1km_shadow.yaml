@@ -45,6 +45,7 @@ initial_state:                  # 1 km, near-circular, 1 deg from the ACH x-y pl
     raan_deg: 0
     f_deg: 90
 controller:
+  stark_rescue: false           # the paper's law (the Stark rescue is on by default: docs/control.md)
   type: qlaw
   wp: 0
   w: [1, 1, 1, 1, 1]

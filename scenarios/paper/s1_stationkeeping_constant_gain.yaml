@@ -28,6 +28,7 @@ initial_state:
   type: frozen_periapsis_plus_dv   # reference periapsis, then the insertion error
   dv_ach_mps: [0.0, 0.005, 0.0]
 controller:
+  stark_rescue: false           # the paper's law (the Stark rescue is on by default: docs/control.md)
   type: constant
   k: [1, 1, 1, 1, 1]            # K = I5 (paper, "Simulation settings")
   a_unit: km                    # the paper works in km (docs/design.md §4)

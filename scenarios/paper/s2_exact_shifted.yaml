@@ -27,6 +27,7 @@ initial_state:
   type: frozen_periapsis_plus_dv   # reference periapsis, then the insertion error
   dv_ach_mps: [0.0, 0.005, 0.0]
 controller:                     # Table 3
+  stark_rescue: false           # the paper's law (the Stark rescue is on by default: docs/control.md)
   type: qlaw
   wp: 0
   w: [1, 1, 1, 1, 1]

@@ -1,5 +1,6 @@
 #include "srpgnc/sim/convergence.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "srpgnc/core/constants.hpp"
@@ -23,7 +24,9 @@ void ConvergenceMonitor::judge(Criterion& c, double t, double meanA, double mean
     c.run = 0;
     return;
   }
-  if (c.run == 0) c.runStart = t - result_.period;  // the first window's start
+  // The first window's start; the window of the first trailing mean may reach a fraction of a
+  // cadence before t = 0 (window_ is the period over the cadence, rounded), where no sample is.
+  if (c.run == 0) c.runStart = std::max(0.0, t - result_.period);
   ++c.run;
   // Windows ending at w + 1 consecutive samples hold: one more orbit after the first.
   if (c.run == static_cast<long>(window_) + 1) {

@@ -25,9 +25,10 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
   // Control part of dV/dt at this state under the command in force (truth SRP of the held attitude).
   const double d = dynamics.at(t).sun.d;
   s.sunlit = dynamics.sunlitFraction(t, Vec3(y[0], y[1], y[2]));
-  s.vDotControl = held.mode == control::ControlMode::kEscapeGuard
-                      ? 0.0  // V is not steered in the guard (its chi is -v, not a gradient of V)
-                      : -s.sunlit * now.chi_ACH.dot(dynamics.srpAccelerationACH(held.alpha, held.beta, d));
+  const bool steersV =
+      held.mode != control::ControlMode::kEscapeGuard && held.mode != control::ControlMode::kStarkRescue;
+  s.vDotControl = !steersV ? 0.0  // V is not steered there (their chi is not a gradient of V)
+                           : -s.sunlit * now.chi_ACH.dot(dynamics.srpAccelerationACH(held.alpha, held.beta, d));
   s.dSun = d;
   s.g0 = now.g0;
   s.energy = orbit::twoBodyEnergy(s.r_SA_ACH, s.v_SA_ACH, dynamics.mu());

@@ -93,6 +93,7 @@ Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   if (p.controlEnabled && held_.alpha >= p.alphaMax * kAtLimitFraction) ++stats_.alphaAtLimit;
   if (held_.mode == control::ControlMode::kEscapeGuard) ++stats_.escapeGuardUpdates;
   if (held_.mode == control::ControlMode::kDeadband) ++stats_.deadbandUpdates;
+  if (held_.mode == control::ControlMode::kStarkRescue) ++stats_.starkRescueUpdates;
   if (anyHeld_) stats_.slewAngle += std::atan2(lastNormal_.cross(held_.n_ACH).norm(), lastNormal_.dot(held_.n_ACH));
   anyHeld_ = true;
   lastNormal_ = held_.n_ACH;

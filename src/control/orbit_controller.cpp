@@ -36,11 +36,28 @@ ParamStatus OrbitController::configure(const ControllerParams& p) noexcept {
     return {Status::kInvalidParameter, "escapeGuardApoapsis",
             "must be 0 (off) or above the reference apoapsis a_r (1 + e_r)"};
   }
+  if (!(p.starkRescueMargin >= 0.0 && p.starkRescueMargin <= 1e-2)) {
+    return {Status::kInvalidParameter, "starkRescueMargin", "must be in [0, 0.01] m^2/s^2"};
+  }
   if (!(r.i > 0.0) || !(r.i < kPi)) return {Status::kInvalidParameter, "reference.i", "must be in (0, 180) deg"};
   params_ = p;
   xRef_ << r.a, r.e, r.i, r.omega, r.raan;
   configured_ = true;
   return {};
+}
+
+Status OrbitController::steer(ControlMode mode, const Vec3& chi_ACH, double d, ControllerOutput& out) const noexcept {
+  out.mode = mode;
+  out.chi_ACH = chi_ACH;
+  AttitudeCommand cmd;
+  const Status st = law_.solve(out.chi_ACH, cmd);
+  if (st == Status::kNonFinite) return st;
+  out.alpha = cmd.alpha;
+  out.beta = cmd.beta;
+  // No Lyapunov function is steered here: V and vDotControl stay 0 (the mode says so).
+  attitudeFrames(cmd.alpha, cmd.beta, out);
+  out.a_srp_ACH = srp_.accelerationACH(cmd.alpha, cmd.beta, d);
+  return st;
 }
 
 void OrbitController::attitudeFrames(double alpha, double beta, ControllerOutput& out) noexcept {
@@ -80,19 +97,13 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
       const double e = std::sqrt(std::max(0.0, 1.0 - h2 / (params_.mu * a)));
       guard = a * (1.0 + e) > params_.escapeGuardApoapsis;
     }
-    if (guard) {
-      out.mode = ControlMode::kEscapeGuard;
-      out.chi_ACH = -out.v_SA_ACH;
-      AttitudeCommand cmd;
-      const Status st = law_.solve(out.chi_ACH, cmd);
-      if (st == Status::kNonFinite) return st;
-      out.alpha = cmd.alpha;
-      out.beta = cmd.beta;
-      // No Lyapunov function is steered here: V and vDotControl stay 0 (the mode says so).
-      attitudeFrames(cmd.alpha, cmd.beta, out);
-      out.a_srp_ACH = srp_.accelerationACH(cmd.alpha, cmd.beta, in.sun.d);
-      return st;
-    }
+    if (guard) return steer(ControlMode::kEscapeGuard, -out.v_SA_ACH, in.sun.d, out);
+  }
+  if (params_.starkRescue && params_.controlEnabled && out.stark.margin < params_.starkRescueMargin) {
+    const Vec3 chi = std::isfinite(out.stark.margin)
+                         ? orbit::starkMarginGradientV(out.r_SA_ACH, out.v_SA_ACH, Vec3::UnitX(), out.stark)
+                         : Vec3(-out.v_SA_ACH);  // no barrier at any energy: remove energy
+    return steer(ControlMode::kStarkRescue, chi, in.sun.d, out);
   }
 
   GainInput gi;

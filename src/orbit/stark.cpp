@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace srpgnc::orbit {
 
 StarkConfinement starkConfinement(const Vec3& r, const Vec3& v, double mu, double F, const Vec3& axis) noexcept {
@@ -47,6 +46,23 @@ StarkConfinement starkConfinement(const Vec3& r, const Vec3& v, double mu, doubl
     out.confined = xi < xiMin;
   }
   return out;
+}
+
+Vec3 starkMarginGradientV(const Vec3& r, const Vec3& v, const Vec3& axis, const StarkConfinement& c) noexcept {
+  if (!(c.xiStar > 0.0)) return Vec3::Zero();
+  const double rn = r.norm(), z = r.dot(axis);
+  const double xi = rn + z, eta = rn - z;
+  const Vec3 rhat = r / rn;
+  const Vec3 dL = axis.cross(r);  // L = v . (axis x r)
+  Vec3 db1;
+  if (xi >= eta) {
+    const double xidot = rhat.dot(v) + v.dot(axis);
+    db1 = (rn * rn * xidot / xi) * (rhat + axis) + (c.L / xi) * dL - xi * v;
+  } else {
+    const double etadot = rhat.dot(v) - v.dot(axis);
+    db1 = -((rn * rn * etadot / eta) * (rhat - axis) + (c.L / eta) * dL - eta * v);  // b1 = 2 mu - b2
+  }
+  return -db1 / c.xiStar + (c.L / (c.xiStar * c.xiStar)) * dL - v;
 }
 
 }  // namespace srpgnc::orbit

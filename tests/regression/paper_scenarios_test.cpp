@@ -162,6 +162,22 @@ TEST(PaperScenarios, S2RobustNeighbours) {
   EXPECT_NEAR(secondsToDays(boundary.r.events[0].t), 18.0, 2.5);  // independent: ~18 d (point mass)
 }
 
+TEST(PaperScenarios, StarkRescueKeepsTheEscapingNeighboursConfined) {
+  // Oracle: the Stark model (orbit::starkConfinement, tested against its integrated flow). The
+  // two S2 variants that escape under the paper's law start unconfined; with the rescue on, the
+  // margin is raised while it is negative and the orbit stays bound for the 35 days, ending
+  // confined.
+  for (const char* file : {"s2_dv5p1_exact_shifted_escape.yaml", "s2_exact_shifted.yaml"}) {
+    const ScenarioRun rescued = run(file, [](Scenario& sc) { sc.config.controller.starkRescue = true; });
+    EXPECT_LT(rescued.r.starkMarginInitial, 0.0) << file;
+    EXPECT_TRUE(rescued.r.events.empty()) << file;
+    EXPECT_NEAR(rescued.endDay(), 35.0, 1e-9) << file;
+    ASSERT_FALSE(rescued.r.samples.empty());
+    EXPECT_TRUE(rescued.r.samples.back().starkConfined) << file;
+    EXPECT_GT(rescued.r.control.starkRescueUpdates, 0) << file;
+  }
+}
+
 TEST(PaperScenarios, S3TransferOsirisRexCompletesInAboutTenDays) {
   const ScenarioRun r = run("s3_transfer_osirisrex.yaml");
   EXPECT_TRUE(r.r.events.empty());

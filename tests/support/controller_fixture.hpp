@@ -20,6 +20,7 @@ inline control::ControllerParams stationkeepingParams() {
   p.xOffset = 167.77;
   p.origin = control::ElementOrigin::kShifted;  // the tests compare with elements about this origin
   p.qlaw.angleDerivative = control::AngleDistanceDerivative::kPaper;
+  p.starkRescue = false;  // the paper's law
   return p;
 }
 

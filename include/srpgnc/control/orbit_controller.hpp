@@ -37,10 +37,12 @@ enum class ControlMode {
   kLyapunov,     //!< the Lyapunov / Q-law command (Eq. 9 with the gain's chi)
   kEscapeGuard,  //!< escape guard: the attitude that removes orbital energy fastest (chi = -v)
   kDeadband,     //!< deadband: Sun-facing while the orbit-mean errors are inside the band (DeadbandMonitor)
+  kStarkRescue,  //!< Stark rescue: the attitude that raises the confinement margin fastest (chi = its v-gradient)
 };
-inline constexpr std::array<EnumName<ControlMode>, 3> kControlModeNames{{{ControlMode::kLyapunov, "lyapunov"},
+inline constexpr std::array<EnumName<ControlMode>, 4> kControlModeNames{{{ControlMode::kLyapunov, "lyapunov"},
                                                                          {ControlMode::kEscapeGuard, "escape_guard"},
-                                                                         {ControlMode::kDeadband, "deadband"}}};
+                                                                         {ControlMode::kDeadband, "deadband"},
+                                                                         {ControlMode::kStarkRescue, "stark_rescue"}}};
 
 struct ControllerParams {
   double mu = 0.0;                     //!< [m^3/s^2] gravitational parameter of the body, > 0
@@ -57,6 +59,13 @@ struct ControllerParams {
   //! unbound or its apoapsis radius exceeds this, the command is the attitude that makes
   //! dE/dt = v . a_srp smallest (the attitude law with chi = -v); 0 (the paper): off.
   double escapeGuardApoapsis = 0.0;
+  //! Stark rescue (docs/control.md): while the confinement margin of the state
+  //! (ControllerOutput::stark) is below starkRescueMargin [m^2/s^2], in [0, 0.01], the command is
+  //! the attitude that raises the margin fastest (the attitude law with chi = d margin/dv;
+  //! chi = -v where no energy confines). After the escape guard, before the Lyapunov law. On by
+  //! default (it loses no case the paper's law captures: docs/capture.md); false: the paper's law.
+  bool starkRescue = true;
+  double starkRescueMargin = 0.0;
   //! Deadband on the one-orbit mean a and e errors about the reference origin (deadband.hpp);
   //! both 0 (the paper): off. Applied by the caller that keeps the history (sim::ZeroOrderHold).
   DeadbandParams deadband{};
@@ -150,6 +159,8 @@ class OrbitController {
   QlawGain qlawGain_{};
   Vec5 xRef_ = Vec5::Zero();
   bool configured_ = false;
+  //! The command of a mode that steers chi directly (escape guard, Stark rescue), at Sun distance d.
+  [[nodiscard]] Status steer(ControlMode mode, const Vec3& chi_ACH, double d, ControllerOutput& out) const noexcept;
 };
 
 }  // namespace srpgnc::control

@@ -23,16 +23,23 @@ struct StarkConfinement {
   //! [m^2/s^2] E* - E; -infinity where no energy gives a barrier (b1 too small for L: lost at
   //! any energy at fixed b1 and L).
   double margin = 0.0;
-  double energy = 0.0;   //!< [m^2/s^2] E
-  double b1 = 0.0;       //!< [m^3/s^2] the separation constant of xi
-  double L = 0.0;        //!< [m^2/s] momentum about the axis
-  double xi = 0.0;       //!< [m] r + z of the state
-  double xiStar = 0.0;   //!< [m] the barrier's place at E* (0 without one)
+  double energy = 0.0;  //!< [m^2/s^2] E
+  double b1 = 0.0;      //!< [m^3/s^2] the separation constant of xi
+  double L = 0.0;       //!< [m^2/s] momentum about the axis
+  double xi = 0.0;      //!< [m] r + z of the state
+  double xiStar = 0.0;  //!< [m] the barrier's place at E* (0 without one)
 };
 
 //! The confinement of (r, v) [m, m/s] (any inertial axes) about mu [m^3/s^2] > 0 with the force
 //! F [m/s^2] > 0 along the unit vector axis.
 [[nodiscard]] StarkConfinement starkConfinement(const Vec3& r, const Vec3& v, double mu, double F,
                                                 const Vec3& axis) noexcept;
+
+//! [m/s] the gradient of the margin E* - E with respect to the velocity at fixed position, for
+//! the state c was computed from: -(1/xi*) db1/dv + (L/xi*^2) dL/dv - v, from dE*/db1 = -1/xi*
+//! and dE*/dL = L/xi*^2 (the double-root conditions differentiated). The margin's rate under an
+//! acceleration a is this gradient . a. Zero where no barrier exists (margin -infinity).
+[[nodiscard]] Vec3 starkMarginGradientV(const Vec3& r, const Vec3& v, const Vec3& axis,
+                                        const StarkConfinement& c) noexcept;
 
 }  // namespace srpgnc::orbit

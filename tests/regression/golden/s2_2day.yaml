@@ -28,6 +28,7 @@ initial_state:
   dv_ach_mps: [0.0, 0.005, 0.0]
 controller:
   type: qlaw
+  stark_rescue: false           # the paper's law
 control_period_s: 300
 output:
   cadence_s: 3600

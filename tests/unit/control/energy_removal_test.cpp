@@ -56,8 +56,8 @@ TEST(EnergyRemoval, TheLawsAttitudeIsAtLeastTheGridsBestAtEverySample) {
     double best = 1e300;
     for (int i = 0; i <= 60; ++i) {
       for (int j = 0; j <= 180; ++j) {
-        const Vec3 a = s.srp.accelerationACH(15.0 * kDegToRad * i / 60.0, kTwoPi * j / 180.0, 1.0) /
-                       s.srp.g0(1.0);  // ghat
+        const Vec3 a =
+            s.srp.accelerationACH(15.0 * kDegToRad * i / 60.0, kTwoPi * j / 180.0, 1.0) / s.srp.g0(1.0);  // ghat
         best = std::min(best, v.dot(a) - cSum * v.x());
       }
     }

@@ -263,3 +263,51 @@ TEST(OrbitController, EscapeGuardSwitchesOnTheApoapsisAndRemovesEnergyFastest) {
   p.escapeGuardApoapsis = -1.0;
   EXPECT_FALSE(bad.configure(p).ok());
 }
+
+TEST(OrbitController, StarkRescueEngagesBelowItsMarginAndRaisesTheMarginFastest) {
+  // Oracles: the margin of orbit::starkConfinement (itself tested against the integrated Stark
+  // flow) for the switch; a brute-force (alpha, beta) grid over the cone for the command: no
+  // admissible attitude raises the margin faster, d margin/dt = (d margin/dv) . a_srp.
+  control::ControllerParams p = test::stationkeepingParams();
+  const control::ControllerInput in = test::stationkeepingInput(0.008);
+  control::OrbitController off;
+  ASSERT_TRUE(off.configure(p).ok());
+  control::ControllerOutput ref;
+  (void)off.step(in, ref);
+  ASSERT_TRUE(std::isfinite(ref.stark.margin));
+  const double F = ref.g0 * off.srp().coefficients().sum();
+  const orbit::StarkConfinement direct = orbit::starkConfinement(ref.r_SA_ACH, ref.v_SA_ACH, p.mu, F, Vec3::UnitX());
+  EXPECT_EQ(ref.stark.margin, direct.margin);
+  EXPECT_EQ(ref.mode, control::ControlMode::kLyapunov);
+  p.starkRescue = true;
+  for (const double threshold : {std::max(0.0, ref.stark.margin) + 1e-5, ref.stark.margin - 1e-6}) {
+    if (threshold < 0.0) continue;  // a margin below zero: only thresholds above it engage
+    p.starkRescueMargin = threshold;
+    control::OrbitController c;
+    ASSERT_TRUE(c.configure(p).ok());
+    control::ControllerOutput out;
+    ASSERT_EQ(c.step(in, out), Status::kOk);
+    if (ref.stark.margin >= threshold) {
+      EXPECT_EQ(out.mode, control::ControlMode::kLyapunov);
+      continue;
+    }
+    EXPECT_EQ(out.mode, control::ControlMode::kStarkRescue);
+    EXPECT_EQ(out.vDotControl, 0.0);
+    const Vec3 g = orbit::starkMarginGradientV(out.r_SA_ACH, out.v_SA_ACH, Vec3::UnitX(), out.stark);
+    const double rate = g.dot(out.a_srp_ACH);
+    double best = -1e300;
+    for (int ia = 0; ia <= 150; ++ia) {
+      for (int ib = 0; ib < 360; ++ib) {
+        const double alpha = p.alphaMax * ia / 150.0, beta = -kPi + 2.0 * kPi * ib / 360.0;
+        best = std::max(best, g.dot(c.srp().accelerationACH(alpha, beta, in.sun.d)));
+      }
+    }
+    EXPECT_GE(rate, best - 1e-9 * std::abs(best)) << "grid found a faster rise";
+    EXPECT_LT(rate, best + 2e-3 * std::abs(best)) << "the grid comes within 0.2 %";
+    // Faster than the Sun-facing attitude, which changes no Stark energy.
+    EXPECT_GT(rate, g.dot(c.srp().accelerationACH(0.0, 0.0, in.sun.d)));
+  }
+  p.starkRescueMargin = 1.0;  // far above any orbit's energy scale here
+  control::OrbitController bad;
+  EXPECT_EQ(std::string(bad.configure(p).field), "starkRescueMargin");
+}

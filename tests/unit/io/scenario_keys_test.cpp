@@ -147,7 +147,9 @@ TEST(ScenarioKeys, TableDefaultsAreTheDefaultsOfTheMembersTheySet) {
   const sim::IntegratorOptions o;
   const sim::SimConfig c;
   const srp::OpticalSrpParams optics;
+  const control::ControllerParams cp;
   const std::map<std::string, double> members = {{"controller.wp", q.wp},
+                                                 {"controller.stark_rescue_margin_m2ps2", cp.starkRescueMargin},
                                                  {"controller.m", q.m},
                                                  {"controller.n", q.n},
                                                  {"controller.r", q.r},
@@ -199,6 +201,7 @@ TEST(ScenarioKeys, EveryMemberIsTheFieldTheSimulationLayerNames) {
       {"controller.rp_min_km", [](sim::SimConfig& c) { c.controller.qlaw.rpMin = 0.0; }},
       {"controller.penalty_k", [](sim::SimConfig& c) { c.controller.qlaw.k = -1.0; }},
       {"controller.escape_guard_apoapsis_km", [](sim::SimConfig& c) { c.controller.escapeGuardApoapsis = 1.0; }},
+      {"controller.stark_rescue_margin_m2ps2", [](sim::SimConfig& c) { c.controller.starkRescueMargin = 1.0; }},
       {"controller.deadband", [](sim::SimConfig& c) { c.controller.deadband.bandA = 50.0; }},
       {"integrator.fixed_step_s",
        [](sim::SimConfig& c) {

@@ -43,7 +43,8 @@ StarkState randomStarkState(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.6, 1.4), speed(0.6, 1.25);
   Vec3 r(u(rng), u(rng), u(rng)), v(u(rng), u(rng), u(rng));
   r = radius(rng) * r.normalized();
-  v = speed(rng) * std::sqrt(kStarkMu / r.norm()) * (v - v.dot(r) / r.squaredNorm() * r + 0.2 * u(rng) * r).normalized();
+  v = speed(rng) * std::sqrt(kStarkMu / r.norm()) *
+      (v - v.dot(r) / r.squaredNorm() * r + 0.2 * u(rng) * r).normalized();
   return {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
 }
 }  // namespace
@@ -69,8 +70,7 @@ TEST(Stark, EnergyMomentumAndSeparationConstantAreConstantAlongTheFlow) {
 
 TEST(Stark, AtRestOnTheSaddleTheMarginIsZero) {
   const double z = std::sqrt(kStarkMu / kStarkF);
-  const orbit::StarkConfinement c =
-      orbit::starkConfinement(z * kAxis, Vec3::Zero(), kStarkMu, kStarkF, kAxis);
+  const orbit::StarkConfinement c = orbit::starkConfinement(z * kAxis, Vec3::Zero(), kStarkMu, kStarkF, kAxis);
   EXPECT_NEAR(c.energy, -2.0 * std::sqrt(kStarkMu * kStarkF), 1e-15);
   EXPECT_NEAR(c.b1, 2.0 * kStarkMu, 1e-14);  // all of 2 mu in xi (eta = 0)
   EXPECT_NEAR(c.margin, 0.0, 1e-14);

@@ -4,6 +4,7 @@
 // that converge, converge and leave, and never converge.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -37,7 +38,7 @@ Brute bruteForce(const std::vector<double>& t, const std::vector<double>& a, con
     run = inside ? run + 1 : 0;
     if (run == w + 1 && !out.converged) {
       out.converged = true;
-      out.tStart = t[j - w] - period;
+      out.tStart = std::max(0.0, t[j - w] - period);  // no window starts before the first sample
     }
     out.finalDa = sa / wd - aRef;
   }
@@ -81,6 +82,12 @@ void compare(double amplitude, double decay, double drift) {
 TEST(ConvergenceMonitor, MatchesTheBruteForceCriterionWhenTheErrorDecays) { compare(600.0, 5.0e5, 0.0); }
 TEST(ConvergenceMonitor, MatchesTheBruteForceCriterionWhenItNeverConverges) { compare(600.0, 1.0e9, 0.0); }
 TEST(ConvergenceMonitor, FirstWindowIsKeptWhenTheOrbitLaterDrifts) { compare(600.0, 3.0e5, 1e-4); }
+
+TEST(ConvergenceMonitor, InsideFromTheStartConvergesAtTimeZero) {
+  // The first window ends at w cadences, a fraction of a cadence short of one period here
+  // (w = lround(period / cadence)): its start is the first sample, t = 0, not before it.
+  compare(0.0, 5.0e5, 0.0);
+}
 
 TEST(ConvergenceMonitor, AngleErrorsAreWrapped) {
   // Oracle: the wrapped difference. omega = -pi/2 + 2 pi - 0.01 is 0.01 rad below the reference.

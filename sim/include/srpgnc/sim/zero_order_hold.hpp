@@ -18,6 +18,7 @@ struct ControlStats {
   long alphaAtLimit = 0;                          //!< updates with alpha = alpha_max (control on)
   long escapeGuardUpdates = 0;                    //!< updates commanded by the escape guard
   long deadbandUpdates = 0;                       //!< updates flown Sun-facing by the deadband
+  long starkRescueUpdates = 0;                    //!< updates commanded by the Stark rescue
   double slewAngle = 0.0;                         //!< [rad] sum of the angles between successive commanded normals
   std::array<long, kStatusCount> statusCounts{};  //!< updates per controller Status (cause kept)
   [[nodiscard]] long count(Status s) const noexcept { return statusCounts[static_cast<std::size_t>(s)]; }
