@@ -1,5 +1,4 @@
-"""What the SRP cone can do, shared by energy_budget.py and transfer_bound.py (through the
-Python module srpgnc)."""
+"""What the SRP cone can do, for transfer_bound.py (through the Python module srpgnc)."""
 import numpy as np
 
 import srpgnc
