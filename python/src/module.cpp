@@ -27,6 +27,7 @@
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/io/sh_file.hpp"
 #include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/control/energy_removal.hpp"
 #include "srpgnc/orbit/stark.hpp"
 #include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/version.hpp"
@@ -373,6 +374,38 @@ srp::OpticalSrpParams srpParams(const py::dict& d) {
   return p;
 }
 
+//! (n, 6) elements about the centre in ACH axes -> (n,): W [m^2/s^2], the best Stark-energy
+//! removal of one orbit inside the cone (control/energy_removal.hpp), for the optics `params`,
+//! alpha_max [rad] and g0 [m/s^2].
+Array energyRemovalPerOrbit(const Array& elements, double mu, const py::dict& params, double alphaMax, double g0) {
+  checked("mu", mu, io::bounds::kMu_m3ps2, "m^3/s^2");
+  srp::OpticalSrp srp;
+  if (const ParamStatus st = srp.configure(srpParams(params)); !st.ok()) {
+    throw py::value_error(io::paramStatusText("params", st));
+  }
+  control::SrpAttitudeLaw law;
+  if (const ParamStatus st = law.configure(srp.coefficients(), alphaMax); !st.ok()) {
+    throw py::value_error(io::paramStatusText("alpha_max", st));
+  }
+  if (!(std::isfinite(g0) && g0 > 0.0)) throw py::value_error("g0: must be finite and > 0 m/s^2");
+  Array out = newArray(rowsOf(elements, 6, "elements"), 1);
+  double* o = out.mutable_data();
+  forEachRow<6>(elements, "elements", " (needs a bound orbit: a > 0, 0 <= e < 1)", [&](std::size_t k, const double* x) {
+    orbit::OrbitalElements el;
+    el.a = x[0];
+    el.e = x[1];
+    el.i = x[2];
+    el.omega = x[3];
+    el.raan = x[4];
+    el.f = x[5];
+    control::EnergyRemoval w;
+    const Status st = control::energyRemovalPerOrbit(el, mu, law, srp.coefficients(), g0, 360, w);
+    o[k] = w.perOrbit;
+    return st;
+  });
+  return out;
+}
+
 Array opticalSrpAcceleration(const Array& alpha, const Array& beta, const Array& d, const py::dict& params) {
   srp::OpticalSrp model;
   if (const ParamStatus st = model.configure(srpParams(params)); !st.ok()) {
@@ -554,6 +587,8 @@ PYBIND11_MODULE(_core, m) {
   m.def("elements_from_cartesian", &elementsFromCartesian, py::arg("states"), py::arg("mu"));
   m.def("cartesian_from_elements", &cartesianFromElements, py::arg("elements"), py::arg("mu"));
   m.def("stark_confinement", &starkConfinement, py::arg("states"), py::arg("mu"), py::arg("force"));
+  m.def("energy_removal_per_orbit", &energyRemovalPerOrbit, py::arg("elements"), py::arg("mu"), py::arg("params"),
+        py::arg("alpha_max"), py::arg("g0"));
   m.def("optical_srp_acceleration", &opticalSrpAcceleration, py::arg("alpha"), py::arg("beta"), py::arg("d"),
         py::arg("params"));
   m.def("frozen_terminator_orbit", &frozenTerminatorOrbit, py::arg("scenario"), py::arg("is_text"),

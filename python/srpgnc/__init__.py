@@ -8,7 +8,8 @@ prints (file, line, key and value).
 
 High level:   run(scenario), campaign(file), data_dir()
 Low level:    ShGravity, PolyhedronGravity, elements_from_cartesian, cartesian_from_elements,
-              optical_srp_acceleration, frozen_terminator_orbit, solar_pressure, stark_confinement
+              optical_srp_acceleration, frozen_terminator_orbit, solar_pressure, stark_confinement,
+              energy_removal_per_orbit
 Controller:   OrbitController(scenario).step(t, r_N, v_N)
 """
 from __future__ import annotations
@@ -25,7 +26,8 @@ from . import _core
 __version__: str = _core.__version__
 __all__ = ["run", "RunResult", "campaign", "CampaignResult", "data_dir", "ShGravity", "PolyhedronGravity",
            "elements_from_cartesian", "cartesian_from_elements", "optical_srp_acceleration",
-           "frozen_terminator_orbit", "solar_pressure", "stark_confinement", "OrbitController"]
+           "frozen_terminator_orbit", "solar_pressure", "stark_confinement",
+           "energy_removal_per_orbit", "OrbitController"]
 
 Scenario = Union[str, os.PathLike, Mapping[str, Any]]
 
@@ -227,6 +229,17 @@ def stark_confinement(states, mu: float, force: float) -> dict[str, np.ndarray]:
     states = np.asarray(states, dtype=float)
     out = _core.stark_confinement(states.reshape(-1, 6), float(mu), float(force))
     return {"margin": out[:, 0], "confined": out[:, 1] > 0.5, "b1": out[:, 2]}
+
+
+def energy_removal_per_orbit(elements, mu: float, params: Mapping[str, float], alpha_max: float,
+                             g0: float) -> np.ndarray:
+    """[m^2/s^2] W (N,): the most Stark energy SRP inside the cone alpha <= alpha_max [rad] can
+    remove in one orbit, for osculating elements (N, 6) about the centre in ACH axes (bound
+    orbits), the optics ``params`` (as optical_srp_acceleration) and g0 [m/s^2]
+    (docs/capture.md). With stark_confinement's margin: -margin/|W| orbits to confinement."""
+    elements = np.asarray(elements, dtype=float)
+    out = _core.energy_removal_per_orbit(elements.reshape(-1, 6), float(mu), dict(params), float(alpha_max), float(g0))
+    return out.reshape(-1)
 
 
 def true_anomaly_from_mean(mean_anomaly, e: float) -> np.ndarray:

@@ -174,3 +174,26 @@ def test_stark_confinement_at_the_saddle_and_from_python_own_formula():
     np.testing.assert_allclose(srpgnc.stark_confinement(s, MU, F)["b1"], [b1], rtol=1e-12)
     with pytest.raises(ValueError, match="force"):
         srpgnc.stark_confinement(s, MU, -1.0)
+
+
+def test_energy_removal_per_orbit_against_a_numpy_attitude_grid():
+    # Oracle: the same orbit integral with the attitude chosen from a grid of Eq. 3 accelerations
+    # (optical_srp_acceleration) at 360 mean anomalies, written here with numpy.
+    params = {"sigma_m2_per_kg": 1 / 74, "rho": 0.5, "s": 2 / 3, "eps_front": 0.5, "eps_back": 0.5}
+    d, g0 = 1.342e11, None
+    g0 = params["sigma_m2_per_kg"] * srpgnc.solar_pressure(d)
+    el = np.array([[2200.0, 0.15, 1.4, -1.2, 1.7, 0.0]])
+    w = srpgnc.energy_removal_per_orbit(el, MU, params, np.radians(15), g0)
+    alpha, beta = np.meshgrid(np.linspace(0, np.radians(15), 31), np.linspace(-np.pi, np.pi, 121))
+    acc = srpgnc.optical_srp_acceleration(alpha.ravel(), beta.ravel(), np.full(alpha.size, d), params)
+    csum = acc[0, 0] / g0  # alpha = 0 first: C1 + C2 + C3 along +x
+    m = 2 * np.pi * np.arange(360) / 360
+    f = srpgnc.true_anomaly_from_mean(m, el[0, 1])
+    states = srpgnc.cartesian_from_elements(np.column_stack([np.repeat(el[:, :5], 360, axis=0), f]), MU)
+    v = states[:, 3:]
+    rate = (v @ acc.T).min(axis=1) - g0 * csum * v[:, 0]
+    period = 2 * np.pi * np.sqrt(el[0, 0] ** 3 / MU)
+    np.testing.assert_allclose(w, [rate.mean() * period], rtol=5e-3)
+    assert w[0] < 0
+    with pytest.raises(ValueError, match="bound"):
+        srpgnc.energy_removal_per_orbit([[2200.0, 1.2, 1.4, 0, 0, 0]], MU, params, np.radians(15), g0)
