@@ -1,10 +1,12 @@
-// Dynamics kernels per call: tide, SRP force, elements from Cartesian, B matrix.
+// Dynamics kernels per call: tide, SRP force, elements from Cartesian, B matrix, the Stark margin
+// and its gradient.
 #include <benchmark/benchmark.h>
 
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/gravity/solar_tide.hpp"
 #include "srpgnc/orbit/elements.hpp"
 #include "srpgnc/orbit/gauss_equations.hpp"
+#include "srpgnc/orbit/stark.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
 
 using namespace srpgnc;
@@ -52,5 +54,16 @@ static void BM_GaussMatrixAch(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GaussMatrixAch);
+
+static void BM_StarkConfinement(benchmark::State& state) {
+  Vec3 r(167.8, 300.0, -1858.6), v(0.001, 0.047, 0.002);  // confined (margin > 0): the full path
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(r);
+    const orbit::StarkConfinement c = orbit::starkConfinement(r, v, 4.0, 1.1e-7, Vec3::UnitX());
+    benchmark::DoNotOptimize(c);
+    benchmark::DoNotOptimize(orbit::starkMarginGradientV(r, v, Vec3::UnitX(), c));
+  }
+}
+BENCHMARK(BM_StarkConfinement);
 
 BENCHMARK_MAIN();
