@@ -304,19 +304,25 @@ Array starkConfinement(const Array& states, double mu, double force) {
   return out;
 }
 
+//! The elements of one row (a [m], e, i, omega, raan, f [rad]) of an (N, 6) array.
+orbit::OrbitalElements elementsOfRow(const double* x) {
+  orbit::OrbitalElements el;
+  el.a = x[0];
+  el.e = x[1];
+  el.i = x[2];
+  el.omega = x[3];
+  el.raan = x[4];
+  el.f = x[5];
+  return el;
+}
+
 Array cartesianFromElements(const Array& elements, double mu) {
   checked("mu", mu, io::bounds::kMu_m3ps2, "m^3/s^2");
   Array out = newArray(rowsOf(elements, 6, "elements"), 6);
   double* o = out.mutable_data();
   forEachRow<6>(elements, "elements", " (needs a(1 - e^2) > 0, e >= 0, 1 + e cos f > 0)",
                 [&](std::size_t k, const double* x) {
-                  orbit::OrbitalElements el;
-                  el.a = x[0];
-                  el.e = x[1];
-                  el.i = x[2];
-                  el.omega = x[3];
-                  el.raan = x[4];
-                  el.f = x[5];
+                  orbit::OrbitalElements el = elementsOfRow(x);
                   el.p = orbit::semiLatusRectum(el.a, el.e);
                   Vec3 r = Vec3::Zero(), v = Vec3::Zero();
                   const bool finite = std::isfinite(el.p) && std::isfinite(el.i) && std::isfinite(el.omega) &&
@@ -391,15 +397,8 @@ Array energyRemovalPerOrbit(const Array& elements, double mu, const py::dict& pa
   Array out = newArray(rowsOf(elements, 6, "elements"), 1);
   double* o = out.mutable_data();
   forEachRow<6>(elements, "elements", " (needs a bound orbit: a > 0, 0 <= e < 1)", [&](std::size_t k, const double* x) {
-    orbit::OrbitalElements el;
-    el.a = x[0];
-    el.e = x[1];
-    el.i = x[2];
-    el.omega = x[3];
-    el.raan = x[4];
-    el.f = x[5];
     control::EnergyRemoval w;
-    const Status st = control::energyRemovalPerOrbit(el, mu, law, srp.coefficients(), g0, 360, w);
+    const Status st = control::energyRemovalPerOrbit(elementsOfRow(x), mu, law, srp.coefficients(), g0, 360, w);
     o[k] = w.perOrbit;
     return st;
   });

@@ -126,9 +126,7 @@ const Mat3& TruthDynamics::panelFrame(double alpha, double beta) const noexcept 
 
 Vec3 TruthDynamics::srpAccelerationACH(double alpha, double beta, double d) const noexcept {
   if (facets_.count() == 0) return srp_.accelerationACH(alpha, beta, d);
-  // FacetSrp::accelerationACH with the frame of the attitude held (the Sun along -x_ACH).
-  const Mat3& dcm_P_ACH = panelFrame(alpha, beta);
-  return dcm_P_ACH.transpose() * facets_.accelerationP(-dcm_P_ACH.col(0), srp::solarPressure(d));
+  return facets_.accelerationACH(panelFrame(alpha, beta), d);  // the frame of the attitude held
 }
 
 double TruthDynamics::sunlitFraction(double t, const Vec3& r_N) const noexcept {

@@ -79,8 +79,11 @@ Vec3 FacetSrp::accelerationP(const Vec3& source_P, double pressure) const noexce
 }
 
 Vec3 FacetSrp::accelerationACH(double alpha, double beta, double d) const noexcept {
+  return accelerationACH(panelFrameACH(alpha, beta), d);
+}
+
+Vec3 FacetSrp::accelerationACH(const Mat3& dcm_P_ACH, double d) const noexcept {
   // In P axes: the direction to the Sun is -x_ACH.
-  const Mat3 dcm_P_ACH = panelFrameACH(alpha, beta);
   return dcm_P_ACH.transpose() * accelerationP(-dcm_P_ACH.col(0), solarPressure(d));
 }
 

@@ -42,6 +42,8 @@ class FacetSrp {
   //! P(d)/m sum over lit sides of -A cos(theta) [C3 s^ + (C1 cos(theta) + C2) n], s^ = -x_ACH the
   //! direction to the Sun, n the lit side's normal, cos(theta) = n . s^ > 0.
   [[nodiscard]] Vec3 accelerationACH(double alpha, double beta, double d) const noexcept;
+  //! The same for the panel frame dcm_P_ACH of the attitude (panelFrameACH), when the caller has it.
+  [[nodiscard]] Vec3 accelerationACH(const Mat3& dcm_P_ACH, double d) const noexcept;
 
   //! [m/s^2] in P axes: the acceleration of light arriving from the unit direction source_P (P
   //! axes, towards the source) at pressure [N/m^2] (irradiance over c): each side facing the

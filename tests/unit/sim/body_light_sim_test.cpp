@@ -16,7 +16,7 @@
 #include "srpgnc/sim/truth_dynamics.hpp"
 #include "srpgnc/srp/body_light.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
-#include "test_meshes.hpp"
+#include "polyhedron_truth.hpp"
 
 using namespace srpgnc;
 using namespace srpgnc::sim;
@@ -92,11 +92,8 @@ TEST(BodyLightInTheTruth, PointSourceOnAnAbsorbingPlateIsTheClosedForm) {
 
 TEST(BodyLightInTheTruth, NearAnIsothermalSphereMeshTheForceIsTheClosedForm) {
   SimConfig c = absorbingPlateConfig();
-  const test::TestMesh mesh = test::ellipsoid(kLightBodyR, kLightBodyR, kLightBodyR, 5);
-  auto model = std::make_shared<ground::PolyhedronModel>();
-  ASSERT_EQ(model->build(mesh.vertices, mesh.faces, kLightMu).status, Status::kOk);
-  c.truth.gravity = GravityModel::kPolyhedron;
-  c.truth.polyhedron = model;
+  test::usePolyhedronTruth(c, test::ellipsoid(kLightBodyR, kLightBodyR, kLightBodyR, 5), kLightMu);
+  if (HasFatalFailure()) return;
   c.truth.bodyLight = BodyLightModel::kShape;
   c.truth.bodyLightParams.bondAlbedo = 0.0;  // emission alone, uniform: L = E/(4 pi)
   c.truth.bodyLightParams.thermal = srp::ThermalModel::kIsothermal;

@@ -12,7 +12,7 @@
 
 #include "bennu_fixture.hpp"
 #include "srpgnc/ground/polyhedron_model.hpp"
-#include "test_meshes.hpp"
+#include "polyhedron_truth.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/sim/simulate.hpp"
@@ -119,11 +119,8 @@ TEST(ShadowInTheLoop, ShapeShadowOfASphereMeshFollowsTheSphere) {
   // circumscribing sphere's cones as the integration's stops.
   constexpr double kTheta0Near = -0.132;  // [rad] just before the penumbra (each step costs 5120 faces)
   SimConfig c = circularThroughTheShadow(kTheta0Near);
-  const test::TestMesh mesh = test::ellipsoid(kBodyR, kBodyR, kBodyR, 4);
-  auto model = std::make_shared<ground::PolyhedronModel>();
-  ASSERT_EQ(model->build(mesh.vertices, mesh.faces, kShadowMu).status, Status::kOk);
-  c.truth.gravity = GravityModel::kPolyhedron;
-  c.truth.polyhedron = model;
+  test::usePolyhedronTruth(c, test::ellipsoid(kBodyR, kBodyR, kBodyR, 4), kShadowMu);
+  if (HasFatalFailure()) return;
   c.truth.shadow = ShadowModel::kShape;
   c.truth.shadowRadius = 0.0;
   c.duration = 600.0;  // through the penumbra (470 s) into the umbra

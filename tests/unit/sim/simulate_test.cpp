@@ -25,7 +25,7 @@
 #include "srpgnc/io/scenario.hpp"
 #include "bennu_fixture.hpp"
 #include "test_support.hpp"
-#include "test_meshes.hpp"
+#include "polyhedron_truth.hpp"
 
 using namespace srpgnc;
 using namespace srpgnc::sim;
@@ -144,11 +144,7 @@ TEST(Simulate, ConfigurationErrorsNameTheField) {
             std::string::npos);
   // A body that reaches beyond the impact sphere (found by the fuzzer: a vertex 2e12 m out).
   EXPECT_NE(message([](SimConfig& c) {
-              const test::TestMesh cube = test::cube(400.0);  // corners 693 m out, impact radius 290 m
-              auto model = std::make_shared<ground::PolyhedronModel>();
-              ASSERT_EQ(model->build(cube.vertices, cube.faces, 4.0).status, Status::kOk);
-              c.truth.gravity = GravityModel::kPolyhedron;
-              c.truth.polyhedron = model;
+              test::usePolyhedronTruth(c, test::cube(400.0), 4.0);  // corners 693 m out, impact radius 290 m
             }).find("beyond the impact radius"),
             std::string::npos);
 }
