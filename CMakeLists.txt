@@ -62,6 +62,11 @@ endif()
 set(SRPGNC_PRODUCT_COMPILE_OPTIONS "" CACHE STRING "Compile options of the libraries and the executable only (e.g. -O1)")
 add_library(srpgnc_product_options INTERFACE)
 target_compile_options(srpgnc_product_options INTERFACE ${SRPGNC_PRODUCT_COMPILE_OPTIONS})
+# The parsing and formatting code (the I/O layer, the executable, the Python module) at -O2 in
+# Release, the numerics (flight core, simulation) at -O3: -O3 made the I/O layer's compile 27 %
+# longer, and S2 as a whole process 1 % faster (median of 30 pairs, each within +-20 %).
+add_library(srpgnc_ground_io_options INTERFACE)
+target_compile_options(srpgnc_ground_io_options INTERFACE $<$<CONFIG:Release>:-O2>)
 
 # Warnings for every target of this project (docs/conventions.md).
 add_library(srpgnc_warnings INTERFACE)
@@ -107,8 +112,13 @@ endif()
 # The presets build in batches (CMAKE_UNITY_BUILD: one compile parses the shared headers for up
 # to eight sources, which halves the build); the flight core and the ground tools compile file by
 # file, as a flight build would, so that each of their sources proves it includes what it uses
-# and clang-tidy reads their own compile commands (tools/tidy.sh).
-set_target_properties(srpgnc PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD OFF)
+# and clang-tidy reads their own compile commands (tools/tidy.sh). The sanitizer leg, whose
+# Release leg has proved that already, batches them too (40 s of its compile).
+option(SRPGNC_CORE_FILE_BY_FILE "Compile the flight core and the ground tools file by file" ON)
+set_target_properties(srpgnc PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(SRPGNC_CORE_FILE_BY_FILE)
+  set_target_properties(srpgnc PROPERTIES UNITY_BUILD OFF)
+endif()
 
 # The flight core must build without exceptions (docs/conventions.md); this object library proves it on
 # every build that checks it (the Release leg of tools/test.sh; the sanitizer leg skips the

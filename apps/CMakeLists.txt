@@ -15,7 +15,7 @@ target_compile_definitions(srpgnc_cli PRIVATE SRPGNC_SOURCE_TREE="${PROJECT_SOUR
 target_include_directories(srpgnc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(srpgnc_cli PROPERTIES OUTPUT_NAME srpgnc)
 find_package(CLI11 REQUIRED)  # Debian libcli11-dev (header only)
-target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings srpgnc_product_options Threads::Threads CLI11::CLI11)
+target_link_libraries(srpgnc_cli PRIVATE srpgnc::io srpgnc_warnings srpgnc_product_options srpgnc_ground_io_options Threads::Threads CLI11::CLI11)
 # MPI campaigns (docs/campaigns.md): on when OpenMPI is found.
 find_package(MPI COMPONENTS CXX)
 option(SRPGNC_MPI "Run campaigns under mpirun" ${MPI_CXX_FOUND})

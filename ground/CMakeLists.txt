@@ -8,4 +8,6 @@ srpgnc_add_layer(ground SOURCES
     src/shape_light.cpp)
 target_link_libraries(srpgnc_ground PUBLIC srpgnc::srpgnc PRIVATE $<BUILD_INTERFACE:srpgnc_product_options>)
 # File by file, like the core (CMakeLists.txt).
-set_target_properties(srpgnc_ground PROPERTIES UNITY_BUILD OFF)
+if(SRPGNC_CORE_FILE_BY_FILE)
+  set_target_properties(srpgnc_ground PROPERTIES UNITY_BUILD OFF)
+endif()

@@ -20,4 +20,4 @@ srpgnc_add_layer(io SOURCES
 target_link_libraries(srpgnc_io PUBLIC srpgnc::sim yaml-cpp)
 # Used in .cpp files only, header only: consumers of the installed package need nothing of it.
 target_link_libraries(srpgnc_io PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-                      $<BUILD_INTERFACE:srpgnc_product_options>)
+                      $<BUILD_INTERFACE:srpgnc_product_options> $<BUILD_INTERFACE:srpgnc_ground_io_options>)

@@ -8,7 +8,7 @@ set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(srpgnc_python MODULE src/module.cpp)
 set_target_properties(srpgnc_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/srpgnc)
-target_link_libraries(srpgnc_python PRIVATE srpgnc::io srpgnc_warnings)
+target_link_libraries(srpgnc_python PRIVATE srpgnc::io srpgnc_warnings srpgnc_ground_io_options)
 set(SRPGNC_PY_FILES __init__.py _core.pyi py.typed)
 foreach(f ${SRPGNC_PY_FILES})  # copied again whenever the source changes (configure_file)
   configure_file(srpgnc/${f} ${PROJECT_BINARY_DIR}/python/srpgnc/${f} COPYONLY)

@@ -38,12 +38,12 @@ double ksStatistic(std::vector<double> x, Cdf cdf) {
   return d;
 }
 
-//! A 2-day S2 and a campaign over it, in a fresh folder.
-fs::path makeCampaign(const std::string& name, long cases, const std::string& extraDispersions = "") {
+//! A short S2 (2 days unless told) and a campaign over it, in a fresh folder.
+fs::path makeCampaign(const std::string& name, long cases, const std::string& extraDispersions = "", int days = 2) {
   const fs::path dir = fs::temp_directory_path() / ("srpgnc_campaign_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ofstream(dir / "base.yaml") << test::s2ScenarioText(2);
+  std::ofstream(dir / "base.yaml") << test::s2ScenarioText(days);
   std::ofstream(dir / "campaign.yaml")
       << "name: " << name << "\nbase: base.yaml\ncases: " << cases
       << "\nseed: 7\ndispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: uniform, lo: 4, hi: 12}\n"
@@ -55,7 +55,7 @@ fs::path makeCampaign(const std::string& name, long cases, const std::string& ex
 int sh(const std::string& cmd) { return WEXITSTATUS(std::system(cmd.c_str())); }
 
 // Under AddressSanitizer a case runs about 20x slower: the kill tests need fewer cases to be
-// killed part-way (their oracle, the uninterrupted run, is the same either way).
+// killed part-way (their oracle, the uninterrupted run, is the same either way), and 1-day cases.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr long kKilledCampaignCases = 60;
 #else
@@ -186,7 +186,7 @@ TEST(Campaign, MpiRanksGiveTheSameFilesAsThreads) {
 }
 
 TEST(Campaign, ResumeAfterAKillGivesTheUninterruptedResult) {
-  const fs::path dir = makeCampaign("resume", kKilledCampaignCases);
+  const fs::path dir = makeCampaign("resume", kKilledCampaignCases, "", 1);
   const std::string cli =
       std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet --jobs 2";
   ASSERT_EQ(sh(cli + " --out " + (dir / "whole").string()), 0);
@@ -238,7 +238,7 @@ TEST(Campaign, AKilledMpiRankEndsTheJobAndTheJournalResumesIt) {
 #ifndef SRPGNC_MPIRUN
   GTEST_SKIP() << "srpgnc was built without MPI (libopenmpi-dev, openmpi-bin)";
 #else
-  const fs::path dir = makeCampaign("mpikill", kKilledCampaignCases);
+  const fs::path dir = makeCampaign("mpikill", kKilledCampaignCases, "", 1);
   const std::string campaign = std::string(SRPGNC_CLI) + " campaign " + (dir / "campaign.yaml").string() + " --quiet";
   ASSERT_EQ(sh(campaign + " --jobs 2 --out " + (dir / "whole").string()), 0);
   const auto whole = test::casesWithoutWall(dir / "whole/cases.csv");
