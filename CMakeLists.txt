@@ -96,6 +96,8 @@ set(SRPGNC_CORE_SOURCES
     src/control/orbit_controller.cpp
     src/gravity/sh_gravity_avx2.cpp
     src/gravity/polyhedron_gravity.cpp
+    src/nav/measurement_models.cpp
+    src/nav/nav_filter.cpp
 )
 
 add_library(srpgnc ${SRPGNC_CORE_SOURCES})

@@ -7,6 +7,7 @@ srpgnc_add_layer(sim SOURCES
     src/events.cpp
     src/truth_dynamics.cpp
     src/zero_order_hold.cpp
+    src/navigation.cpp
     src/sample.cpp
     src/convergence.cpp
     src/simulate.cpp)

@@ -74,6 +74,7 @@ srpgnc_add_test_exe(test_control LABEL unit SOURCES
     unit/control/orbit_controller_test.cpp
     unit/control/deadband_test.cpp
     unit/control/energy_removal_test.cpp)
+srpgnc_add_test_exe(test_nav LABEL unit SOURCES unit/nav/nav_filter_test.cpp)
 # Brute-force oracles (attitude grids, shape quadratures, the shadow's ray trace, integrated
 # Stark orbits): their cost is
 # their own loops, which the sanitizer leg's unoptimised, instrumented build runs 10-20x slower
@@ -121,7 +122,8 @@ srpgnc_add_test_exe(test_sim LABEL unit LIBS srpgnc::io SOURCES
     unit/sim/convergence_test.cpp
     unit/sim/simulate_test.cpp
     unit/sim/shadow_sim_test.cpp
-    unit/sim/body_light_sim_test.cpp)
+    unit/sim/body_light_sim_test.cpp
+    unit/sim/navigation_sim_test.cpp)
 add_dependencies(test_sim srpgnc_cli)
 
 # Packaging: install, then find_package(srpgnc) from a separate project.

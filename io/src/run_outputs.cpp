@@ -272,6 +272,27 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
   j["deadband_fraction"] = r.control.fraction(r.control.deadbandUpdates);
   j["attitude_activity_deg_per_day"] = r.tEnd > 0.0 ? radToDeg(r.control.slewAngle) / secondsToDays(r.tEnd) : 0.0;
   j["controller_status_counts"] = statusCountsJson(r.control);
+  if (r.navigationEnabled) {
+    const sim::NavigationStats& n = r.navigation;
+    j["navigation"] = {{"settle_day", secondsToDays(cfg.navigation.settleTime)},
+                       {"filter_steps", n.steps},
+                       {"images", n.images},
+                       {"bearings", n.bearings},
+                       {"ranges", n.ranges},
+                       {"accepted", n.accepted},
+                       {"rejected", n.rejected},
+                       {"singular", n.singular},
+                       {"diverged_steps", n.statusSteps[3]},
+                       {"settled_steps", n.settledSteps},
+                       {"rms_position_error_m", n.rmsPositionError()},
+                       {"rms_velocity_error_mps", n.rmsVelocityError()},
+                       {"position_3sigma_coverage", n.coverage3Sigma()},
+                       {"mean_nees", n.meanNees()},
+                       {"mean_nis_per_dof", n.meanNisPerDof()},
+                       {"srp_scale_truth", n.srpScaleTruth},
+                       {"srp_scale_estimate", n.srpScaleEstimate},
+                       {"srp_scale_sigma", n.srpScaleSigma}};
+  }
   j["solver"] = {{"method", nameOf(sim::kIntegratorMethodNames, cfg.integrator.method)},
                  {"rtol", cfg.integrator.rtol},
                  {"atol_position_m", cfg.integrator.atolPosition},

@@ -391,6 +391,60 @@ void readErrors(YamlMap& m, sim::ErrorModel& e) {
   m.finish();
 }
 
+enum class InitialError { kDraw, kGiven };
+constexpr std::array<EnumName<InitialError>, 2> kInitialErrorNames{
+    {{InitialError::kDraw, "draw"}, {InitialError::kGiven, "given"}}};
+
+//! The onboard navigation filter (docs/navigation.md).
+void readNavigation(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioFiles& files) {
+  sim::NavigationConfig& n = sc.config.navigation;
+  n.enabled = true;
+  const std::string shape = requireExistingFile(m, "shape_file", baseDir);
+  n.shape = files.polyhedron(shape, sc.body.mu, m.where("shape_file"));
+  n.landmarkCount = readInteger(m, scenarioKey("navigation.landmark_count"));
+  n.landmarkSigma = num(m, "navigation.landmark_sigma_m");
+  n.gravityDegree = readInteger(m, scenarioKey("navigation.gravity_degree"));
+  n.camera.imagePeriod = num(m, "navigation.image_period_s");
+  n.camera.halfFieldOfView = num(m, "navigation.half_field_of_view_deg");
+  n.camera.maxLandmarksPerImage = readInteger(m, scenarioKey("navigation.max_landmarks_per_image"));
+  n.camera.bearingSigma = num(m, "navigation.bearing_sigma_rad");
+  n.altimeter.period = num(m, "navigation.altimeter_period_s");
+  n.altimeter.sigma = num(m, "navigation.altimeter_sigma_m");
+  n.noise.accelerationPsd = num(m, "navigation.acceleration_psd_m2ps3");
+  n.noise.srpScalePsd = num(m, "navigation.srp_scale_psd_per_s");
+  n.noise.gaussMarkovSigma = num(m, "navigation.gauss_markov_sigma_mps2");
+  if (n.noise.gaussMarkovSigma > 0.0) {
+    n.noise.gaussMarkovTau = readNumber(m, [] {
+      KeySpec k = scenarioKey("navigation.gauss_markov_tau_s");
+      k.fallback.reset();  // required with the sigma
+      return k;
+    }());
+  } else if (has(m, "navigation.gauss_markov_tau_s")) {
+    m.fail("gauss_markov_tau_s", "applies with `gauss_markov_sigma_mps2` > 0 only");
+  }
+  n.gate = num(m, "navigation.gate_sigma");
+  n.divergencePositionSigma = num(m, "navigation.divergence_position_sigma_m");
+  n.maxStep = num(m, "navigation.step_s");
+  n.initialPositionSigma = num(m, "navigation.initial_position_sigma_m");
+  n.initialVelocitySigma = num(m, "navigation.initial_velocity_sigma_mps");
+  n.initialSrpScaleSigma = num(m, "navigation.initial_srp_scale_sigma");
+  n.drawInitialError = m.optionalEnum("initial_error", InitialError::kDraw, kInitialErrorNames) == InitialError::kDraw;
+  const char* given[] = {"initial_position_error_ach_m", "initial_velocity_error_ach_mps", "initial_srp_scale"};
+  if (n.drawInitialError) {
+    for (const char* key : given)
+      if (m.has(key)) m.fail(key, "applies with `initial_error: given` only");
+  } else {
+    if (has(m, "navigation.initial_position_error_ach_m"))
+      n.initialPositionError_ACH = vec3(m, "navigation.initial_position_error_ach_m");
+    if (has(m, "navigation.initial_velocity_error_ach_mps"))
+      n.initialVelocityError_ACH = vec3(m, "navigation.initial_velocity_error_ach_mps");
+    n.initialSrpScale = num(m, "navigation.initial_srp_scale");
+  }
+  n.settleTime = num(m, "navigation.settle_day");
+  n.seed = m.optionalUint64("seed", 1);
+  m.finish();
+}
+
 void readIntegrator(YamlMap& m, sim::IntegratorOptions& o) {
   o.method = m.optionalEnum("method", o.method, sim::kIntegratorMethodNames);
   o.rtol = num(m, "integrator.rtol");
@@ -472,6 +526,7 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   // Truth that differs from what the controller knows (campaigns write these; each key optional).
   if (auto m = root.optionalMap("truth")) readTruth(*m, sc, baseDir, files);
   if (auto m = root.optionalMap("errors")) readErrors(*m, sc.config.errors);
+  if (auto m = root.optionalMap("navigation")) readNavigation(*m, sc, baseDir, files);
 
   if (auto m = root.optionalMap("integrator")) readIntegrator(*m, sc.config.integrator);
   if (auto m = root.optionalMap("output")) {

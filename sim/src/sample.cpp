@@ -19,6 +19,7 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
   s.alpha = held.alpha;
   s.beta = held.beta;
   s.mode = held.mode;
+  if (const Navigation* nav = hold.navigation()) s.nav = nav->error();
   dynamics.attitudeAt(t, s.alphaActual, s.betaActual);
   s.chi_ACH = held.chi_ACH;
   s.V = now.V;
@@ -50,7 +51,8 @@ bool allFinite(const Sample& s) noexcept {
     if (!std::isfinite(x)) return false;
   }
   return s.r_SA_ACH.allFinite() && s.v_SA_ACH.allFinite() && s.chi_ACH.allFinite() &&
-         s.controllerStatus != Status::kNonFinite;
+         s.controllerStatus != Status::kNonFinite &&
+         (!s.nav.active || (s.nav.dr_ACH.allFinite() && s.nav.dv_ACH.allFinite() && s.nav.sigmaR_ACH.allFinite()));
 }
 
 }  // namespace srpgnc::sim

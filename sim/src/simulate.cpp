@@ -253,6 +253,7 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
         (void)recorder.record(t, y, false);
         return Reached::kRoot;
       }
+      if (sameTime(t, tTick)) hold.navigate(t, y);  // the filter's step, before the tick's sample
       if (sameTime(t, recorder.nextOutputTime()) && !recorder.record(t, y, true)) return Reached::kStopped;
       if (sameTime(t, tTick)) return Reached::kTick;
       // The slew ended or a shadow boundary was crossed: restart past the kink.
@@ -261,6 +262,7 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
   };
   try {
     integrator->reset(t, y);
+    hold.navigate(t, y);
     hold.update(t, y);
     observer.onControlUpdate(t, hold.held());
     emitAttitude(dynamics, observer, t, false);
@@ -291,6 +293,10 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
   res.convergence = recorder.convergence();
   res.solver = integrator->stats();
   res.control = hold.stats();
+  if (const Navigation* nav = hold.navigation()) {
+    res.navigationEnabled = true;
+    res.navigation = nav->stats();
+  }
   res.insideReferenceSphereEvaluations = dynamics.insideReferenceSphereEvaluations();
   res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return res;

@@ -17,6 +17,11 @@ ZeroOrderHold::ZeroOrderHold(const SimConfig& config, TruthDynamics& dynamics)
   if (const ParamStatus st = deadband_.configure(p.deadband, perOrbit); !st.ok()) {
     throw ConfigError(std::string("controller.") + st.field, st.rule);
   }
+  if (config.navigation.enabled) nav_.emplace(config, dynamics);
+}
+
+void ZeroOrderHold::navigate(double t, const State6& y) {
+  if (nav_) nav_->step(t, y, held_.alpha, held_.beta);
 }
 
 control::ControllerInput ZeroOrderHold::input(double t, const State6& y) const noexcept {
@@ -38,20 +43,15 @@ const control::ControllerOutput& ZeroOrderHold::evaluate(double t, const State6&
   return cachedOut_;
 }
 
-double ZeroOrderHold::gauss(double sigma) noexcept {
-  if (!(sigma > 0.0)) return 0.0;
-  // Box-Muller from two 53-bit uniforms: the same numbers on every platform (std::normal_distribution
-  // is implementation-defined).
-  const double u1 = (static_cast<double>(rng_() >> 11) + 1.0) * 0x1.0p-53;
-  const double u2 = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
-  return sigma * std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
-}
+double ZeroOrderHold::gauss(double sigma) noexcept { return sigma > 0.0 ? sigma * standardNormal(rng_) : 0.0; }
 
 Status ZeroOrderHold::update(double t, const State6& y) noexcept {
   Status st = Status::kOk;
   const ErrorModel& err = config_.errors;
-  if (err.navPositionSigma > 0.0 || err.navVelocitySigma > 0.0 || !err.navPositionBias_ACH.isZero() ||
-      !err.navVelocityBias_ACH.isZero()) {
+  if (nav_) {
+    held_ = evaluate(t, nav_->estimateState(), st);
+  } else if (err.navPositionSigma > 0.0 || err.navVelocitySigma > 0.0 || !err.navPositionBias_ACH.isZero() ||
+             !err.navVelocityBias_ACH.isZero()) {
     // The controller sees the state with the navigation error (in ACH, rotated to N).
     const Mat3 dcm_N_ACH = dynamics_.at(t).dcm_ACH_N.transpose();
     const Vec3 dr = err.navPositionBias_ACH +

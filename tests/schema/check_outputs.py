@@ -48,7 +48,7 @@ def run(args):
 
 
 summaries = {}
-for scenario in sorted((source / "scenarios/paper").glob("*.yaml")):
+for scenario in sorted((source / "scenarios/paper").glob("*.yaml")) + [source / "scenarios/examples/s2_navigation.yaml"]:
     out = work / scenario.stem
     if run(["run", str(scenario), "--out", str(out)]) == 0:
         summaries[scenario.stem] = check("summary", out / "summary.json")

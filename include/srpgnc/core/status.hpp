@@ -17,6 +17,9 @@ enum class Status : std::uint8_t {
   kSingularElements,        //!< the controller cannot use the elements (circular, equatorial or unbound)
   kNoControlAuthority,      //!< SRP cannot decrease V at this state (alpha = pi/2 commanded)
   kInsideReferenceSphere,   //!< spherical-harmonic series evaluated inside its reference sphere
+  kMeasurementRejected,     //!< the navigation filter's innovation gate turned a measurement away
+  kSingularInnovation,      //!< a measurement could not be predicted or its innovation covariance is singular
+  kFilterDiverged,          //!< the navigation filter's covariance or rejections passed their limits
   kNotConfigured,           //!< step()/evaluate() called before a successful configure()
 };
 
@@ -45,6 +48,12 @@ enum class Status : std::uint8_t {
       return "no_control_authority";
     case Status::kInsideReferenceSphere:
       return "inside_reference_sphere";
+    case Status::kMeasurementRejected:
+      return "measurement_rejected";
+    case Status::kSingularInnovation:
+      return "singular_innovation";
+    case Status::kFilterDiverged:
+      return "filter_diverged";
     case Status::kNotConfigured:
       return "not_configured";
   }

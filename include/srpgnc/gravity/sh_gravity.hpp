@@ -36,10 +36,14 @@ struct ShCoefficients {
   std::array<double, (N + 1) * (N + 1)> cBar{};  //!< [-] Cbar_nm at index n (N + 1) + m
   std::array<double, (N + 1) * (N + 1)> sBar{};  //!< [-] Sbar_nm at index n (N + 1) + m
 
-  [[nodiscard]] double& c(int n, int m) noexcept { return cBar[static_cast<std::size_t>(n * (N + 1) + m)]; }
-  [[nodiscard]] double& s(int n, int m) noexcept { return sBar[static_cast<std::size_t>(n * (N + 1) + m)]; }
-  [[nodiscard]] double c(int n, int m) const noexcept { return cBar[static_cast<std::size_t>(n * (N + 1) + m)]; }
-  [[nodiscard]] double s(int n, int m) const noexcept { return sBar[static_cast<std::size_t>(n * (N + 1) + m)]; }
+  //! The array index of (n, m), 0 <= m <= n <= N.
+  [[nodiscard]] static constexpr std::size_t index(int n, int m) noexcept {
+    return static_cast<std::size_t>(n) * static_cast<std::size_t>(N + 1) + static_cast<std::size_t>(m);
+  }
+  [[nodiscard]] double& c(int n, int m) noexcept { return cBar[index(n, m)]; }
+  [[nodiscard]] double& s(int n, int m) noexcept { return sBar[index(n, m)]; }
+  [[nodiscard]] double c(int n, int m) const noexcept { return cBar[index(n, m)]; }
+  [[nodiscard]] double s(int n, int m) const noexcept { return sBar[index(n, m)]; }
 };
 
 //! [-] normalization factor N_nm (computed without overflow for n <= 85).

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "controller_fixture.hpp"
+#include "srpgnc/nav/nav_filter.hpp"
+#include "test_meshes.hpp"
 
 namespace {
 std::atomic<long> gNew{0};
@@ -187,4 +189,68 @@ TEST(NoAllocation, EveryPathOfStepAllocatesNothing) {
                           Status::kNotConfigured}) {
     EXPECT_GT(seen[static_cast<std::size_t>(st)], 0) << toString(st);
   }
+}
+
+TEST(NoAllocation, TheNavigationFiltersConfigureAndStepAllocateNothing) {
+  // Every measurement kind, the gate, a singular measurement, the Gauss-Markov state and a
+  // degree-8 field; the mesh and the landmarks are the caller's, made before the count.
+  using namespace nav;
+  const test::TestMesh mesh = test::ellipsoid(290.0, 260.0, 230.0, 2);
+  const std::vector<Vec3> landmarks = {mesh.vertices[0], mesh.vertices[5], mesh.vertices[9]};
+  NavFilterParams p;
+  p.model.epoch = time::Epoch::fromJulianDate(2460676.5);
+  p.model.orbit = test::bennuHorizons2011();
+  p.model.rotation.spinRate = kTwoPi / 15444.0;
+  p.model.mu = 4.0;
+  p.model.gravityDegree = 8;
+  p.model.field.mu = 4.0;
+  p.model.field.radius = 250.0;
+  p.model.field.degree = 8;
+  p.model.field.c(0, 0) = 1.0;
+  p.model.field.c(2, 0) = -0.02;
+  p.model.srp = test::stationkeepingParams().srp;
+  p.noise.gaussMarkovSigma = 1e-9;
+  p.noise.gaussMarkovTau = 3600.0;
+  p.noise.accelerationPsd = 1e-18;
+  p.landmarks_B = landmarks;
+  p.shapeVertices_B = mesh.vertices;
+  p.shapeFaces = mesh.faces;
+  NavVector x0 = NavVector::Zero();
+  x0.segment<3>(kPositionIndex) = Vec3(1200.0, -1500.0, 700.0);
+  x0.segment<3>(kVelocityIndex) = Vec3(0.02, 0.025, -0.03);
+  x0[kSrpScaleIndex] = 1.0;
+  NavMatrix p0 = NavMatrix::Identity() * 1e-6;
+  p0.topLeftCorner<3, 3>() *= 1e8;
+  std::array<Measurement, 6> ms{};
+  for (int k = 0; k < 3; ++k) {
+    ms[static_cast<std::size_t>(k)].kind = MeasurementKind::kBearing;
+    ms[static_cast<std::size_t>(k)].landmark = k;
+    ms[static_cast<std::size_t>(k)].sigma = 1e-4;
+    ms[static_cast<std::size_t>(k)].value = (landmarks[static_cast<std::size_t>(k)] - x0.head<3>()).normalized();
+  }
+  ms[3].kind = MeasurementKind::kRange;
+  ms[3].sigma = 1.0;
+  ms[3].range = 2000.0;
+  ms[4].kind = MeasurementKind::kPosition;
+  ms[4].sigma = 1.0;
+  ms[4].value = x0.head<3>() + Vec3(1e4, 0.0, 0.0);  // rejected by the gate
+  ms[5].kind = MeasurementKind::kBearing;
+  ms[5].landmark = 7;  // singular: no such landmark
+  ms[5].sigma = 1e-4;
+  std::array<long, 16> seen{};
+  const long before = allocations();
+  NavFilter unconfigured;
+  Estimate e;
+  ++seen[static_cast<std::size_t>(unconfigured.step({60.0, 0.0, 0.0, {}}, e))];
+  NavFilter f;
+  ASSERT_TRUE(f.configure(p, 0.0, x0, p0).ok());
+  for (int k = 1; k <= 20; ++k) {
+    const std::span<const Measurement> use(ms.data(), static_cast<std::size_t>(k % 2 == 0 ? 0 : 6));
+    ++seen[static_cast<std::size_t>(f.step({300.0 * k, 0.1, 0.2, use}, e))];
+  }
+  ++seen[static_cast<std::size_t>(f.step({NAN, 0.0, 0.0, {}}, e))];
+  const long after = allocations();
+  EXPECT_EQ(after - before, 0);
+  for (const Status st : {Status::kOk, Status::kSingularInnovation, Status::kNonFinite, Status::kNotConfigured})
+    EXPECT_GT(seen[static_cast<std::size_t>(st)], 0) << toString(st);
 }

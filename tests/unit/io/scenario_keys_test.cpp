@@ -22,6 +22,7 @@
 #include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/sim/sim_config.hpp"
 #include "io_test_support.hpp"
+#include "test_meshes.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
@@ -72,6 +73,12 @@ YAML::Node contextFor(const std::string& path) {
   if (path == "truth.bond_albedo") root["truth"] = YAML::Load("{body_light: point}");
   if (path == "truth.phase_slope_mag_per_deg")
     root["truth"] = YAML::Load("{body_light: point, bond_albedo: 0.016, phase_law: linear}");
+  if (path.rfind("navigation.", 0) == 0) {
+    root["navigation"] = YAML::Load("{shape_file: ../../data/bennu/101955bennu_nolan2013.tab}");
+    if (path == "navigation.gauss_markov_tau_s") root["navigation"]["gauss_markov_sigma_mps2"] = 1e-9;
+    if (path.find("initial_") != std::string::npos && path.find("sigma") == std::string::npos)
+      root["navigation"]["initial_error"] = "given";
+  }
   if (path == "initial_state.r_ach_m" || path == "initial_state.v_ach_mps") {
     root["initial_state"] = YAML::Load("{type: cartesian, r_ach_m: [0, 0, -1900], v_ach_mps: [0, 0.05, 0]}");
   }
@@ -85,7 +92,8 @@ double outside(const KeySpec& spec) {
   return r.lo - 1.0;
 }
 
-const std::set<std::string> kIntegerKeys = {"gravity.degree", "integrator.max_steps"};
+const std::set<std::string> kIntegerKeys = {"gravity.degree", "integrator.max_steps", "navigation.landmark_count",
+                                            "navigation.gravity_degree", "navigation.max_landmarks_per_image"};
 
 }  // namespace
 
@@ -148,26 +156,48 @@ TEST(ScenarioKeys, TableDefaultsAreTheDefaultsOfTheMembersTheySet) {
   const sim::SimConfig c;
   const srp::OpticalSrpParams optics;
   const control::ControllerParams cp;
-  const std::map<std::string, double> members = {{"controller.wp", q.wp},
-                                                 {"controller.stark_rescue_margin_m2ps2", cp.starkRescueMargin},
-                                                 {"controller.m", q.m},
-                                                 {"controller.n", q.n},
-                                                 {"controller.r", q.r},
-                                                 {"controller.b", q.b},
-                                                 {"controller.rp_min_km", q.rpMin},
-                                                 {"controller.penalty_k", q.k},
-                                                 {"integrator.rtol", o.rtol},
-                                                 {"integrator.atol_position_m", o.atolPosition},
-                                                 {"integrator.atol_velocity_mps", o.atolVelocity},
-                                                 {"integrator.max_steps", static_cast<double>(o.maxSteps)},
-                                                 {"output.cadence_s", c.outputCadence},
-                                                 {"events.escape_radius_km", c.events.escapeRadius},
-                                                 {"spacecraft.lambertian", optics.lambertian},
-                                                 {"errors.navigation_position_sigma_m", c.errors.navPositionSigma},
-                                                 {"errors.navigation_velocity_sigma_mps", c.errors.navVelocitySigma},
-                                                 {"errors.pointing_sigma_deg", c.errors.pointingSigma},
-                                                 {"truth.facets.b_front", srp::Facet{}.bFront},
-                                                 {"truth.facets.b_back", srp::Facet{}.bBack}};
+  const std::map<std::string, double> members = {
+      {"controller.wp", q.wp},
+      {"controller.stark_rescue_margin_m2ps2", cp.starkRescueMargin},
+      {"controller.m", q.m},
+      {"controller.n", q.n},
+      {"controller.r", q.r},
+      {"controller.b", q.b},
+      {"controller.rp_min_km", q.rpMin},
+      {"controller.penalty_k", q.k},
+      {"integrator.rtol", o.rtol},
+      {"integrator.atol_position_m", o.atolPosition},
+      {"integrator.atol_velocity_mps", o.atolVelocity},
+      {"integrator.max_steps", static_cast<double>(o.maxSteps)},
+      {"output.cadence_s", c.outputCadence},
+      {"events.escape_radius_km", c.events.escapeRadius},
+      {"spacecraft.lambertian", optics.lambertian},
+      {"errors.navigation_position_sigma_m", c.errors.navPositionSigma},
+      {"errors.navigation_velocity_sigma_mps", c.errors.navVelocitySigma},
+      {"errors.pointing_sigma_deg", c.errors.pointingSigma},
+      {"truth.facets.b_front", srp::Facet{}.bFront},
+      {"navigation.landmark_count", c.navigation.landmarkCount},
+      {"navigation.landmark_sigma_m", c.navigation.landmarkSigma},
+      {"navigation.gravity_degree", c.navigation.gravityDegree},
+      {"navigation.image_period_s", c.navigation.camera.imagePeriod},
+      {"navigation.half_field_of_view_deg", c.navigation.camera.halfFieldOfView},
+      {"navigation.max_landmarks_per_image", c.navigation.camera.maxLandmarksPerImage},
+      {"navigation.bearing_sigma_rad", c.navigation.camera.bearingSigma},
+      {"navigation.altimeter_period_s", c.navigation.altimeter.period},
+      {"navigation.altimeter_sigma_m", c.navigation.altimeter.sigma},
+      {"navigation.acceleration_psd_m2ps3", c.navigation.noise.accelerationPsd},
+      {"navigation.srp_scale_psd_per_s", c.navigation.noise.srpScalePsd},
+      {"navigation.gauss_markov_sigma_mps2", c.navigation.noise.gaussMarkovSigma},
+      {"navigation.gauss_markov_tau_s", c.navigation.noise.gaussMarkovTau},
+      {"navigation.gate_sigma", c.navigation.gate},
+      {"navigation.divergence_position_sigma_m", c.navigation.divergencePositionSigma},
+      {"navigation.step_s", c.navigation.maxStep},
+      {"navigation.initial_position_sigma_m", c.navigation.initialPositionSigma},
+      {"navigation.initial_velocity_sigma_mps", c.navigation.initialVelocitySigma},
+      {"navigation.initial_srp_scale_sigma", c.navigation.initialSrpScaleSigma},
+      {"navigation.initial_srp_scale", c.navigation.initialSrpScale},
+      {"navigation.settle_day", c.navigation.settleTime},
+      {"truth.facets.b_back", srp::Facet{}.bBack}};
   for (const auto& [path, member] : members) {
     const KeySpec& spec = scenarioKey(path);
     ASSERT_TRUE(spec.fallback.has_value()) << path;
@@ -186,7 +216,40 @@ TEST(ScenarioKeys, EveryMemberIsTheFieldTheSimulationLayerNames) {
   // reader's bounds); the ConfigError must name exactly the table's member, which is what maps
   // the error back to the key. Every member of the table is exercised.
   const Scenario sc = parseScenario(test::s2ScenarioText(35.0), "s2.yaml", test::paperDir());
+  const test::TestMesh mesh = test::ellipsoid(290.0, 260.0, 230.0, 2);
+  auto shape = std::make_shared<ground::PolyhedronModel>();
+  ASSERT_EQ(shape->build(mesh.vertices, mesh.faces, 4.0).status, Status::kOk);
+  // The navigation of S2 on a test ellipsoid, with one of its parameters broken.
+  const auto nav = [shape](std::function<void(sim::NavigationConfig&)> breakIt) {
+    return [shape, breakIt](sim::SimConfig& c) {
+      c.navigation.enabled = true;
+      c.navigation.shape = shape;
+      breakIt(c.navigation);
+    };
+  };
   const std::map<std::string, std::function<void(sim::SimConfig&)>> breakers = {
+      {"navigation.landmark_count", nav([](sim::NavigationConfig& n) { n.landmarkCount = 0; })},
+      {"navigation.landmark_sigma_m", nav([](sim::NavigationConfig& n) { n.landmarkSigma = -1.0; })},
+      {"navigation.gravity_degree", nav([](sim::NavigationConfig& n) { n.gravityDegree = kMaxGravityDegree + 1; })},
+      {"navigation.image_period_s", nav([](sim::NavigationConfig& n) { n.camera.imagePeriod = 0.0; })},
+      {"navigation.half_field_of_view_deg", nav([](sim::NavigationConfig& n) { n.camera.halfFieldOfView = 2.0; })},
+      {"navigation.max_landmarks_per_image", nav([](sim::NavigationConfig& n) { n.camera.maxLandmarksPerImage = 0; })},
+      {"navigation.bearing_sigma_rad", nav([](sim::NavigationConfig& n) { n.camera.bearingSigma = 0.0; })},
+      {"navigation.altimeter_period_s", nav([](sim::NavigationConfig& n) { n.altimeter.period = -1.0; })},
+      {"navigation.altimeter_sigma_m", nav([](sim::NavigationConfig& n) { n.altimeter.sigma = 0.0; })},
+      {"navigation.acceleration_psd_m2ps3", nav([](sim::NavigationConfig& n) { n.noise.accelerationPsd = -1.0; })},
+      {"navigation.srp_scale_psd_per_s", nav([](sim::NavigationConfig& n) { n.noise.srpScalePsd = -1.0; })},
+      {"navigation.gauss_markov_sigma_mps2", nav([](sim::NavigationConfig& n) { n.noise.gaussMarkovSigma = -1.0; })},
+      {"navigation.gauss_markov_tau_s",
+       nav([](sim::NavigationConfig& n) {
+         n.noise.gaussMarkovSigma = 1e-9;
+         n.noise.gaussMarkovTau = 0.0;
+       })},
+      {"navigation.gate_sigma", nav([](sim::NavigationConfig& n) { n.gate = 0.0; })},
+      {"navigation.divergence_position_sigma_m", nav([](sim::NavigationConfig& n) { n.divergencePositionSigma = 0.0; })},
+      {"navigation.step_s", nav([](sim::NavigationConfig& n) { n.maxStep = 0.0; })},
+      {"navigation.initial_position_sigma_m", nav([](sim::NavigationConfig& n) { n.initialPositionSigma = -1.0; })},
+      {"navigation.settle_day", nav([](sim::NavigationConfig& n) { n.settleTime = -1.0; })},
       {"duration_day", [](sim::SimConfig& c) { c.duration = -1.0; }},
       {"control_period_s", [](sim::SimConfig& c) { c.controlPeriod = 0.0; }},
       {"output.cadence_s", [](sim::SimConfig& c) { c.outputCadence = 0.0; }},

@@ -33,6 +33,7 @@ struct Sample {
   double starkMargin = 0.0;
   bool starkConfined = false;                                   //!< the Stark model confines the row's state
   control::ControlMode mode = control::ControlMode::kLyapunov;  //!< what the command in force was chosen for
+  NavigationError nav{};  //!< the navigation filter's error at its latest step (inactive without it)
 };
 
 //! The sample of state y at t under the command held (the controller's diagnostics at the row's

@@ -11,11 +11,13 @@
 
 #include "srpgnc/control/orbit_controller.hpp"
 #include "srpgnc/core/capacity.hpp"
+#include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/enum_table.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/frames/body_fixed_frame.hpp"
 #include "srpgnc/gravity/sh_gravity.hpp"
 #include "srpgnc/ground/polyhedron_model.hpp"
+#include "srpgnc/nav/nav_filter.hpp"
 #include "srpgnc/sim/integrator.hpp"
 #include "srpgnc/srp/body_light.hpp"
 #include "srpgnc/srp/facet_srp.hpp"
@@ -115,6 +117,45 @@ struct ErrorModel {
   }
 };
 
+//! Navigation in the loop (docs/navigation.md; sim/navigation.hpp runs it).
+struct CameraModel {
+  double imagePeriod = 3600.0;                //!< [s] > 0: an image at the first tick at or after each multiple
+  double halfFieldOfView = 15.0 * kDegToRad;  //!< [rad] in (0, pi/2): half-angle of the cone about the boresight
+  int maxLandmarksPerImage = 20;              //!< >= 1: the first visible ones of the catalogue
+  double bearingSigma = 1.0e-4;               //!< [rad] > 0 per axis of the line of sight
+};
+
+struct AltimeterModel {
+  double period = 0.0;  //!< [s] >= 0 (0: no altimeter): a range at the first tick at or after each multiple
+  double sigma = 1.0;   //!< [m] > 0
+};
+
+struct NavigationConfig {
+  bool enabled = false;  //!< off: the controller sees the truth (or `errors`)
+  //! The shape the landmarks lie on and the altimeter ranges to (truth and knowledge alike).
+  std::shared_ptr<const ground::PolyhedronModel> shape;
+  int landmarkCount = 50;                  //!< in [1, vertices]: vertices spread evenly over the mesh's list
+  double landmarkSigma = 0.0;              //!< [m] >= 0 per axis: the catalogue's error (knowledge)
+  int gravityDegree = 0;                   //!< knowledge field: truth.field to this degree (0: point mass)
+  nav::NavNoiseParams noise{};             //!< process noise of the filter
+  double gate = 5.0;                       //!< [sigma] innovation gate
+  double divergencePositionSigma = 1.0e4;  //!< [m]
+  double maxStep = 60.0;                   //!< [s] RK4 step of the filter's propagation
+  //! The initial estimate: truth + error; the error drawn from the initial covariance (diagonal,
+  //! per axis, ACH axes) when drawInitialError, else the given vectors.
+  double initialPositionSigma = 100.0;   //!< [m]
+  double initialVelocitySigma = 1.0e-3;  //!< [m/s]
+  double initialSrpScaleSigma = 0.2;     //!< [-]
+  bool drawInitialError = true;
+  Vec3 initialPositionError_ACH = Vec3::Zero();  //!< [m]
+  Vec3 initialVelocityError_ACH = Vec3::Zero();  //!< [m/s]
+  double initialSrpScale = 1.0;                  //!< [-] the estimate's SRP scale at the start
+  double settleTime = 2.0 * 86400.0;             //!< [s] the statistics count from here on
+  std::uint64_t seed = 1;                        //!< measurement noise, catalogue and initial errors
+  CameraModel camera{};
+  AltimeterModel altimeter{};
+};
+
 struct SimConfig {
   time::Epoch epoch;      //!< [s TDB] start of the run
   double duration = 0.0;  //!< [s] > 0
@@ -129,8 +170,9 @@ struct SimConfig {
   double outputCadence = 600.0;  //!< [s] sample spacing
   IntegratorOptions integrator{};
   EventConfig events{};
-  ErrorModel errors{};      //!< navigation and pointing errors (none by default)
-  bool keepSamples = true;  //!< SimResult::samples holds every sample (off: stream only)
+  ErrorModel errors{};            //!< navigation and pointing errors (none by default)
+  NavigationConfig navigation{};  //!< the onboard filter the controller flies on (off by default)
+  bool keepSamples = true;        //!< SimResult::samples holds every sample (off: stream only)
   //! Open-loop replay: when set, update k holds (alpha, beta) = (*commandSchedule)[k] [rad]
   //! instead of the controller's command (the controller still runs for the diagnostics). The
   //! schedule must cover every update; used to compare integrators on one command sequence.

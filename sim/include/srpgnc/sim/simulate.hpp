@@ -39,6 +39,8 @@ struct SimResult {
   Convergence convergence{};
   IntegratorStats solver{};
   ControlStats control{};
+  bool navigationEnabled = false;
+  NavigationStats navigation{};                //!< the filter's statistics (config.navigation)
   orbit::OrbitalElements initialCentre{};      //!< initial elements about the body centre
   orbit::OrbitalElements initialController{};  //!< initial elements about the controller origin
   orbit::OrbitalElements initialReference{};   //!< initial elements about the reference origin

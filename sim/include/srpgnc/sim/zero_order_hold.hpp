@@ -4,9 +4,11 @@
 //! campaign sets them) and the Sun state of the epoch, and the command it returns held until the
 //! next tick (or, for an open-loop replay, the scheduled command).
 #include <array>
+#include <optional>
 #include <random>
 
 #include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/sim/navigation.hpp"
 #include "srpgnc/sim/truth_dynamics.hpp"
 
 namespace srpgnc::sim {
@@ -30,7 +32,8 @@ struct ControlStats {
 
 class ZeroOrderHold {
  public:
-  //! Configures the controller from config.controller; throws ConfigError naming the field.
+  //! Configures the controller from config.controller (and the navigation of
+  //! config.navigation); throws ConfigError naming the field.
   ZeroOrderHold(const SimConfig& config, TruthDynamics& dynamics);
 
   //! The controller's output at the state y at t. The last evaluation is kept, so that the
@@ -38,7 +41,14 @@ class ZeroOrderHold {
   const control::ControllerOutput& evaluate(double t, const State6& y, Status& status) noexcept;
 
   //! Evaluate at (t, y) and hold the command in the dynamics. Returns the controller's status.
+  //! With navigation the controller sees the filter's estimate of the last navigate().
   Status update(double t, const State6& y) noexcept;
+
+  //! The navigation filter's step at the tick t on the measurements of the truth state y, with
+  //! the command held since the last tick (nothing without config.navigation).
+  void navigate(double t, const State6& y);
+  //! The navigation in the loop, nullptr without it.
+  [[nodiscard]] const Navigation* navigation() const noexcept { return nav_ ? &*nav_ : nullptr; }
 
   //! The controller's input for the state y at t.
   [[nodiscard]] control::ControllerInput input(double t, const State6& y) const noexcept;
@@ -58,6 +68,7 @@ class ZeroOrderHold {
   control::ControllerOutput held_{};
   ControlStats stats_{};
   std::mt19937_64 rng_;
+  std::optional<Navigation> nav_;
   double executedAlpha_ = 0.0, executedBeta_ = 0.0;
   bool anyHeld_ = false;
   Vec3 lastNormal_ = Vec3::Zero();  //!< the previous update's commanded normal (attitude activity)

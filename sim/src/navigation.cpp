@@ -1,0 +1,242 @@
+#include "srpgnc/sim/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "srpgnc/core/constants.hpp"
+#include "srpgnc/nav/measurement_models.hpp"
+
+namespace srpgnc::sim {
+
+double standardNormal(std::mt19937_64& rng) noexcept {
+  const double u1 = (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53;
+  const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
+double NavigationStats::rmsPositionError() const noexcept {
+  return settledSteps > 0 ? std::sqrt(sumSquaredPositionError / static_cast<double>(settledSteps)) : 0.0;
+}
+double NavigationStats::rmsVelocityError() const noexcept {
+  return settledSteps > 0 ? std::sqrt(sumSquaredVelocityError / static_cast<double>(settledSteps)) : 0.0;
+}
+double NavigationStats::meanNees() const noexcept {
+  return settledSteps > 0 ? sumNees / static_cast<double>(settledSteps) : 0.0;
+}
+double NavigationStats::meanNisPerDof() const noexcept {
+  return nisDof > 0 ? sumNis / static_cast<double>(nisDof) : 0.0;
+}
+double NavigationStats::coverage3Sigma() const noexcept {
+  return settledSteps > 0 ? static_cast<double>(covered3Sigma) / (3.0 * static_cast<double>(settledSteps)) : 0.0;
+}
+
+namespace {
+
+void require(bool ok, const char* field, const char* rule) {
+  if (!ok) throw ConfigError(std::string("navigation.") + field, rule);
+}
+
+Mat3 diagonalInN(const Mat3& dcm_ACH_N, double sigma) {
+  return dcm_ACH_N.transpose() * (sigma * sigma * Mat3::Identity()) * dcm_ACH_N;
+}
+
+}  // namespace
+
+Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
+    : config_(config), dynamics_(dynamics), rng_(config.navigation.seed) {
+  const NavigationConfig& nc = config.navigation;
+  if (const ParamStatus st = spin_.configure(config.body.rotation); !st.ok())
+    throw ConfigError(std::string("body.rotation.") + st.field, st.rule);
+  require(nc.shape != nullptr, "shape", "is required (the landmarks' and the altimeter's mesh)");
+  for (const Vec3& v : nc.shape->vertices()) vertices_.push_back(v);
+  for (const gravity::PolyhedronFace& f : nc.shape->faces()) faces_.push_back(f.v);
+  const auto nv = static_cast<long>(vertices_.size());
+  require(nc.landmarkCount >= 1 && nc.landmarkCount <= nv, "landmarkCount", "must be in [1, the mesh's vertices]");
+  require(std::isfinite(nc.landmarkSigma) && nc.landmarkSigma >= 0.0, "landmarkSigma", "must be >= 0");
+  require(nc.camera.imagePeriod > 0.0 && std::isfinite(nc.camera.imagePeriod), "camera.imagePeriod", "must be > 0");
+  require(nc.camera.halfFieldOfView > 0.0 && nc.camera.halfFieldOfView < 0.5 * kPi, "camera.halfFieldOfView",
+          "must be in (0, 90) deg");
+  require(nc.camera.maxLandmarksPerImage >= 1, "camera.maxLandmarksPerImage", "must be >= 1");
+  require(nc.camera.bearingSigma > 0.0 && std::isfinite(nc.camera.bearingSigma), "camera.bearingSigma", "must be > 0");
+  require(nc.altimeter.period >= 0.0 && std::isfinite(nc.altimeter.period), "altimeter.period", "must be >= 0");
+  require(nc.altimeter.sigma > 0.0 && std::isfinite(nc.altimeter.sigma), "altimeter.sigma", "must be > 0");
+  require(nc.gravityDegree == 0 || (config.truth.gravity == GravityModel::kSphericalHarmonics &&
+                                    nc.gravityDegree <= config.truth.field.degree),
+          "gravityDegree", "must be 0 or at most the degree of a spherical-harmonic truth field");
+  for (const double s : {nc.initialPositionSigma, nc.initialVelocitySigma, nc.initialSrpScaleSigma})
+    require(std::isfinite(s) && s >= 0.0, "initialSigma", "must be >= 0");
+  require(std::isfinite(nc.settleTime) && nc.settleTime >= 0.0, "settleTime", "must be >= 0");
+  require(!(config.errors.navPositionSigma > 0.0 || config.errors.navVelocitySigma > 0.0 ||
+            !config.errors.navPositionBias_ACH.isZero() || !config.errors.navVelocityBias_ACH.isZero()),
+          "enabled", "excludes the injected navigation errors of `errors` (the filter's estimate is the error)");
+
+  // Landmarks: vertices spread evenly over the list; outward normals from the faces around each.
+  std::vector<Vec3> vertexNormals(vertices_.size(), Vec3::Zero());
+  for (const gravity::Face& f : faces_) {
+    const Vec3& a = vertices_[static_cast<std::size_t>(f[0])];
+    const Vec3 n = (vertices_[static_cast<std::size_t>(f[1])] - a).cross(vertices_[static_cast<std::size_t>(f[2])] - a);
+    for (const std::int32_t v : f) vertexNormals[static_cast<std::size_t>(v)] += n;  // area-weighted
+  }
+  for (long k = 0; k < nc.landmarkCount; ++k) {
+    const auto i = static_cast<std::size_t>(k * nv / nc.landmarkCount);
+    truth_.push_back(vertices_[i]);
+    normals_.push_back(vertexNormals[i].normalized());
+    catalogue_.push_back(vertices_[i] + nc.landmarkSigma * Vec3(gauss(), gauss(), gauss()));
+  }
+
+  nav::NavFilterParams p;
+  p.model.epoch = config.epoch;
+  p.model.orbit = config.body.orbit;
+  p.model.rotation = config.body.rotation;
+  p.model.mu = config.controller.mu;
+  p.model.gravityDegree = nc.gravityDegree;
+  if (nc.gravityDegree > 0) {
+    p.model.field = config.truth.field;
+    p.model.field.mu = config.controller.mu;  // the knowledge mu scales the knowledge field
+  }
+  p.model.solarTide = true;
+  p.model.srp = config.controller.srp;
+  p.model.maxStep = nc.maxStep;
+  p.noise = nc.noise;
+  p.gate = nc.gate;
+  p.divergencePositionSigma = nc.divergencePositionSigma;
+  p.landmarks_B = catalogue_;
+  p.shapeVertices_B = vertices_;
+  p.shapeFaces = faces_;
+
+  // The initial estimate about the truth, errors in ACH axes at the epoch.
+  const Mat3& dcm_ACH_N = dynamics.at(0.0).dcm_ACH_N;
+  const Mat3 dcm_N_ACH = dcm_ACH_N.transpose();
+  stats_.srpScaleTruth = config.truth.srpParams.sigma / config.controller.srp.sigma;
+  Vec3 dr = nc.initialPositionError_ACH, dv = nc.initialVelocityError_ACH;
+  double scale = nc.initialSrpScale;
+  if (nc.drawInitialError) {
+    dr = nc.initialPositionSigma * Vec3(gauss(), gauss(), gauss());
+    dv = nc.initialVelocitySigma * Vec3(gauss(), gauss(), gauss());
+    scale = stats_.srpScaleTruth + nc.initialSrpScaleSigma * gauss();
+  }
+  nav::NavVector x0 = nav::NavVector::Zero();
+  x0.segment<3>(nav::kPositionIndex) = dcm_N_ACH * (config.r0_ACH + dr);
+  x0.segment<3>(nav::kVelocityIndex) = dcm_N_ACH * (config.v0_ACH + dv);
+  x0[nav::kSrpScaleIndex] = scale;
+  nav::NavMatrix p0 = nav::NavMatrix::Zero();
+  p0.block<3, 3>(nav::kPositionIndex, nav::kPositionIndex) = diagonalInN(dcm_ACH_N, nc.initialPositionSigma);
+  p0.block<3, 3>(nav::kVelocityIndex, nav::kVelocityIndex) = diagonalInN(dcm_ACH_N, nc.initialVelocitySigma);
+  p0(nav::kSrpScaleIndex, nav::kSrpScaleIndex) = nc.initialSrpScaleSigma * nc.initialSrpScaleSigma;
+  const double gm = nc.noise.gaussMarkovSigma;
+  p0.block<3, 3>(nav::kAccelerationIndex, nav::kAccelerationIndex) = gm * gm * Mat3::Identity();
+  p0 = 0.5 * (p0 + p0.transpose()).eval();
+  if (const ParamStatus st = filter_.configure(p, 0.0, x0, p0); !st.ok())
+    throw ConfigError(std::string("navigation.") + st.field, st.rule);
+  estimate_ = filter_.estimate();
+  measurements_.reserve(static_cast<std::size_t>(nc.camera.maxLandmarksPerImage) + 1);
+}
+
+double Navigation::gauss() noexcept { return standardNormal(rng_); }
+
+bool Navigation::visible(const Vec3& r_B, const Vec3& sun_B, const Vec3& l_B, const Vec3& n_B) const noexcept {
+  if (!(n_B.dot(sun_B) > 0.0)) return false;  // dark
+  const Vec3 toLandmark = l_B - r_B;
+  if (!(n_B.dot(-toLandmark) > 0.0)) return false;  // faces away from the camera
+  const double r = r_B.norm(), d = toLandmark.norm();
+  if (-r_B.dot(toLandmark) / (r * d) < std::cos(config_.navigation.camera.halfFieldOfView)) return false;
+  // Hidden: a face crosses the line of sight before the landmark (its own faces meet it at s = 1).
+  const nav::RayHit hit = nav::castRay(r_B, toLandmark, vertices_, faces_);
+  return !(hit.hit && hit.s < 1.0 - 1e-6);
+}
+
+void Navigation::step(double t, const State6& y, double alpha, double beta) {
+  const NavigationConfig& nc = config_.navigation;
+  const TimeTerms& c = dynamics_.at(t);
+  const Mat3 dcm_B_N = spin_.dcm_ACAF_N(config_.epoch.plusSeconds(t));
+  const Vec3 r_N(y[0], y[1], y[2]), v_N(y[3], y[4], y[5]);
+  const Vec3 r_B = dcm_B_N * r_N, sun_B = dcm_B_N * (-c.sun.r_AO_N / c.sun.d);
+  measurements_.clear();
+  constexpr double kSlack = 1e-6;  // [s] a tick at a multiple of the period is on it
+  if (t >= nextImage_ - kSlack) {
+    ++stats_.images;
+    for (std::size_t k = 0; k < truth_.size(); ++k) {
+      if (static_cast<int>(measurements_.size()) >= nc.camera.maxLandmarksPerImage) break;
+      if (!visible(r_B, sun_B, truth_[k], normals_[k])) continue;
+      const Vec3 u = (dcm_B_N.transpose() * truth_[k] - r_N).normalized();
+      Vec3 e1, e2;
+      nav::lineOfSightAxes(u, e1, e2);
+      nav::Measurement m;
+      m.kind = nav::MeasurementKind::kBearing;
+      m.landmark = static_cast<int>(k);
+      m.sigma = nc.camera.bearingSigma;
+      m.value = (u + m.sigma * (gauss() * e1 + gauss() * e2)).normalized();
+      measurements_.push_back(m);
+      ++stats_.bearings;
+    }
+    while (nextImage_ <= t + kSlack) nextImage_ += nc.camera.imagePeriod;
+  }
+  if (nc.altimeter.period > 0.0 && t >= nextRange_ - kSlack) {
+    const nav::RangePrediction truth = nav::predictRange(r_B, vertices_, faces_);
+    if (truth.hit) {
+      nav::Measurement m;
+      m.kind = nav::MeasurementKind::kRange;
+      m.sigma = nc.altimeter.sigma;
+      m.range = truth.range + m.sigma * gauss();
+      measurements_.push_back(m);
+      ++stats_.ranges;
+    }
+    while (nextRange_ <= t + kSlack) nextRange_ += nc.altimeter.period;
+  }
+  const Status st = filter_.step({t, alpha, beta, measurements_}, estimate_);
+  ++stats_.steps;
+  stats_.accepted += estimate_.accepted;
+  stats_.rejected += estimate_.rejected;
+  stats_.singular += estimate_.singular;
+  switch (st) {
+    case Status::kOk:
+      ++stats_.statusSteps[0];
+      break;
+    case Status::kMeasurementRejected:
+      ++stats_.statusSteps[1];
+      break;
+    case Status::kSingularInnovation:
+      ++stats_.statusSteps[2];
+      break;
+    case Status::kFilterDiverged:
+      ++stats_.statusSteps[3];
+      break;
+    default:
+      ++stats_.nonFiniteSteps;
+      break;
+  }
+  // The error of the estimate against the truth at this step.
+  Eigen::Matrix<double, 6, 1> e;
+  e << estimate_.position() - r_N, estimate_.velocity() - v_N;
+  const Eigen::Matrix<double, 6, 6> p66 = estimate_.P.topLeftCorner<6, 6>();
+  const Mat3& dcm_ACH_N = c.dcm_ACH_N;
+  error_.active = true;
+  error_.t = t;
+  error_.dr_ACH = dcm_ACH_N * e.head<3>();
+  error_.dv_ACH = dcm_ACH_N * e.tail<3>();
+  error_.sigmaR_ACH = (dcm_ACH_N * p66.topLeftCorner<3, 3>() * dcm_ACH_N.transpose()).diagonal().cwiseSqrt();
+  error_.sigmaV_ACH = (dcm_ACH_N * p66.bottomRightCorner<3, 3>() * dcm_ACH_N.transpose()).diagonal().cwiseSqrt();
+  error_.srpScale = estimate_.srpScale();
+  error_.srpScaleSigma = std::sqrt(estimate_.P(nav::kSrpScaleIndex, nav::kSrpScaleIndex));
+  stats_.srpScaleEstimate = error_.srpScale;
+  stats_.srpScaleSigma = error_.srpScaleSigma;
+  error_.nees = e.dot(Eigen::LDLT<Eigen::Matrix<double, 6, 6>>(p66).solve(e));
+  error_.nis = estimate_.nis;
+  error_.nisDof = estimate_.nisDof;
+  if (t >= nc.settleTime && st != Status::kNonFinite) {
+    ++stats_.settledSteps;
+    stats_.sumSquaredPositionError += e.head<3>().squaredNorm();
+    stats_.sumSquaredVelocityError += e.tail<3>().squaredNorm();
+    for (int i = 0; i < 3; ++i) stats_.covered3Sigma += std::abs(e[i]) <= 3.0 * std::sqrt(p66(i, i)) ? 1 : 0;
+    stats_.sumNees += error_.nees;
+    stats_.sumNis += estimate_.nis;
+    stats_.nisDof += estimate_.nisDof;
+  }
+}
+
+State6 Navigation::estimateState() const noexcept {
+  const nav::NavVector& x = estimate_.x;
+  return {x[0], x[1], x[2], x[3], x[4], x[5]};
+}
+
+}  // namespace srpgnc::sim
