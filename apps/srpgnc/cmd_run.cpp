@@ -28,7 +28,7 @@ extern "C" void onStopSignal(int signal) { gStopSignal = signal; }
 class RunObserver final : public sim::SimObserver {
  public:
   RunObserver(const io::Scenario& sc, const std::string& outDir, bool bar)
-      : csv_(outDir + "/trajectory.csv"), bar_(bar) {
+      : csv_(outDir + "/trajectory.csv", sc.config.navigation.enabled), bar_(bar) {
     if (sc.writeOem || sc.writeAem) ccsds_ = std::make_unique<io::CcsdsWriter>(sc, outDir, sc.writeOem, sc.writeAem);
   }
   void onSample(const sim::Sample& s) override {

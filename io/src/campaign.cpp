@@ -412,7 +412,7 @@ CaseResult runCase(const CampaignSpec& c, long k, ScenarioFiles& files, const st
     sc.config.keepSamples = false;
     sim::SimResult res;
     if (!trajectoryPath.empty()) {
-      TrajectoryCsvWriter writer(trajectoryPath);
+      TrajectoryCsvWriter writer(trajectoryPath, sc.config.navigation.enabled);
       res = sim::simulate(sc.config, writer);
       writer.close();
     } else {

@@ -63,6 +63,23 @@ const std::array kTrajectoryColumns = {
     TrajectoryColumn{"alpha_actual_rad", "rad", "pitch of the panel the truth SRP force follows: the command in force, except while slewing (`spacecraft.max_slew_rate_deg_s`) or with pointing errors", [](const sim::Sample& s) { return s.alphaActual; }, nullptr, 1e-7, 0.0},
     TrajectoryColumn{"beta_actual_rad", "rad", "clock angle of the panel", [](const sim::Sample& s) { return s.betaActual; }, nullptr, 1e-7, 0.0},
     TrajectoryColumn{"sunlit", "-", "visible fraction of the solar disc, the factor on the SRP force (`truth.shadow`; 1 without a shadow model)", [](const sim::Sample& s) { return s.sunlit; }, nullptr, 1e-9, 0.0},
+    TrajectoryColumn{"nav_dx_ACH_m", "m", "the navigation filter's position error (estimate - truth) at its latest step, ACH axes: x (with `navigation`; docs/navigation.md)", [](const sim::Sample& s) { return s.nav.dr_ACH.x(); }, nullptr, 1e-6, 0.0, true},
+    TrajectoryColumn{"nav_dy_ACH_m", "m", "its y", [](const sim::Sample& s) { return s.nav.dr_ACH.y(); }, nullptr, 1e-6, 0.0, true},
+    TrajectoryColumn{"nav_dz_ACH_m", "m", "its z", [](const sim::Sample& s) { return s.nav.dr_ACH.z(); }, nullptr, 1e-6, 0.0, true},
+    TrajectoryColumn{"nav_dvx_ACH_mps", "m/s", "velocity error, x", [](const sim::Sample& s) { return s.nav.dv_ACH.x(); }, nullptr, 1e-12, 0.0, true},
+    TrajectoryColumn{"nav_dvy_ACH_mps", "m/s", "velocity error, y", [](const sim::Sample& s) { return s.nav.dv_ACH.y(); }, nullptr, 1e-12, 0.0, true},
+    TrajectoryColumn{"nav_dvz_ACH_mps", "m/s", "velocity error, z", [](const sim::Sample& s) { return s.nav.dv_ACH.z(); }, nullptr, 1e-12, 0.0, true},
+    TrajectoryColumn{"nav_3sigma_x_ACH_m", "m", "3 sigma of the position estimate, x (the filter's covariance rotated to ACH)", [](const sim::Sample& s) { return 3.0 * s.nav.sigmaR_ACH.x(); }, nullptr, 1e-6, 0.0, true},
+    TrajectoryColumn{"nav_3sigma_y_ACH_m", "m", "3 sigma, y", [](const sim::Sample& s) { return 3.0 * s.nav.sigmaR_ACH.y(); }, nullptr, 1e-6, 0.0, true},
+    TrajectoryColumn{"nav_3sigma_z_ACH_m", "m", "3 sigma, z", [](const sim::Sample& s) { return 3.0 * s.nav.sigmaR_ACH.z(); }, nullptr, 1e-6, 0.0, true},
+    TrajectoryColumn{"nav_3sigma_vx_ACH_mps", "m/s", "3 sigma of the velocity estimate, x", [](const sim::Sample& s) { return 3.0 * s.nav.sigmaV_ACH.x(); }, nullptr, 1e-12, 0.0, true},
+    TrajectoryColumn{"nav_3sigma_vy_ACH_mps", "m/s", "3 sigma, vy", [](const sim::Sample& s) { return 3.0 * s.nav.sigmaV_ACH.y(); }, nullptr, 1e-12, 0.0, true},
+    TrajectoryColumn{"nav_3sigma_vz_ACH_mps", "m/s", "3 sigma, vz", [](const sim::Sample& s) { return 3.0 * s.nav.sigmaV_ACH.z(); }, nullptr, 1e-12, 0.0, true},
+    TrajectoryColumn{"nav_srp_scale", "-", "the SRP scale estimate (truth: the true sigma over the spacecraft's)", [](const sim::Sample& s) { return s.nav.srpScale; }, nullptr, 1e-9, 0.0, true},
+    TrajectoryColumn{"nav_3sigma_srp_scale", "-", "its 3 sigma", [](const sim::Sample& s) { return 3.0 * s.nav.srpScaleSigma; }, nullptr, 1e-9, 0.0, true},
+    TrajectoryColumn{"nav_nees", "-", "normalised estimation error squared of the 6 position and velocity states", [](const sim::Sample& s) { return s.nav.nees; }, nullptr, 1e-6, 0.0, true},
+    TrajectoryColumn{"nav_nis", "-", "sum of the normalised innovations squared of the step's accepted measurements", [](const sim::Sample& s) { return s.nav.nis; }, nullptr, 1e-6, 0.0, true},
+    TrajectoryColumn{"nav_nis_dof", "-", "their degrees of freedom", [](const sim::Sample& s) { return static_cast<double>(s.nav.nisDof); }, nullptr, 0.5, 0.0, true},
     TrajectoryColumn{"elements_status", "-", "`ok`, `near_circular`, `near_equatorial`, `hyperbolic`, ... (the controller's elements)", nullptr, [](const sim::Sample& s) { return toString(s.elementsStatus); }},
     TrajectoryColumn{"control_mode", "-", "what the command in force was chosen for: `lyapunov` (the Q-law / constant-gain law), `escape_guard` (`controller.escape_guard_apoapsis_km`), `deadband` (`controller.deadband`) or `stark_rescue` (`controller.stark_rescue_margin_m2ps2`)", nullptr, [](const sim::Sample& s) { return nameOf(control::kControlModeNames, s.mode); }},
 };
@@ -75,7 +92,8 @@ std::span<const TrajectoryColumn> trajectoryColumnTable() noexcept { return kTra
 std::string trajectoryReferenceMarkdown() {
   std::string out = "| column | unit | meaning |\n| --- | --- | --- |\n";
   for (const TrajectoryColumn& c : kTrajectoryColumns) {
-    out += "| `" + std::string(c.name) + "` | " + std::string(c.unit) + " | " + std::string(c.meaning) + " |\n";
+    out += "| `" + std::string(c.name) + "` | " + std::string(c.unit) + " | " + std::string(c.meaning) +
+           (c.navigation ? " (with `navigation` only)" : "") + " |\n";
   }
   return out;
 }
@@ -87,28 +105,33 @@ std::array<const char*, kTrajectoryTextColumns> trajectoryText(const sim::Sample
   return out;
 }
 
-const std::vector<std::string>& trajectoryColumns() {
-  static const std::vector<std::string> kNames = [] {
-    std::vector<std::string> names;
-    for (const TrajectoryColumn& c : kTrajectoryColumns) names.emplace_back(c.name);
-    return names;
-  }();
-  return kNames;
+const std::vector<std::string>& trajectoryColumns(bool navigation) {
+  const auto names = [](bool nav) {
+    std::vector<std::string> out;
+    for (const TrajectoryColumn& c : kTrajectoryColumns)
+      if (nav || !c.navigation) out.emplace_back(c.name);
+    return out;
+  };
+  static const std::vector<std::string> kPlain = names(false), kWithNavigation = names(true);
+  return navigation ? kWithNavigation : kPlain;
 }
 
-std::vector<double> trajectoryRow(const sim::Sample& s) {
+std::vector<double> trajectoryRow(const sim::Sample& s, bool navigation) {
   std::vector<double> row;
   row.reserve(kTrajectoryColumns.size() - kTrajectoryTextColumns);
   for (const TrajectoryColumn& c : kTrajectoryColumns) {
-    if (c.value != nullptr) row.push_back(c.value(s));
+    if (c.value != nullptr && (navigation || !c.navigation)) row.push_back(c.value(s));
   }
   return row;
 }
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path)
-    : path_(path), partial_(path + ".partial"), out_(partial_, std::ios::binary | std::ios::trunc) {
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, bool navigation)
+    : path_(path),
+      partial_(path + ".partial"),
+      out_(partial_, std::ios::binary | std::ios::trunc),
+      navigation_(navigation) {
   if (!out_) throw OutputError(partial_ + ": cannot write file (" + std::strerror(errno) + ")");
-  const auto& cols = trajectoryColumns();
+  const auto& cols = trajectoryColumns(navigation);
   for (std::size_t k = 0; k < cols.size(); ++k) out_ << (k ? "," : "") << cols[k];
   out_ << "\n";
 }
@@ -117,7 +140,7 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   char buf[64];
   line_.clear();
   for (const TrajectoryColumn& c : kTrajectoryColumns) {
-    if (c.value == nullptr) continue;
+    if (c.value == nullptr || (c.navigation && !navigation_)) continue;
     const double v = c.value(s);
     // std::to_chars, shortest form that reads back to the same double (Ryu: ~5x faster than a
     // fixed precision, and exact). Values are finite: the loop stops with a non_finite_state

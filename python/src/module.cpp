@@ -150,13 +150,14 @@ py::tuple runScenario(const std::string& pathOrText, bool isText, const std::str
     result = sim::simulate(sc.config, signals);
   }
   signals.raiseIfInterrupted();
-  const auto& columns = io::trajectoryColumns();
+  const bool navigation = sc.config.navigation.enabled;
+  const auto& columns = io::trajectoryColumns(navigation);
   const std::size_t nNumeric = columns.size() - io::kTrajectoryTextColumns;
   Array table = newArray(result.samples.size(), static_cast<py::ssize_t>(nNumeric));
   std::vector<std::vector<std::string>> text(io::kTrajectoryTextColumns);
   auto t = table.mutable_unchecked<2>();
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
-    const std::vector<double> row = io::trajectoryRow(result.samples[k]);
+    const std::vector<double> row = io::trajectoryRow(result.samples[k], navigation);
     for (std::size_t j = 0; j < nNumeric; ++j) t(static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(j)) = row[j];
     const auto words = io::trajectoryText(result.samples[k]);
     for (std::size_t j = 0; j < words.size(); ++j) text[j].emplace_back(words[j]);

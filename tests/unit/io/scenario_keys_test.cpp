@@ -434,7 +434,10 @@ TEST(OutputColumns, TheWriterTheRowAndThePythonColumnsFollowTheTable) {
   std::vector<std::string> names, cells;
   for (std::stringstream ss(header); std::getline(ss, cell, ',');) names.push_back(cell);
   for (std::stringstream ss(row); std::getline(ss, cell, ',');) cells.push_back(cell);
-  const auto table = trajectoryColumnTable();
+  std::vector<TrajectoryColumn> table;  // a run without navigation: no navigation columns
+  for (const TrajectoryColumn& c : trajectoryColumnTable())
+    if (!c.navigation) table.push_back(c);
+  ASSERT_GT(trajectoryColumnTable().size(), table.size());
   ASSERT_EQ(names.size(), table.size());
   ASSERT_EQ(cells.size(), table.size());
   const sim::Sample& first = r.samples.front();

@@ -22,7 +22,8 @@ struct TrajectoryColumn {
   double (*value)(const sim::Sample&) = nullptr;      //!< a number column
   const char* (*text)(const sim::Sample&) = nullptr;  //!< or a text column (after the numbers)
   double goldenAbs = 0.0;                             //!< golden-file tolerance [unit], or
-  double goldenRel = 0.0;  //!< relative to the column's largest magnitude (signals spanning decades)
+  double goldenRel = 0.0;   //!< relative to the column's largest magnitude (signals spanning decades)
+  bool navigation = false;  //!< written only by a run with `navigation` (the filter's error columns)
 };
 //! Every column in file order: the numbers, then kTrajectoryTextColumns of text.
 [[nodiscard]] std::span<const TrajectoryColumn> trajectoryColumnTable() noexcept;
@@ -30,10 +31,11 @@ inline constexpr std::size_t kTrajectoryTextColumns = 2;  //!< elements_status, 
 //! The "## trajectory.csv" table of scenarios/README.md, generated from the column table.
 [[nodiscard]] std::string trajectoryReferenceMarkdown();
 
-//! Column names of trajectory.csv, in order (the table's names).
-[[nodiscard]] const std::vector<std::string>& trajectoryColumns();
+//! Column names of trajectory.csv, in order (the table's names; the navigation columns with
+//! `navigation` only).
+[[nodiscard]] const std::vector<std::string>& trajectoryColumns(bool navigation = false);
 //! The numbers of one row, in the order of trajectoryColumns() (the text columns not among them).
-[[nodiscard]] std::vector<double> trajectoryRow(const sim::Sample& s);
+[[nodiscard]] std::vector<double> trajectoryRow(const sim::Sample& s, bool navigation = false);
 //! The text columns of one row.
 [[nodiscard]] std::array<const char*, kTrajectoryTextColumns> trajectoryText(const sim::Sample& s);
 
@@ -43,8 +45,9 @@ inline constexpr std::size_t kTrajectoryTextColumns = 2;  //!< elements_status, 
 //! present is always a complete file.
 class TrajectoryCsvWriter final : public sim::SimObserver {
  public:
-  //! Opens PATH.partial and writes the header; OutputError when it cannot be written.
-  explicit TrajectoryCsvWriter(const std::string& path);
+  //! Opens PATH.partial and writes the header; OutputError when it cannot be written. With
+  //! `navigation` the filter's error columns are written too.
+  explicit TrajectoryCsvWriter(const std::string& path, bool navigation = false);
   void onSample(const sim::Sample& sample) override;
   //! Flush, close and rename; OutputError when any write failed (the partial file is removed).
   void close();
@@ -54,6 +57,7 @@ class TrajectoryCsvWriter final : public sim::SimObserver {
   std::string partial_;
   std::ofstream out_;
   std::string line_;
+  bool navigation_ = false;
 };
 
 //! summary.json, written to a temporary name and renamed; OutputError on any write failure.
