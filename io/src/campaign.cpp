@@ -251,6 +251,22 @@ CampaignSpec loadCampaign(const std::string& file) {
       c.pointingBiasSigma_deg = m->optionalDouble("bias_sigma_deg", 0.0, Range::closed(0.0, 30.0));
       m->finish();
     }
+    if (auto m = d->optionalMap("navigation_filter")) {
+      if (!c.nominal.config.navigation.enabled)
+        d->fail("navigation_filter", "needs a `navigation` block in the base scenario");
+      for (const auto& entry : m->node()) {
+        const std::string key = entry.first.Scalar();
+        const KeySpec* spec = nullptr;
+        for (const KeySpec& k : scenarioKeys())
+          if (k.path == "navigation." + key) spec = &k;
+        if (spec == nullptr || !spec->range || spec->unit == "list" || key.find("_ach_") != std::string::npos)
+          m->fail(key, "is not a number key of `navigation` (scenarios/README.md)");
+        const YAML::Node base = c.baseTree["navigation"][key];
+        const double nominal = base && base.IsScalar() ? base.as<double>() : spec->fallback.value_or(0.0);
+        c.navigationFilter.emplace_back(key, *readDistribution(*m, key, *spec->range, nominal));
+      }
+      m->finish();
+    }
     c.epochOffset_day = readDistribution(*d, "epoch_offset_day", Range::closed(-3650.0, 3650.0), 0.0);
     c.controlPeriod_s =
         readDistribution(*d, "control_period_s", rangeOf("control_period_s"), c.nominal.config.controlPeriod);
@@ -294,6 +310,7 @@ std::vector<std::string> drawColumns(const CampaignSpec& c) {
   }
   if (c.epochOffset_day) cols.emplace_back("epoch_offset_s");
   if (c.controlPeriod_s) cols.emplace_back("control_period_s");
+  for (const auto& [key, d] : c.navigationFilter) cols.emplace_back("navigation_" + key);
   return cols;
 }
 
@@ -386,6 +403,18 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
     const double period = std::clamp(c.controlPeriod_s->draw(timing), 1.0, 86400.0);
     doc["control_period_s"] = num(period);
     put("control_period_s", period);
+  }
+  if (c.nominal.config.navigation.enabled) {
+    CaseRng filter(c.seed ^ 0x5555, k);
+    YAML::Node n = doc["navigation"];
+    n["seed"] = std::to_string(filter.next() >> 11);  // < 2^53: exact as a YAML number
+    for (const auto& [key, d] : c.navigationFilter) {
+      const KeySpec& spec = scenarioKey("navigation." + key);
+      double v = std::clamp(d.draw(filter), spec.range->lo, spec.range->hi);
+      if (spec.doc.find("an integer") != std::string_view::npos) v = std::round(v);
+      n[key] = num(v);
+      put("navigation_" + key, v);
+    }
   }
   out.scenario = doc;
   return out;

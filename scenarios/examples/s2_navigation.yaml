@@ -66,6 +66,7 @@ navigation:                     # docs/navigation.md
   altimeter_period_s: 600
   altimeter_sigma_m: 0.5
   acceleration_psd_m2ps3: 1.0e-20
+  step_s: 300                   # one RK4 step of the filter per control tick
   srp_scale_psd_per_s: 0
   initial_position_sigma_m: 100
   initial_velocity_sigma_mps: 1.0e-3

@@ -83,6 +83,10 @@ struct CampaignSpec {
   double pointingSigma_deg = 0.0, pointingBiasSigma_deg = 0.0;
   std::optional<Distribution> epochOffset_day;  //!< drawn in whole seconds
   std::optional<Distribution> controlPeriod_s;
+  //! Keys of the base's `navigation` block and their distributions (file units; integer keys
+  //! rounded): dispersions.navigation_filter. With a `navigation` block every case also gets
+  //! its own navigation seed (its initial error and measurement noise).
+  std::vector<std::pair<std::string, Distribution>> navigationFilter;
 };
 
 //! Read and validate a campaign file (InputError naming file, key and value).
