@@ -14,4 +14,7 @@ target_link_libraries(bench_gravity PRIVATE srpgnc::io benchmark::benchmark srpg
 add_executable(bench_scenario EXCLUDE_FROM_ALL bench_scenario.cpp)
 target_compile_definitions(bench_scenario PRIVATE SRPGNC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_scenario PRIVATE srpgnc::io benchmark::benchmark srpgnc_warnings)
-add_dependencies(benchmarks bench_dynamics bench_control bench_gravity bench_scenario)
+add_executable(bench_nav EXCLUDE_FROM_ALL bench_nav.cpp)
+target_compile_definitions(bench_nav PRIVATE SRPGNC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_nav PRIVATE srpgnc::io benchmark::benchmark srpgnc_warnings)
+add_dependencies(benchmarks bench_dynamics bench_control bench_gravity bench_scenario bench_nav)

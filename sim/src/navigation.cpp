@@ -70,6 +70,19 @@ Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
             !config.errors.navPositionBias_ACH.isZero() || !config.errors.navVelocityBias_ACH.isZero()),
           "enabled", "excludes the injected navigation errors of `errors` (the filter's estimate is the error)");
 
+  for (const Vec3& v : vertices_) rMax_ = std::max(rMax_, v.norm());
+  for (const gravity::Face& f : faces_) {
+    Occluder o;
+    o.p0 = vertices_[static_cast<std::size_t>(f[0])];
+    o.e1 = vertices_[static_cast<std::size_t>(f[1])] - o.p0;
+    o.e2 = vertices_[static_cast<std::size_t>(f[2])] - o.p0;
+    o.centre = o.p0 + (o.e1 + o.e2) / 3.0;
+    for (const std::int32_t v : f)
+      o.radius2 = std::max(o.radius2, (vertices_[static_cast<std::size_t>(v)] - o.centre).squaredNorm());
+    occluders_.push_back(o);
+    maxFaceRadius_ = std::max(maxFaceRadius_, std::sqrt(o.radius2));
+  }
+
   // Landmarks: vertices spread evenly over the list; outward normals from the faces around each.
   std::vector<Vec3> vertexNormals(vertices_.size(), Vec3::Zero());
   for (const gravity::Face& f : faces_) {
@@ -82,6 +95,13 @@ Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
     truth_.push_back(vertices_[i]);
     normals_.push_back(vertexNormals[i].normalized());
     catalogue_.push_back(vertices_[i] + nc.landmarkSigma * Vec3(gauss(), gauss(), gauss()));
+    std::vector<Near> byDistance;
+    for (std::size_t f = 0; f < occluders_.size(); ++f)
+      byDistance.push_back({static_cast<float>((occluders_[f].centre - vertices_[i]).norm() * (1.0 - 1e-6)),
+                            static_cast<std::int32_t>(f)});
+    std::sort(byDistance.begin(), byDistance.end(),
+              [](const Near& x, const Near& y) { return x.distance < y.distance; });
+    near_.push_back(std::move(byDistance));
   }
 
   nav::NavFilterParams p;
@@ -134,15 +154,43 @@ Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
 
 double Navigation::gauss() noexcept { return standardNormal(rng_); }
 
-bool Navigation::visible(const Vec3& r_B, const Vec3& sun_B, const Vec3& l_B, const Vec3& n_B) const noexcept {
+bool Navigation::visible(const Vec3& r_B, const Vec3& sun_B, std::size_t k) const noexcept {
+  const Vec3& l_B = truth_[k];
+  const Vec3& n_B = normals_[k];
   if (!(n_B.dot(sun_B) > 0.0)) return false;  // dark
   const Vec3 toLandmark = l_B - r_B;
   if (!(n_B.dot(-toLandmark) > 0.0)) return false;  // faces away from the camera
   const double r = r_B.norm(), d = toLandmark.norm();
   if (-r_B.dot(toLandmark) / (r * d) < std::cos(config_.navigation.camera.halfFieldOfView)) return false;
   // Hidden: a face crosses the line of sight before the landmark (its own faces meet it at s = 1).
-  const nav::RayHit hit = nav::castRay(r_B, toLandmark, vertices_, faces_);
-  return !(hit.hit && hit.s < 1.0 - 1e-6);
+  // Only the part of the sight line inside the circumscribing sphere can cross a face: from its
+  // entry point a, the faces whose bounding spheres reach the segment [a, l] are tested
+  // (Moller-Trumbore on the whole line, parameter s in (0, 1)).
+  const double qa = toLandmark.squaredNorm(), qb = r_B.dot(toLandmark), qc = r_B.squaredNorm() - rMax_ * rMax_;
+  const double disc = qb * qb - qa * qc;
+  const double sIn = qc > 0.0 && disc > 0.0 ? std::max(0.0, (-qb - std::sqrt(disc)) / qa) : 0.0;
+  const Vec3 a = r_B + sIn * toLandmark, span = l_B - a;
+  const double span2 = span.squaredNorm(), reach = std::sqrt(span2) + maxFaceRadius_ + 1e-6;
+  for (const Near& n : near_[k]) {
+    if (n.distance > reach) break;  // the rest are farther from the landmark than the sight line reaches
+    const Occluder& o = occluders_[static_cast<std::size_t>(n.occluder)];
+    const Vec3 ca = o.centre - a;
+    const double u = span2 > 0.0 ? std::clamp(ca.dot(span) / span2, 0.0, 1.0) : 0.0;
+    if ((ca - u * span).squaredNorm() > o.radius2) continue;
+    const Vec3 p = toLandmark.cross(o.e2);
+    const double det = o.e1.dot(p);
+    if (std::abs(det) < 1e-300) continue;
+    const double inv = 1.0 / det;
+    const Vec3 t = r_B - o.p0;
+    const double bu = t.dot(p) * inv;
+    if (bu < 0.0 || bu > 1.0) continue;
+    const Vec3 q = t.cross(o.e1);
+    const double bv = toLandmark.dot(q) * inv;
+    if (bv < 0.0 || bu + bv > 1.0) continue;
+    const double s = o.e2.dot(q) * inv;
+    if (s > 0.0 && s < 1.0 - 1e-6) return false;
+  }
+  return true;
 }
 
 void Navigation::step(double t, const State6& y, double alpha, double beta) {
@@ -157,7 +205,7 @@ void Navigation::step(double t, const State6& y, double alpha, double beta) {
     ++stats_.images;
     for (std::size_t k = 0; k < truth_.size(); ++k) {
       if (static_cast<int>(measurements_.size()) >= nc.camera.maxLandmarksPerImage) break;
-      if (!visible(r_B, sun_B, truth_[k], normals_[k])) continue;
+      if (!visible(r_B, sun_B, k)) continue;
       const Vec3 u = (dcm_B_N.transpose() * truth_[k] - r_N).normalized();
       Vec3 e1, e2;
       nav::lineOfSightAxes(u, e1, e2);

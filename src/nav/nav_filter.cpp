@@ -264,7 +264,10 @@ void NavFilter::update(double t, const Measurement& m) noexcept {
     // K = P H^T S^-1, from S K^T = H P.
     k = llt.solve(h * est_.P).transpose();
     const NavVector next = x0 + k * (y - h * (x0 - xi));
-    const bool settled = (next - xi).head<6>().cwiseAbs().maxCoeff() < 1e-9;
+    // Settled when a further relinearisation moved no position or velocity component by more
+    // than 1e-3 of its prior sigma.
+    const bool settled =
+        ((next - xi).head<6>().cwiseAbs().array() <= 1e-3 * est_.P.diagonal().head<6>().cwiseSqrt().array()).all();
     xi = next;
     if (settled) break;
   }

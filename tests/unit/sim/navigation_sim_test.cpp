@@ -77,8 +77,8 @@ TEST(NavigationTruth, ALandmarkIsSeenOnlyLitFacingInViewAndUnhidden) {
         }
       }
       const bool expected = litMargin > 0.0 && faceMargin > 0.0 && cosOff >= cosFov && !blocked;
-      ASSERT_EQ(nav.visible(r, sun, l, n), expected) << "trial " << trial << " landmark " << k << " lit " << litMargin
-                                                     << " facing " << faceMargin << " blocked " << blocked;
+      ASSERT_EQ(nav.visible(r, sun, k), expected) << "trial " << trial << " landmark " << k << " lit " << litMargin
+                                                  << " facing " << faceMargin << " blocked " << blocked;
       ++checked;
       seen += expected ? 1 : 0;
       dark += litMargin <= 0.0 ? 1 : 0;

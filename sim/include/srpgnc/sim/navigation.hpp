@@ -70,10 +70,11 @@ class Navigation {
   [[nodiscard]] const NavigationError& error() const noexcept { return error_; }
   [[nodiscard]] const nav::NavFilter& filter() const noexcept { return filter_; }
 
-  //! The truth generator's visibility rule (public for its tests): the landmark l_B with outward
-  //! normal n_B is seen from r_B (all body-fixed) with the Sun along sun_B when it is lit, faces
-  //! the camera, lies inside the field of view about -r_B and no face hides it.
-  [[nodiscard]] bool visible(const Vec3& r_B, const Vec3& sun_B, const Vec3& l_B, const Vec3& n_B) const noexcept;
+  //! The truth generator's visibility rule (public for its tests): landmark k (landmarksTruth(),
+  //! outward normal landmarkNormals()) is seen from r_B (body-fixed) with the Sun along sun_B
+  //! when it is lit, faces the camera, lies inside the field of view about -r_B and no face
+  //! hides it.
+  [[nodiscard]] bool visible(const Vec3& r_B, const Vec3& sun_B, std::size_t k) const noexcept;
   [[nodiscard]] const std::vector<Vec3>& landmarksTruth() const noexcept { return truth_; }
   [[nodiscard]] const std::vector<Vec3>& landmarkNormals() const noexcept { return normals_; }
 
@@ -82,6 +83,21 @@ class Navigation {
   const TruthDynamics& dynamics_;
   std::vector<Vec3> vertices_;
   std::vector<gravity::Face> faces_;
+  //! The faces for the visibility test: a vertex, two edges, and a bounding sphere.
+  struct Occluder {
+    Vec3 p0, e1, e2, centre;
+    double radius2 = 0.0;  //!< [m^2] squared radius of the sphere about `centre` holding the face
+  };
+  std::vector<Occluder> occluders_;
+  //! Per landmark, the occluders by the distance of their centres from it (nearest first): a
+  //! face farther than the sight line's length inside the circumscribing sphere cannot hide it.
+  struct Near {
+    float distance;
+    std::int32_t occluder;
+  };
+  std::vector<std::vector<Near>> near_;
+  double maxFaceRadius_ = 0.0;  //!< [m]
+  double rMax_ = 0.0;           //!< [m] circumscribing radius of the shape
   std::vector<Vec3> truth_, normals_, catalogue_;
   frames::BodyFixedFrame spin_;
   nav::NavFilter filter_;
