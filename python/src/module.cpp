@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@
 #include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/io/sh_file.hpp"
+#include "srpgnc/nav/measurement_models.hpp"
 #include "srpgnc/orbit/elements.hpp"
 #include "srpgnc/control/energy_removal.hpp"
 #include "srpgnc/orbit/stark.hpp"
@@ -555,6 +557,183 @@ class PyController {
   Vec3 r0_ACH_ = Vec3::Zero(), v0_ACH_ = Vec3::Zero();
 };
 
+//! --- navigation filter -------------------------------------------------------------------
+//! The onboard filter of a scenario's `navigation` block, configured as the simulation does
+//! (knowledge model, landmark catalogue, mesh, initial estimate), stepped on the caller's own
+//! measurements; the measurement models vectorised over states.
+class PyNavigation {
+ public:
+  PyNavigation(const std::string& pathOrText, bool isText, const std::string& baseDir)
+      : sc_(std::make_unique<io::Scenario>(scenarioOf(pathOrText, isText, baseDir))) {
+    if (!sc_->config.navigation.enabled) throw py::value_error(sc_->file + ": the scenario has no `navigation` block");
+    try {
+      dynamics_ = std::make_unique<sim::TruthDynamics>(sc_->config);
+      navigation_ = std::make_unique<sim::Navigation>(sc_->config, *dynamics_);
+    } catch (const sim::ConfigError& ex) {
+      throw py::value_error(sc_->file + ": " + ex.what());
+    }
+    filter_ = navigation_->filter();
+    if (const ParamStatus st = spin_.configure(sc_->config.body.rotation); !st.ok())
+      throw py::value_error(io::paramStatusText("body.rotation", st));
+  }
+
+  py::dict step(double t, double alpha, double beta, const py::object& bearings, const py::object& ranges,
+                const py::object& positions) {
+    std::vector<nav::Measurement> ms;
+    if (!bearings.is_none()) {
+      const py::dict b = py::cast<py::dict>(bearings);
+      if (!b.contains("landmark") || !b.contains("u_N") || !b.contains("sigma_rad"))
+        throw py::value_error("bearings: a dict with landmark (N,), u_N (N, 3) and sigma_rad");
+      const auto landmark = py::cast<py::array_t<long, py::array::c_style | py::array::forcecast>>(b["landmark"]);
+      const Array u = py::cast<Array>(b["u_N"]);
+      const std::size_t n = rowsOf(u, 3, "bearings['u_N']");
+      if (static_cast<std::size_t>(landmark.size()) != n)
+        throw py::value_error("bearings: one landmark index per u_N row");
+      const double sigma = py::cast<double>(b["sigma_rad"]);
+      for (std::size_t k = 0; k < n; ++k) {
+        nav::Measurement m;
+        m.kind = nav::MeasurementKind::kBearing;
+        m.landmark = static_cast<int>(landmark.data()[k]);
+        m.value = Vec3(u.data()[3 * k], u.data()[3 * k + 1], u.data()[3 * k + 2]);
+        m.sigma = sigma;
+        ms.push_back(m);
+      }
+    }
+    if (!ranges.is_none()) {
+      const py::dict r = py::cast<py::dict>(ranges);
+      if (!r.contains("range_m") || !r.contains("sigma_m"))
+        throw py::value_error("ranges: a dict with range_m (M,) and sigma_m");
+      const Array v = py::cast<Array>(r["range_m"]);
+      for (py::ssize_t k = 0; k < v.size(); ++k) {
+        nav::Measurement m;
+        m.kind = nav::MeasurementKind::kRange;
+        m.range = v.data()[k];
+        m.sigma = py::cast<double>(r["sigma_m"]);
+        ms.push_back(m);
+      }
+    }
+    if (!positions.is_none()) {
+      const py::dict p = py::cast<py::dict>(positions);
+      if (!p.contains("r_N") || !p.contains("sigma_m"))
+        throw py::value_error("positions: a dict with r_N (K, 3) and sigma_m");
+      const Array v = py::cast<Array>(p["r_N"]);
+      const std::size_t n = rowsOf(v, 3, "positions['r_N']");
+      for (std::size_t k = 0; k < n; ++k) {
+        nav::Measurement m;
+        m.kind = nav::MeasurementKind::kPosition;
+        m.value = Vec3(v.data()[3 * k], v.data()[3 * k + 1], v.data()[3 * k + 2]);
+        m.sigma = py::cast<double>(p["sigma_m"]);
+        ms.push_back(m);
+      }
+    }
+    nav::Estimate e;
+    {
+      py::gil_scoped_release release;
+      (void)filter_.step({t, alpha, beta, ms}, e);
+    }
+    return estimateDict(e);
+  }
+
+  py::dict estimate() const { return estimateDict(filter_.estimate()); }
+
+  //! Unit vectors from each position (N, 3) to landmark k at t, N axes, and the Jacobians of the
+  //! residual (N, 2, 3) with its axes (N, 2, 3).
+  py::dict predictBearings(double t, const Array& r_N, long landmark) const {
+    const std::size_t n = rowsOf(r_N, 3, "r_N");
+    const auto& cat = filter_.params().landmarks_B;
+    if (landmark < 0 || static_cast<std::size_t>(landmark) >= cat.size())
+      throw py::value_error("landmark: index " + std::to_string(landmark) + " outside the catalogue of " +
+                            std::to_string(cat.size()));
+    const Vec3 l_N = dcmAt(t).transpose() * cat[static_cast<std::size_t>(landmark)];
+    Array u = newArray(n, 3);
+    py::array_t<double> h({static_cast<py::ssize_t>(n), py::ssize_t{2}, py::ssize_t{3}});
+    py::array_t<double> axes({static_cast<py::ssize_t>(n), py::ssize_t{2}, py::ssize_t{3}});
+    for (std::size_t k = 0; k < n; ++k) {
+      const nav::BearingPrediction b =
+          nav::predictBearing(Vec3(r_N.data()[3 * k], r_N.data()[3 * k + 1], r_N.data()[3 * k + 2]), l_N);
+      const Eigen::Matrix<double, 2, 3> jac = b.jacobian();
+      const auto kk = static_cast<py::ssize_t>(k);
+      for (py::ssize_t j = 0; j < 3; ++j) {
+        u.mutable_at(kk, j) = b.u_N[j];
+        for (py::ssize_t i = 0; i < 2; ++i) {
+          h.mutable_at(kk, i, j) = jac(i, j);
+          axes.mutable_at(kk, i, j) = i == 0 ? b.e1_N[j] : b.e2_N[j];
+        }
+      }
+    }
+    py::dict d;
+    d["u_N"] = u;
+    d["jacobian"] = h;
+    d["axes"] = axes;
+    return d;
+  }
+
+  //! Altimeter ranges from each position (N, 3) along -r to the mesh at t (NaN where the ray
+  //! misses) and their gradients (N, 3) in N axes.
+  py::dict predictRanges(double t, const Array& r_N) const {
+    const std::size_t n = rowsOf(r_N, 3, "r_N");
+    const Mat3 dcm = dcmAt(t);
+    py::array_t<double> range = newVector(n);
+    Array grad = newArray(n, 3);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3 r(r_N.data()[3 * k], r_N.data()[3 * k + 1], r_N.data()[3 * k + 2]);
+      const nav::RangePrediction p =
+          nav::predictRange(dcm * r, filter_.params().shapeVertices_B, filter_.params().shapeFaces);
+      const Eigen::RowVector3d g = p.dRange_dr_B * dcm;
+      const auto kk = static_cast<py::ssize_t>(k);
+      range.mutable_at(kk) = p.hit ? p.range : std::numeric_limits<double>::quiet_NaN();
+      for (py::ssize_t j = 0; j < 3; ++j)
+        grad.mutable_at(kk, j) = p.hit ? g[j] : std::numeric_limits<double>::quiet_NaN();
+    }
+    py::dict d;
+    d["range_m"] = range;
+    d["gradient"] = grad;
+    return d;
+  }
+
+  Array landmarks() const {
+    const auto& cat = filter_.params().landmarks_B;
+    Array out = newArray(cat.size(), 3);
+    for (std::size_t k = 0; k < cat.size(); ++k)
+      for (py::ssize_t j = 0; j < 3; ++j) out.mutable_at(static_cast<py::ssize_t>(k), j) = cat[k][j];
+    return out;
+  }
+
+ private:
+  std::unique_ptr<io::Scenario> sc_;
+  std::unique_ptr<sim::TruthDynamics> dynamics_;
+  std::unique_ptr<sim::Navigation> navigation_;  //!< owns the catalogue and the mesh the filter views
+  nav::NavFilter filter_;
+  frames::BodyFixedFrame spin_;
+
+  Mat3 dcmAt(double t) const {
+    if (!std::isfinite(t)) throw py::value_error("t: must be finite (s since the epoch)");
+    return spin_.dcm_ACAF_N(sc_->config.epoch.plusSeconds(t));
+  }
+  static py::dict estimateDict(const nav::Estimate& e) {
+    py::dict d;
+    d["t_s"] = e.t;
+    py::array_t<double> x = newVector(nav::kNavStates);
+    py::array_t<double> p({nav::kNavStates, nav::kNavStates});
+    for (int i = 0; i < nav::kNavStates; ++i) {
+      x.mutable_at(i) = e.x[i];
+      for (int j = 0; j < nav::kNavStates; ++j) p.mutable_at(i, j) = e.P(i, j);
+    }
+    d["x"] = x;
+    d["P"] = p;
+    d["r_N_m"] = vec3(e.position());
+    d["v_N_mps"] = vec3(e.velocity());
+    d["srp_scale"] = e.srpScale();
+    d["status"] = toString(e.status);
+    d["accepted"] = e.accepted;
+    d["rejected"] = e.rejected;
+    d["singular"] = e.singular;
+    d["nis"] = e.nis;
+    d["nis_dof"] = e.nisDof;
+    return d;
+  }
+};
+
 //! --- frozen terminator orbit ---------------------------------------------------------------
 py::dict frozenTerminatorOrbit(const std::string& pathOrText, bool isText, const std::string& baseDir) {
   const io::Scenario sc = scenarioOf(pathOrText, isText, baseDir);
@@ -609,6 +788,15 @@ PYBIND11_MODULE(_core, m) {
       .def("evaluate", &PyPolyhedronGravity::evaluate, py::arg("r"))
       .def_property_readonly("volume", &PyPolyhedronGravity::volume)
       .def_property_readonly("faces", &PyPolyhedronGravity::faces);
+  py::class_<PyNavigation>(m, "NavigationFilter")
+      .def(py::init<const std::string&, bool, const std::string&>(), py::arg("scenario"), py::arg("is_text"),
+           py::arg("base_dir"))
+      .def("step", &PyNavigation::step, py::arg("t"), py::arg("alpha"), py::arg("beta"), py::arg("bearings"),
+           py::arg("ranges"), py::arg("positions"))
+      .def("estimate", &PyNavigation::estimate)
+      .def("predict_bearings", &PyNavigation::predictBearings, py::arg("t"), py::arg("r_N"), py::arg("landmark"))
+      .def("predict_ranges", &PyNavigation::predictRanges, py::arg("t"), py::arg("r_N"))
+      .def_property_readonly("landmarks_B", &PyNavigation::landmarks);
   py::class_<PyController>(m, "OrbitController")
       .def(py::init<const std::string&, bool, const std::string&>(), py::arg("scenario"), py::arg("is_text"),
            py::arg("base_dir"))

@@ -27,7 +27,7 @@ __version__: str = _core.__version__
 __all__ = ["run", "RunResult", "campaign", "CampaignResult", "data_dir", "ShGravity", "PolyhedronGravity",
            "elements_from_cartesian", "cartesian_from_elements", "optical_srp_acceleration",
            "frozen_terminator_orbit", "solar_pressure", "stark_confinement",
-           "energy_removal_per_orbit", "OrbitController"]
+           "energy_removal_per_orbit", "OrbitController", "NavigationFilter"]
 
 Scenario = Union[str, os.PathLike, Mapping[str, Any]]
 
@@ -311,3 +311,46 @@ class OrbitController:
     def reference(self) -> dict[str, float]:
         """Target elements about the shifted origin and its x_offset_m."""
         return self._c.reference
+
+
+class NavigationFilter:
+    """The onboard navigation filter of a scenario's ``navigation:`` block (docs/navigation.md),
+    configured as ``srpgnc run`` configures it (knowledge model, landmark catalogue, the shape
+    for the altimeter, the initial estimate drawn with the block's seed), for one's own
+    measurements.
+
+    ``step(t, alpha, beta, bearings=None, ranges=None, positions=None)`` propagates the estimate
+    to t [s] with the panel attitude (alpha, beta) [rad] held since the last step and applies, in
+    this order, the bearings (a dict: ``landmark`` indices (N,), measured unit vectors ``u_N``
+    (N, 3), ``sigma_rad``), the altimeter ranges (``range_m`` (M,), ``sigma_m``) and the position
+    fixes (``r_N`` (K, 3), ``sigma_m``); it returns the estimate: ``x`` (10,) = r_N [m], v_N
+    [m/s], the SRP scale, the Gauss-Markov acceleration [m/s^2]; ``P`` (10, 10); ``status``;
+    the counts ``accepted``, ``rejected``, ``singular``; ``nis`` and ``nis_dof``.
+
+    ``predict_bearings(t, r_N, landmark)`` and ``predict_ranges(t, r_N)`` evaluate the measurement
+    models at many positions (N, 3) at once: unit vectors with the residual axes and Jacobians
+    (N, 2, 3), ranges (NaN where the ray misses) with their gradients (N, 3).
+    """
+
+    def __init__(self, scenario: Scenario, base_dir: Union[str, os.PathLike, None] = None):
+        self._c = _core.NavigationFilter(*_scenario_args(scenario, base_dir))
+
+    def step(self, t: float, alpha: float, beta: float, bearings: Mapping[str, Any] | None = None,
+             ranges: Mapping[str, Any] | None = None, positions: Mapping[str, Any] | None = None) -> dict[str, Any]:
+        return self._c.step(float(t), float(alpha), float(beta), None if bearings is None else dict(bearings),
+                            None if ranges is None else dict(ranges), None if positions is None else dict(positions))
+
+    def estimate(self) -> dict[str, Any]:
+        """The estimate of the last step (or the initial one)."""
+        return self._c.estimate()
+
+    def predict_bearings(self, t: float, r_N, landmark: int) -> dict[str, np.ndarray]:
+        return self._c.predict_bearings(float(t), np.asarray(r_N, dtype=float), int(landmark))
+
+    def predict_ranges(self, t: float, r_N) -> dict[str, np.ndarray]:
+        return self._c.predict_ranges(float(t), np.asarray(r_N, dtype=float))
+
+    @property
+    def landmarks_B(self) -> np.ndarray:
+        """The catalogue's landmarks (N, 3) [m], body-fixed axes about the centre."""
+        return self._c.landmarks_B
