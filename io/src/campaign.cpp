@@ -49,7 +49,7 @@ std::string absolute(const std::string& dir, const std::string& path) {
 //! Make the file keys of a scenario-like document absolute (so a case runs from anywhere).
 void absolutePaths(YAML::Node doc, const std::string& dir) {
   if (doc["body"] && doc["body"].IsScalar()) doc["body"] = absolute(dir, doc["body"].Scalar());
-  for (const char* block : {"gravity"}) {
+  for (const char* block : {"gravity", "navigation"}) {
     YAML::Node g = doc[block];
     if (!g || !g.IsMap()) continue;
     for (const char* key : {"file", "shape_file"}) {

@@ -524,6 +524,10 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   cfg.controlPeriod = num(root, "control_period_s");
 
   // Truth that differs from what the controller knows (campaigns write these; each key optional).
+  // The field of the gravity block is what the navigation filter knows, whatever the truth's.
+  sc.config.navigation.field = cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics
+                                   ? cfg.truth.field
+                                   : gravity::ShCoefficients<kMaxGravityDegree>{};
   if (auto m = root.optionalMap("truth")) readTruth(*m, sc, baseDir, files);
   if (auto m = root.optionalMap("errors")) readErrors(*m, sc.config.errors);
   if (auto m = root.optionalMap("navigation")) readNavigation(*m, sc, baseDir, files);

@@ -60,9 +60,8 @@ Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
   require(nc.camera.bearingSigma > 0.0 && std::isfinite(nc.camera.bearingSigma), "camera.bearingSigma", "must be > 0");
   require(nc.altimeter.period >= 0.0 && std::isfinite(nc.altimeter.period), "altimeter.period", "must be >= 0");
   require(nc.altimeter.sigma > 0.0 && std::isfinite(nc.altimeter.sigma), "altimeter.sigma", "must be > 0");
-  require(nc.gravityDegree == 0 || (config.truth.gravity == GravityModel::kSphericalHarmonics &&
-                                    nc.gravityDegree <= config.truth.field.degree),
-          "gravityDegree", "must be 0 or at most the degree of a spherical-harmonic truth field");
+  require(nc.gravityDegree >= 0 && nc.gravityDegree <= nc.field.degree, "gravityDegree",
+          "must be 0 or at most the degree of the scenario's spherical-harmonic field");
   for (const double s : {nc.initialPositionSigma, nc.initialVelocitySigma, nc.initialSrpScaleSigma})
     require(std::isfinite(s) && s >= 0.0, "initialSigma", "must be >= 0");
   require(std::isfinite(nc.settleTime) && nc.settleTime >= 0.0, "settleTime", "must be >= 0");
@@ -111,7 +110,7 @@ Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
   p.model.mu = config.controller.mu;
   p.model.gravityDegree = nc.gravityDegree;
   if (nc.gravityDegree > 0) {
-    p.model.field = config.truth.field;
+    p.model.field = nc.field;
     p.model.field.mu = config.controller.mu;  // the knowledge mu scales the knowledge field
   }
   p.model.solarTide = true;

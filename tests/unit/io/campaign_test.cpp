@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "srpgnc/io/campaign.hpp"
@@ -268,4 +269,57 @@ TEST(Campaign, AKilledMpiRankEndsTheJobAndTheJournalResumesIt) {
   EXPECT_EQ(whole, test::casesWithoutWall(fs::path(out) / "cases.csv"));
   fs::remove_all(dir);
 #endif
+}
+
+// Oracles: the campaign file's own bounds and the scenario each case exports (what `srpgnc run`
+// of it would fly).
+TEST(Campaign, NavigationCasesHaveTheirOwnSeedAndTheirDispersedKeys) {
+  const fs::path dir = fs::temp_directory_path() / "srpgnc_campaign_navigation";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string base = (test::sourceDir() / "scenarios/examples/s2_navigation.yaml").string();
+  std::ofstream(dir / "campaign.yaml") << "name: nav\nbase: " << base
+                                       << "\ncases: 6\nseed: 3\ndispersions:\n  navigation_filter:\n"
+                                          "    bearing_sigma_rad: {distribution: uniform, lo: 0.5e-4, hi: 2.0e-4}\n"
+                                          "    landmark_count: {distribution: uniform, lo: 40, hi: 60}\n";
+  const CampaignSpec spec = loadCampaign((dir / "campaign.yaml").string());
+  std::set<std::string> seeds;
+  for (long k = 0; k < spec.cases; ++k) {
+    const CaseDraws d = drawCase(spec, k);
+    seeds.insert(d.scenario["navigation"]["seed"].as<std::string>());
+    std::ofstream(dir / "case.yaml") << caseScenarioText(spec, k);
+    const Scenario sc = loadScenario((dir / "case.yaml").string());
+    ASSERT_TRUE(sc.config.navigation.enabled);
+    const double sigma = sc.config.navigation.camera.bearingSigma;
+    EXPECT_GE(sigma, 0.5e-4);
+    EXPECT_LE(sigma, 2.0e-4);
+    EXPECT_GE(sc.config.navigation.landmarkCount, 40);
+    EXPECT_LE(sc.config.navigation.landmarkCount, 60);
+    ASSERT_EQ(d.values.size(), 2u);
+    EXPECT_EQ(d.values[0].first, "navigation_bearing_sigma_rad");
+    EXPECT_EQ(d.values[0].second, sigma);
+    EXPECT_EQ(d.values[1].second, static_cast<double>(sc.config.navigation.landmarkCount));
+  }
+  EXPECT_EQ(seeds.size(), 6u) << "every case draws its own navigation seed";
+  const auto errorOf = [&](const std::string& text) -> std::string {
+    std::ofstream(dir / "bad.yaml") << text;
+    try {
+      (void)loadCampaign((dir / "bad.yaml").string());
+    } catch (const InputError& ex) {
+      return ex.what();
+    }
+    return "(no error)";
+  };
+  EXPECT_NE(errorOf("name: x\nbase: " + base +
+                    "\ncases: 2\nseed: 1\ndispersions:\n  navigation_filter:\n"
+                    "    shape_file: {distribution: fixed, value: 1}\n")
+                .find("is not a number key of `navigation`"),
+            std::string::npos);
+  const std::string plain = (test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string();
+  EXPECT_NE(errorOf("name: x\nbase: " + plain +
+                    "\ncases: 2\nseed: 1\ndispersions:\n  navigation_filter:\n"
+                    "    gate_sigma: {distribution: fixed, value: 4}\n")
+                .find("needs a `navigation` block"),
+            std::string::npos);
+  fs::remove_all(dir);
 }

@@ -134,9 +134,12 @@ struct NavigationConfig {
   bool enabled = false;  //!< off: the controller sees the truth (or `errors`)
   //! The shape the landmarks lie on and the altimeter ranges to (truth and knowledge alike).
   std::shared_ptr<const ground::PolyhedronModel> shape;
-  int landmarkCount = 50;                  //!< in [1, vertices]: vertices spread evenly over the mesh's list
-  double landmarkSigma = 0.0;              //!< [m] >= 0 per axis: the catalogue's error (knowledge)
-  int gravityDegree = 0;                   //!< knowledge field: truth.field to this degree (0: point mass)
+  int landmarkCount = 50;      //!< in [1, vertices]: vertices spread evenly over the mesh's list
+  double landmarkSigma = 0.0;  //!< [m] >= 0 per axis: the catalogue's error (knowledge)
+  int gravityDegree = 0;       //!< the filter's field: `field` to this degree (0: point mass)
+  //! The field the filter knows (the scenario's `gravity` block, whatever the truth's): its
+  //! degree at least gravityDegree.
+  gravity::ShCoefficients<kMaxGravityDegree> field{};
   nav::NavNoiseParams noise{};             //!< process noise of the filter
   double gate = 5.0;                       //!< [sigma] innovation gate
   double divergencePositionSigma = 1.0e4;  //!< [m]
