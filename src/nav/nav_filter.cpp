@@ -1,6 +1,7 @@
 #include "srpgnc/nav/nav_filter.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "srpgnc/frames/ach_frame.hpp"
@@ -163,28 +164,38 @@ void NavFilter::derivatives(double t, const NavVector& x, double alpha, double b
 void NavFilter::propagate(double t1, double alpha, double beta) noexcept {
   // RK4 steps of x, Phi (Phi' = A Phi, Phi(0) = I) and the noise integral Q (Q' = A Q + Q A^T +
   // Qc, Q(0) = 0, so that Q(h) = int Phi Qc Phi^T); then P = Phi P Phi^T + Q.
+  // The stages of classical RK4 (nodes c, weights w); the products are coefficient-based
+  // (lazyProduct): for 10 x 10 as fast as Eigen's blocked kernel, and a third of its compile time.
+  constexpr std::array<double, 4> c = {0.0, 0.5, 0.5, 1.0}, w = {1.0, 2.0, 2.0, 1.0};
   const NavMatrix eye = NavMatrix::Identity();
   while (est_.t < t1) {
     const double t = est_.t;
     const double h = std::min(params_.model.maxStep, t1 - t);
-    const NavVector& x = est_.x;
-    NavVector k1, k2, k3, k4;
-    NavMatrix a1, a2, a3, a4;
-    derivatives(t, x, alpha, beta, k1, &a1);
-    const NavMatrix f1 = a1, q1 = qc_;
-    const NavMatrix phi2 = eye + 0.5 * h * f1, qd2 = 0.5 * h * q1;
-    derivatives(t + 0.5 * h, x + 0.5 * h * k1, alpha, beta, k2, &a2);
-    const NavMatrix f2 = a2 * phi2, q2 = a2 * qd2 + qd2 * a2.transpose() + qc_;
-    const NavMatrix phi3 = eye + 0.5 * h * f2, qd3 = 0.5 * h * q2;
-    derivatives(t + 0.5 * h, x + 0.5 * h * k2, alpha, beta, k3, &a3);
-    const NavMatrix f3 = a3 * phi3, q3 = a3 * qd3 + qd3 * a3.transpose() + qc_;
-    const NavMatrix phi4 = eye + h * f3, qd4 = h * q3;
-    derivatives(t + h, x + h * k3, alpha, beta, k4, &a4);
-    const NavMatrix f4 = a4 * phi4, q4 = a4 * qd4 + qd4 * a4.transpose() + qc_;
-    const NavMatrix phi = eye + (h / 6.0) * (f1 + 2.0 * f2 + 2.0 * f3 + f4);
-    const NavMatrix q = (h / 6.0) * (q1 + 2.0 * q2 + 2.0 * q3 + q4);
-    est_.x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    const NavMatrix p = phi * est_.P * phi.transpose() + q;
+    std::array<NavVector, 4> kx;
+    std::array<NavMatrix, 4> kPhi, kQ;
+    NavMatrix a;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double ch = c[i] * h;
+      const NavVector xi = i == 0 ? est_.x : NavVector(est_.x + ch * kx[i - 1]);
+      derivatives(t + ch, xi, alpha, beta, kx[i], &a);
+      if (i == 0) {
+        kPhi[0] = a;
+        kQ[0] = qc_;
+      } else {
+        kPhi[i] = a.lazyProduct(eye + ch * kPhi[i - 1]);
+        const NavMatrix aq = a.lazyProduct(ch * kQ[i - 1]);  // Q symmetric: A Q + Q A^T = A Q + (A Q)^T
+        kQ[i] = aq + aq.transpose() + qc_;
+      }
+    }
+    NavVector dx = NavVector::Zero();
+    NavMatrix phi = eye, q = NavMatrix::Zero();
+    for (std::size_t i = 0; i < 4; ++i) {
+      dx += (w[i] * h / 6.0) * kx[i];
+      phi += (w[i] * h / 6.0) * kPhi[i];
+      q += (w[i] * h / 6.0) * kQ[i];
+    }
+    est_.x += dx;
+    const NavMatrix p = phi.lazyProduct(est_.P).lazyProduct(phi.transpose()) + q;
     est_.P = 0.5 * (p + p.transpose());
     est_.t = (h == t1 - t) ? t1 : t + h;
   }
@@ -246,7 +257,7 @@ void NavFilter::update(double t, const Measurement& m) noexcept {
     if (it > 0 && !predict(t, xi, m, pr)) break;  // keep the last gain
     const SmallVec y = pr.residual.head(dim);
     h = pr.h.topRows(dim);
-    const Small s = h * est_.P * h.transpose() + r;
+    const Small s = h.lazyProduct(est_.P).lazyProduct(h.transpose()) + r;
     const Eigen::LLT<Small> llt(s);
     if (llt.info() != Eigen::Success || !s.allFinite()) {
       ++est_.singular;
@@ -262,7 +273,7 @@ void NavFilter::update(double t, const Measurement& m) noexcept {
       est_.nis += nis;
     }
     // K = P H^T S^-1, from S K^T = H P.
-    k = llt.solve(h * est_.P).transpose();
+    k = llt.solve(h.lazyProduct(est_.P)).transpose();
     const NavVector next = x0 + k * (y - h * (x0 - xi));
     // Settled when a further relinearisation moved no position or velocity component by more
     // than 1e-3 of its prior sigma.
@@ -272,8 +283,9 @@ void NavFilter::update(double t, const Measurement& m) noexcept {
     if (settled) break;
   }
   est_.x = xi;
-  const NavMatrix ikh = NavMatrix::Identity() - k * h;
-  const NavMatrix p = ikh * est_.P * ikh.transpose() + k * r * k.transpose();  // Joseph form
+  const NavMatrix ikh = NavMatrix::Identity() - k.lazyProduct(h);
+  const NavMatrix p = ikh.lazyProduct(est_.P).lazyProduct(ikh.transpose()) +
+                      k.lazyProduct(r).lazyProduct(k.transpose());  // Joseph form
   est_.P = 0.5 * (p + p.transpose());
   ++est_.accepted;
   est_.nisDof += dim;

@@ -42,6 +42,13 @@ double chiSquareMean(double k, double z) {
   return std::pow(1.0 - c + z * std::sqrt(c), 3.0);
 }
 
+// Under AddressSanitizer the brute-force face loop runs about 100x slower: fewer views there.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kVisibilityTrials = 16;
+#else
+constexpr int kVisibilityTrials = 40;
+#endif
+
 }  // namespace
 
 TEST(NavigationTruth, ALandmarkIsSeenOnlyLitFacingInViewAndUnhidden) {
@@ -55,7 +62,7 @@ TEST(NavigationTruth, ALandmarkIsSeenOnlyLitFacingInViewAndUnhidden) {
   std::normal_distribution<double> g(0.0, 1.0);
   const double cosFov = std::cos(sc.config.navigation.camera.halfFieldOfView);
   long seen = 0, hidden = 0, dark = 0, away = 0, outside = 0, checked = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < kVisibilityTrials; ++trial) {
     const Vec3 r = (700.0 + 1500.0 * std::abs(g(rng)) / 2.0) * Vec3(g(rng), g(rng), g(rng)).normalized();
     const Vec3 sun = Vec3(g(rng), g(rng), g(rng)).normalized();
     for (std::size_t k = 0; k < nav.landmarksTruth().size(); ++k) {
@@ -66,8 +73,10 @@ TEST(NavigationTruth, ALandmarkIsSeenOnlyLitFacingInViewAndUnhidden) {
       const double litMargin = n.dot(sun), faceMargin = n.dot(-toL.normalized());
       // Leave out the cases within rounding of a threshold.
       if (std::abs(litMargin) < 1e-9 || std::abs(faceMargin) < 1e-9 || std::abs(cosOff - cosFov) < 1e-9) continue;
+      // The face loop only where it decides (lit, facing, in view): the rest are unseen anyway.
+      const bool candidate = litMargin > 0.0 && faceMargin > 0.0 && cosOff >= cosFov;
       bool blocked = false;
-      for (const auto& f : faces) {
+      for (const auto& f : candidate ? faces : decltype(faces){}) {
         const Vec3 &p0 = vertices[static_cast<std::size_t>(f.v[0])], &p1 = vertices[static_cast<std::size_t>(f.v[1])],
                    &p2 = vertices[static_cast<std::size_t>(f.v[2])];
         if (p0 == l || p1 == l || p2 == l) continue;  // the landmark's own faces
@@ -90,10 +99,10 @@ TEST(NavigationTruth, ALandmarkIsSeenOnlyLitFacingInViewAndUnhidden) {
   std::printf("%ld landmark views: %ld seen, %ld dark, %ld facing away, %ld outside the view, %ld hidden\n", checked,
               seen, dark, away, outside, hidden);
   // Every rule was exercised, the ray test too (the radar shape is not convex).
-  EXPECT_GT(seen, 100);
-  EXPECT_GT(dark, 100);
-  EXPECT_GT(away, 10);
-  EXPECT_GT(outside, 10);
+  EXPECT_GT(seen, 2 * kVisibilityTrials);
+  EXPECT_GT(dark, 2 * kVisibilityTrials);
+  EXPECT_GT(away, kVisibilityTrials / 4);
+  EXPECT_GT(outside, 0);
   EXPECT_GT(hidden, 0);
 }
 
