@@ -1,6 +1,7 @@
 #include "srpgnc/io/ccsds.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -65,15 +66,20 @@ std::string kvnName(const std::string& name) {
   return out.empty() ? "UNNAMED" : out;
 }
 
-void appendNumbers(std::string& line, const double* v, int n) {
+}  // namespace
+
+void appendCcsdsNumbers(std::string& line, const double* v, int n) {
+  // printf's " % .15e" (a space where the sign would be) through std::to_chars, which formats as
+  // printf does in the C locale, without its format parsing: a third of a run's output time.
   char buf[40];
   for (int k = 0; k < n; ++k) {
-    std::snprintf(buf, sizeof buf, " % .15e", v[k]);
-    line += buf;
+    line += std::signbit(v[k]) ? " " : "  ";
+    const auto res = std::to_chars(buf, buf + sizeof buf, v[k], std::chars_format::scientific, 15);
+    line.append(buf, res.ptr);
   }
 }
 
-}  // namespace
+namespace {}  // namespace
 
 CcsdsWriter::CcsdsWriter(const Scenario& scenario, const std::string& dir, bool oem, bool aem)
     : scenario_(scenario), dir_(dir), oem_(oem), aem_(aem), dcmEmeN_(dcmEme2000FromEclipticJ2000()) {
@@ -95,7 +101,7 @@ void CcsdsWriter::onSample(const sim::Sample& s) {
   const Vec3 r = dcm_Eme_Ach * s.r_SA_ACH / 1000.0, v = dcm_Eme_Ach * s.v_SA_ACH / 1000.0;  // km, km/s
   const double values[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
   oemData_ += ccsdsTime(epoch);
-  appendNumbers(oemData_, values, 6);
+  appendCcsdsNumbers(oemData_, values, 6);
   oemData_ += '\n';
 }
 
@@ -117,7 +123,7 @@ void CcsdsWriter::aemRow(double t, const Eigen::Vector4d& q) {
   ++aemRows_;
   qLast_ = row;
   aemData_ += ccsdsTime(scenario_.config.epoch.plusSeconds(t));
-  appendNumbers(aemData_, row.data(), 4);
+  appendCcsdsNumbers(aemData_, row.data(), 4);
   aemData_ += '\n';
 }
 

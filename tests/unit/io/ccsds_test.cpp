@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -267,4 +268,21 @@ TEST(Ccsds, AemReproducesEveryCommandAndTheFlownAttitude) {
 TEST(Ccsds, AemFollowsASlewAtTheRateLimit) {
   constexpr double kTolerance = 0.1 * kDegToRad;
   EXPECT_LT(aemAgainstTheFlownAttitude(0.01 * kDegToRad).first, kTolerance);
+}
+
+TEST(Ccsds, DataNumbersAreWhatPrintfWrites) {
+  // Oracle: printf's " % .15e" itself, over magnitudes from 1e-300 to 1e300, both signs, the
+  // zeros, and values that round up to the next power of ten.
+  std::mt19937_64 rng(test::testSeed());
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0), exponent(-300.0, 300.0);
+  std::vector<double> values = {
+      0.0, -0.0, 1.0, -1.0, 9.9999999999999999, 0.99999999999999995, 1e300, -1e-300, 123456.78901234567, 5e-324};
+  for (int k = 0; k < 20000; ++k) values.push_back(mantissa(rng) * std::pow(10.0, std::round(exponent(rng))));
+  for (const double v : values) {
+    std::string line;
+    appendCcsdsNumbers(line, &v, 1);
+    char buf[48];
+    std::snprintf(buf, sizeof buf, " % .15e", v);
+    ASSERT_EQ(line, buf) << v;
+  }
 }

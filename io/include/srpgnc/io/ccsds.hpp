@@ -21,6 +21,10 @@ namespace srpgnc::io {
 //! matrix (QC^2 - |q|^2) I + 2 q q^T - 2 QC [q x] equals dcm_B_A.
 [[nodiscard]] Eigen::Vector4d ccsdsQuaternion(const Mat3& dcm_B_A) noexcept;
 
+//! Append n numbers to a data line as printf's " % .15e" writes them (a space, then a space or
+//! the minus sign, 16 significant digits).
+void appendCcsdsNumbers(std::string& line, const double* v, int n);
+
 //! Writes trajectory.oem (from the samples) and/or attitude.aem (from the attitude knots) in
 //! `dir`: under NAME.partial, renamed by close() (OutputError on any failed write).
 class CcsdsWriter final : public sim::SimObserver {
