@@ -36,7 +36,7 @@ start=$(date +%s)
 # the executable, whose code every test runs hot (SRPGNC_PRODUCT_COMPILE_OPTIONS; without line
 # tables a report names their functions, not lines: -g1 cost 17 % of their compile time). Not
 # built there: the physics verdicts and the brute-force oracles, the second -fno-exceptions
-# compile of the core, benchmarks, studies, Python. GCC 12 with the sanitizers
+# compile of the core, benchmarks, studies, Python, the C++ examples (the Release leg runs them). GCC 12 with the sanitizers
 # warns maybe-uninitialized inside std::function (std::regex) at -O1: a false positive of the
 # instrumented inlining, not of the code, silenced in the preset.
 cmake --preset sanitizer > /dev/null &&
