@@ -217,7 +217,7 @@ Json finalErrorsJson(const sim::Convergence& c) {
 
 Json statusCountsJson(const sim::ControlStats& st) {
   Json out = Json::object();
-  for (std::size_t k = 0; k < sim::kStatusCount; ++k) {
+  for (std::size_t k = 0; k < kStatusCount; ++k) {
     if (st.statusCounts[k] != 0) out[toString(static_cast<Status>(k))] = st.statusCounts[k];
   }
   return out;
@@ -305,7 +305,7 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                        {"accepted", n.accepted},
                        {"rejected", n.rejected},
                        {"singular", n.singular},
-                       {"diverged_steps", n.statusSteps[3]},
+                       {"diverged_steps", n.count(Status::kFilterDiverged)},
                        {"settled_steps", n.settledSteps},
                        {"rms_position_error_m", n.rmsPositionError()},
                        {"rms_velocity_error_mps", n.rmsVelocityError()},

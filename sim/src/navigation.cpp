@@ -176,17 +176,7 @@ bool Navigation::visible(const Vec3& r_B, const Vec3& sun_B, std::size_t k) cons
     const Vec3 ca = o.centre - a;
     const double u = span2 > 0.0 ? std::clamp(ca.dot(span) / span2, 0.0, 1.0) : 0.0;
     if ((ca - u * span).squaredNorm() > o.radius2) continue;
-    const Vec3 p = toLandmark.cross(o.e2);
-    const double det = o.e1.dot(p);
-    if (std::abs(det) < 1e-300) continue;
-    const double inv = 1.0 / det;
-    const Vec3 t = r_B - o.p0;
-    const double bu = t.dot(p) * inv;
-    if (bu < 0.0 || bu > 1.0) continue;
-    const Vec3 q = t.cross(o.e1);
-    const double bv = toLandmark.dot(q) * inv;
-    if (bv < 0.0 || bu + bv > 1.0) continue;
-    const double s = o.e2.dot(q) * inv;
+    const double s = nav::rayTriangleCrossing(r_B, toLandmark, o.p0, o.e1, o.e2);
     if (s > 0.0 && s < 1.0 - 1e-6) return false;
   }
   return true;
@@ -235,23 +225,7 @@ void Navigation::step(double t, const State6& y, double alpha, double beta) {
   stats_.accepted += estimate_.accepted;
   stats_.rejected += estimate_.rejected;
   stats_.singular += estimate_.singular;
-  switch (st) {
-    case Status::kOk:
-      ++stats_.statusSteps[0];
-      break;
-    case Status::kMeasurementRejected:
-      ++stats_.statusSteps[1];
-      break;
-    case Status::kSingularInnovation:
-      ++stats_.statusSteps[2];
-      break;
-    case Status::kFilterDiverged:
-      ++stats_.statusSteps[3];
-      break;
-    default:
-      ++stats_.nonFiniteSteps;
-      break;
-  }
+  ++stats_.statusSteps[static_cast<std::size_t>(st)];
   // The error of the estimate against the truth at this step.
   Eigen::Matrix<double, 6, 1> e;
   e << estimate_.position() - r_N, estimate_.velocity() - v_N;

@@ -29,19 +29,8 @@ RayHit castRay(const Vec3& o, const Vec3& d, std::span<const Vec3> vertices,
   best.s = std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const Vec3& p0 = vertices[static_cast<std::size_t>(faces[f][0])];
-    const Vec3 e1 = vertices[static_cast<std::size_t>(faces[f][1])] - p0;
-    const Vec3 e2 = vertices[static_cast<std::size_t>(faces[f][2])] - p0;
-    const Vec3 p = d.cross(e2);
-    const double det = e1.dot(p);
-    if (std::abs(det) < 1e-300) continue;  // the ray is parallel to the face
-    const double inv = 1.0 / det;
-    const Vec3 t = o - p0;
-    const double u = t.dot(p) * inv;
-    if (u < 0.0 || u > 1.0) continue;
-    const Vec3 q = t.cross(e1);
-    const double v = d.dot(q) * inv;
-    if (v < 0.0 || u + v > 1.0) continue;
-    const double s = e2.dot(q) * inv;
+    const double s = rayTriangleCrossing(o, d, p0, vertices[static_cast<std::size_t>(faces[f][1])] - p0,
+                                         vertices[static_cast<std::size_t>(faces[f][2])] - p0);
     if (s > 0.0 && s < best.s) {
       best.hit = true;
       best.s = s;

@@ -1,6 +1,7 @@
 #pragma once
 //! One status enum for every off-nominal condition the library reports (docs/conventions.md: statuses for
 //! data that can really happen, asserts for programmer errors).
+#include <cstddef>
 #include <cstdint>
 
 namespace srpgnc {
@@ -22,6 +23,9 @@ enum class Status : std::uint8_t {
   kFilterDiverged,          //!< the navigation filter's covariance or rejections passed their limits
   kNotConfigured,           //!< step()/evaluate() called before a successful configure()
 };
+
+//! The number of statuses (arrays of counts indexed by Status).
+inline constexpr std::size_t kStatusCount = static_cast<std::size_t>(Status::kNotConfigured) + 1;
 
 //! Short stable name of a status, for logs and error messages.
 [[nodiscard]] constexpr const char* toString(Status status) noexcept {

@@ -9,6 +9,7 @@
 //!   - a position fix: the position itself (an orbit determination from the ground, and the
 //!     linear case in which the filter is the exact Kalman filter).
 //! Pure functions of their arguments: no allocation, no exceptions.
+#include <cmath>
 #include <span>
 
 #include "srpgnc/core/types.hpp"
@@ -41,6 +42,23 @@ struct BearingPrediction {
   }
 };
 [[nodiscard]] BearingPrediction predictBearing(const Vec3& r_N, const Vec3& l_N) noexcept;
+
+//! The parameter s of the crossing of the line o + s d with the triangle (p0, p0 + e1, p0 + e2),
+//! either side (Moller-Trumbore), or -1 when it misses the triangle or runs parallel to it.
+[[nodiscard]] inline double rayTriangleCrossing(const Vec3& o, const Vec3& d, const Vec3& p0, const Vec3& e1,
+                                                const Vec3& e2) noexcept {
+  const Vec3 p = d.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-300) return -1.0;
+  const double inv = 1.0 / det;
+  const Vec3 t = o - p0;
+  const double u = t.dot(p) * inv;
+  if (u < 0.0 || u > 1.0) return -1.0;
+  const Vec3 q = t.cross(e1);
+  const double v = d.dot(q) * inv;
+  if (v < 0.0 || u + v > 1.0) return -1.0;
+  return e2.dot(q) * inv;
+}
 
 //! The nearest crossing of the ray o + s d (s > 0) with a face of a triangle mesh (both sides;
 //! Moller-Trumbore). d need not be unit: s is in units of |d|.

@@ -128,7 +128,7 @@ TEST(NavigationInTheLoop, RecoversFromALargeInitialErrorAndAWrongSrpScale) {
   EXPECT_GE(s.coverage3Sigma(), 0.99);
   EXPECT_NEAR(s.srpScaleEstimate, s.srpScaleTruth, 0.02 * s.srpScaleTruth);
   EXPECT_LT(std::abs(s.srpScaleEstimate - s.srpScaleTruth), 3.0 * s.srpScaleSigma + 1e-4);
-  EXPECT_EQ(s.statusSteps[3], 0);
+  EXPECT_EQ(s.count(Status::kFilterDiverged), 0);
   // Every sample carries the error of the latest step, inside a few sigma once settled.
   for (const sim::Sample& x : res.samples) {
     ASSERT_TRUE(x.nav.active);

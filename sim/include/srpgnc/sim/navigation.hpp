@@ -21,8 +21,8 @@ namespace srpgnc::sim {
 struct NavigationStats {
   long steps = 0, images = 0, bearings = 0, ranges = 0;
   long accepted = 0, rejected = 0, singular = 0;
-  std::array<long, 4> statusSteps{};  //!< steps ending kOk, kMeasurementRejected, kSingularInnovation, kFilterDiverged
-  long nonFiniteSteps = 0;
+  std::array<long, kStatusCount> statusSteps{};  //!< filter steps per Status they ended with
+  [[nodiscard]] long count(Status s) const noexcept { return statusSteps[static_cast<std::size_t>(s)]; }
   // After settleTime:
   long settledSteps = 0;
   double sumSquaredPositionError = 0.0;  //!< [m^2] of |r_est - r|^2

@@ -13,8 +13,6 @@
 
 namespace srpgnc::sim {
 
-inline constexpr std::size_t kStatusCount = static_cast<std::size_t>(Status::kNotConfigured) + 1;
-
 struct ControlStats {
   long updates = 0;
   long alphaAtLimit = 0;                          //!< updates with alpha = alpha_max (control on)
