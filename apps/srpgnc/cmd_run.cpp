@@ -35,8 +35,8 @@ class RunObserver final : public sim::SimObserver {
     csv_.onSample(s);
     if (ccsds_) ccsds_->onSample(s);
   }
-  void onAttitude(double t, double alpha, double beta, bool beforeUpdate) override {
-    if (ccsds_) ccsds_->onAttitude(t, alpha, beta, beforeUpdate);
+  void onAttitude(const sim::AttitudeKnot& knot) override {
+    if (ccsds_) ccsds_->onAttitude(knot);
   }
   void onProgress(double t, double duration) override {
     if (!bar_) return;

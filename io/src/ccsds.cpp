@@ -38,8 +38,9 @@ namespace {
 
 //! "YYYY-MM-DDTHH:MM:SS.sss" (TDB), the CCSDS ASCII time code A.
 std::string ccsdsTime(time::Epoch e) {
-  std::string s = formatEpoch(e);
-  return s.substr(0, s.size() - 4);  // " TDB"
+  std::string s;
+  appendCcsdsTime(s, e);
+  return s;
 }
 
 //! " (FILE)" for a scenario read from a file; the embedded default's name is already in parentheses.
@@ -71,47 +72,39 @@ std::string kvnName(const std::string& name) {
 void appendCcsdsNumbers(std::string& line, const double* v, int n) {
   // printf's " % .15e" (a space where the sign would be) through std::to_chars, which formats as
   // printf does in the C locale, without its format parsing: a third of a run's output time.
-  char buf[40];
-  for (int k = 0; k < n; ++k) {
-    line += std::signbit(v[k]) ? " " : "  ";
-    const auto res = std::to_chars(buf, buf + sizeof buf, v[k], std::chars_format::scientific, 15);
-    line.append(buf, res.ptr);
+  // The numbers go to a local buffer first and to the line in one append.
+  char buf[8 * 32];
+  char* p = buf;
+  for (int k = 0; k < n && k < 8; ++k) {
+    *p++ = ' ';
+    if (!std::signbit(v[k])) *p++ = ' ';
+    p = std::to_chars(p, buf + sizeof buf, v[k], std::chars_format::scientific, 15).ptr;
   }
+  line.append(buf, p);
+  if (n > 8) appendCcsdsNumbers(line, v + 8, n - 8);
 }
-
-namespace {}  // namespace
 
 CcsdsWriter::CcsdsWriter(const Scenario& scenario, const std::string& dir, bool oem, bool aem)
-    : scenario_(scenario), dir_(dir), oem_(oem), aem_(aem), dcmEmeN_(dcmEme2000FromEclipticJ2000()) {
-  if (const ParamStatus st = orbit_.configure(scenario.config.body.orbit); !st.ok()) {
-    throw InputError(scenario.body.file + ": " + paramStatusText("heliocentric_orbit", st));
-  }
-}
+    : scenario_(scenario), dir_(dir), oem_(oem), aem_(aem), dcmEmeN_(dcmEme2000FromEclipticJ2000()) {}
 
 void CcsdsWriter::onSample(const sim::Sample& s) {
   if (!oem_) return;
-  const time::Epoch epoch = scenario_.config.epoch.plusSeconds(s.t);
-  ephemeris::HeliocentricState sun;
-  orbit_.evaluate(epoch, sun);
-  const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(sun);
-  const Mat3 dcm_Eme_Ach = dcmEmeN_ * ach.dcm_ACH_N.transpose();
   if (samples_ == 0) tFirst_ = s.t;
   tLast_ = s.t;
   ++samples_;
+  // The ACH axes of the sample are the truth's own at s.t (sim::Sample::dcm_ACH_N).
+  const Mat3 dcm_Eme_Ach = dcmEmeN_ * s.dcm_ACH_N.transpose();
   const Vec3 r = dcm_Eme_Ach * s.r_SA_ACH / 1000.0, v = dcm_Eme_Ach * s.v_SA_ACH / 1000.0;  // km, km/s
   const double values[6] = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
-  oemData_ += ccsdsTime(epoch);
+  appendCcsdsTime(oemData_, scenario_.config.epoch.plusSeconds(s.t));
   appendCcsdsNumbers(oemData_, values, 6);
   oemData_ += '\n';
 }
 
-Eigen::Vector4d CcsdsWriter::attitudeQuaternion(double t, double alpha, double beta) const {
-  ephemeris::HeliocentricState sun;
-  orbit_.evaluate(scenario_.config.epoch.plusSeconds(t), sun);
-  const frames::AchFrame ach = frames::AchFrame::fromHeliocentricState(sun);
+Eigen::Vector4d CcsdsWriter::attitudeQuaternion(const sim::AttitudeKnot& k) const {
   control::ControllerOutput frames;
-  control::OrbitController::attitudeFrames(alpha, beta, frames);
-  return ccsdsQuaternion(frames.dcm_P_ACH * ach.dcm_ACH_N * dcmEmeN_.transpose());
+  control::OrbitController::attitudeFrames(k.alpha, k.beta, frames);
+  return ccsdsQuaternion(frames.dcm_P_ACH * k.dcm_ACH_N * dcmEmeN_.transpose());
 }
 
 void CcsdsWriter::aemRow(double t, const Eigen::Vector4d& q) {
@@ -122,14 +115,16 @@ void CcsdsWriter::aemRow(double t, const Eigen::Vector4d& q) {
   tAemLast_ = t;
   ++aemRows_;
   qLast_ = row;
-  aemData_ += ccsdsTime(scenario_.config.epoch.plusSeconds(t));
+  appendCcsdsTime(aemData_, scenario_.config.epoch.plusSeconds(t));
   appendCcsdsNumbers(aemData_, row.data(), 4);
   aemData_ += '\n';
 }
 
-void CcsdsWriter::onAttitude(double t, double alpha, double beta, bool beforeUpdate) {
+void CcsdsWriter::onAttitude(const sim::AttitudeKnot& knot) {
   if (!aem_) return;
-  const Eigen::Vector4d q = attitudeQuaternion(t, alpha, beta);
+  const double t = knot.t;
+  const bool beforeUpdate = knot.beforeUpdate;
+  const Eigen::Vector4d q = attitudeQuaternion(knot);
   if (pending_) {
     pending_ = false;
     // [-] quaternion difference below which the attitude does not jump at the update (a slew

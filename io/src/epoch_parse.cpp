@@ -77,15 +77,14 @@ time::Epoch parseEpoch(const std::string& text, const std::string& context) {
   return time::epochFromCalendar(year, month, day, hour, minute, second);
 }
 
-std::string formatEpoch(time::Epoch epoch) {
+void appendCcsdsTime(std::string& out, time::Epoch epoch) {
   // Inverse of the Fliegel-Van Flandern day number (Richards 2013 algorithm).
   const double jd = epoch.julianDate() + 0.5;
   const double dayFloor = std::floor(jd);
-  double secondsOfDay = (jd - dayFloor) * 86400.0;
   long jdn = static_cast<long>(dayFloor);
-  secondsOfDay = std::round(secondsOfDay * 1000.0) / 1000.0;
-  if (secondsOfDay >= 86400.0) {
-    secondsOfDay -= 86400.0;
+  long long ms = std::llround((jd - dayFloor) * 86400.0 * 1000.0);  // [ms] of the day
+  if (ms >= 86400000LL) {
+    ms -= 86400000LL;
     ++jdn;
   }
   const long f = jdn + 1401 + (((4 * jdn + 274277) / 146097) * 3) / 4 - 38;
@@ -95,13 +94,32 @@ std::string formatEpoch(time::Epoch epoch) {
   const long day = (h % 153) / 5 + 1;
   const long month = ((h / 153 + 2) % 12) + 1;
   const long year = e / 1461 - 4716 + (12 + 2 - month) / 12;
-  const int hour = static_cast<int>(secondsOfDay / 3600.0);
-  const int minute = static_cast<int>((secondsOfDay - hour * 3600.0) / 60.0);
-  const double second = secondsOfDay - hour * 3600.0 - minute * 60.0;
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%04ld-%02ld-%02ldT%02d:%02d:%06.3f TDB", year, month, day, hour, minute,
-                second);
-  return buffer;
+  const auto digits = [&out](long long v, int width) {
+    char buf[24];
+    int n = 0;
+    for (; v > 0 || n < width; v /= 10) buf[n++] = static_cast<char>('0' + v % 10);
+    while (n > 0) out.push_back(buf[--n]);
+  };
+  if (year < 0) out.push_back('-');
+  digits(year < 0 ? -year : year, year < 0 ? 3 : 4);  // printf's "%04ld"
+  out.push_back('-');
+  digits(month, 2);
+  out.push_back('-');
+  digits(day, 2);
+  out.push_back('T');
+  digits(ms / 3600000, 2);
+  out.push_back(':');
+  digits(ms / 60000 % 60, 2);
+  out.push_back(':');
+  digits(ms / 1000 % 60, 2);
+  out.push_back('.');
+  digits(ms % 1000, 3);
+}
+
+std::string formatEpoch(time::Epoch epoch) {
+  std::string s;
+  appendCcsdsTime(s, epoch);
+  return s + " TDB";
 }
 
 }  // namespace srpgnc::io

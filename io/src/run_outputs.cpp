@@ -138,7 +138,6 @@ TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, bool navigatio
 
 void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   char buf[64];
-  line_.clear();
   for (const TrajectoryColumn& c : kTrajectoryColumns) {
     if (c.value == nullptr || (c.navigation && !navigation_)) continue;
     const double v = c.value(s);
@@ -146,15 +145,19 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
     // fixed precision, and exact). Values are finite: the loop stops with a non_finite_state
     // event before such a sample.
     const auto res = std::to_chars(buf, buf + sizeof buf, v);
-    line_.append(buf, res.ptr);
-    line_.push_back(',');
+    rows_.append(buf, res.ptr);
+    rows_.push_back(',');
   }
   const auto text = trajectoryText(s);
   for (std::size_t k = 0; k < text.size(); ++k) {
-    line_ += text[k];
-    line_.push_back(k + 1 < text.size() ? ',' : '\n');
+    rows_ += text[k];
+    rows_.push_back(k + 1 < text.size() ? ',' : '\n');
   }
-  out_ << line_;
+  // The rows go to the file in blocks of about 1 MiB (one write each, not one per row).
+  if (rows_.size() >= kRowBlockBytes) {
+    out_ << rows_;
+    rows_.clear();
+  }
 }
 
 namespace {
@@ -176,7 +179,11 @@ void closeAndRename(std::ofstream& out, const std::string& partial, const std::s
 }
 }  // namespace
 
-void TrajectoryCsvWriter::close() { closeAndRename(out_, partial_, path_); }
+void TrajectoryCsvWriter::close() {
+  out_ << rows_;
+  rows_.clear();
+  closeAndRename(out_, partial_, path_);
+}
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   struct stat st {};

@@ -12,6 +12,7 @@ Sample makeSample(double t, const State6& y, ZeroOrderHold& hold, const TruthDyn
   s.t = t;
   s.r_SA_ACH = now.r_SA_ACH;
   s.v_SA_ACH = now.v_SA_ACH;
+  s.dcm_ACH_N = dynamics.at(t).dcm_ACH_N;
   s.elements = now.elements;
   s.elementsStatus = now.elementsStatus;
   s.elementsRefStatus =

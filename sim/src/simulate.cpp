@@ -84,9 +84,12 @@ constexpr double kSlewKnotAngle = 1.0 * kPi / 180.0;
 
 //! The flown attitude at t as a knot to the observer.
 void emitAttitude(const TruthDynamics& dynamics, SimObserver& observer, double t, bool beforeUpdate) {
-  double alpha = 0.0, beta = 0.0;
-  dynamics.attitudeAt(t, alpha, beta);
-  observer.onAttitude(t, alpha, beta, beforeUpdate);
+  AttitudeKnot k;
+  k.t = t;
+  dynamics.attitudeAt(t, k.alpha, k.beta);
+  k.dcm_ACH_N = dynamics.at(t).dcm_ACH_N;
+  k.beforeUpdate = beforeUpdate;
+  observer.onAttitude(k);
 }
 
 //! The flown attitude on [t0, t1] (a segment without a control update) to the observer: the

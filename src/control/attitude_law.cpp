@@ -40,6 +40,10 @@ Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexce
 
   // Eq. 9: beta* = atan2(-chi_y, -chi_z).
   out.beta = rho > 0.0 ? std::atan2(-chi.y(), -chi.z()) : 0.0;
+  if (rho > 0.0) {
+    out.cosBeta = -chi.z() / rho;
+    out.sinBeta = -chi.y() / rho;
+  }
 
   // With beta = beta*, -J/g0 = rho h(alpha) where h = cos a [k A + L], k = chi_x / rho.
   // Work with H(alpha) = h * rho / scale to stay finite for rho -> 0.
@@ -50,21 +54,28 @@ Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexce
     return kx * f.axial + kl * f.lateral;
   };
 
-  double bestAlpha = 0.0;
+  double bestAlpha = 0.0, bestCos = 1.0, bestSin = 0.0;
   double bestGain = gain(1.0, 0.0);
   const double gainAtMax = gain(cosAlphaMax_, sinAlphaMax_);
   if (gainAtMax > bestGain) {
     bestAlpha = alphaMax_;
+    bestCos = cosAlphaMax_;
+    bestSin = sinAlphaMax_;
     bestGain = gainAtMax;
   }
 
   if (kl > 0.0) {
     // Stationary point of h: F(alpha) = dh/dalpha = 0, Eq. 9's F and F_alpha (scaled by kl).
     const double k = kx / kl;
-    double alpha = std::atan(0.25 * (-3.0 * k + std::sqrt(8.0 + 9.0 * k * k)));  // alpha0 of Eq. 9
+    // Newton on alpha with (cos alpha, sin alpha) carried along: from alpha0 = atan(x) they are
+    // (1, x) / sqrt(1 + x^2), and each step turns them by -step (sin and cos of the step by
+    // their series when it is small: |step| < 1e-2 leaves terms below 1e-19).
+    const double x0 = 0.25 * (-3.0 * k + std::sqrt(8.0 + 9.0 * k * k));  // tan alpha0 (Eq. 9)
+    double alpha = std::atan(x0);
+    const double norm0 = 1.0 / std::sqrt(1.0 + x0 * x0);
+    double ca = norm0, sa = x0 * norm0;
     bool valid = std::isfinite(alpha);
     for (int it = 0; it < kNewtonIterations && valid; ++it) {
-      const double ca = std::cos(alpha), sa = std::sin(alpha);
       const double f = -k * (3.0 * c_.c1 * ca * ca + 2.0 * c_.c2 * ca + c_.c3) * sa +
                        c_.c1 * ca * (1.0 - 3.0 * sa * sa) + c_.c2 * (ca * ca - sa * sa);
       const double fa =
@@ -77,17 +88,33 @@ Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexce
       const double step = f / fa;
       alpha -= step;
       valid = std::isfinite(alpha) && alpha > -0.5 * kPi && alpha < kPi;
+      if (!valid) break;
+      if (std::abs(step) < 1e-2) {
+        const double s2 = step * step;
+        const double cd = 1.0 - 0.5 * s2 * (1.0 - s2 / 12.0 * (1.0 - s2 / 30.0));
+        const double sd = step * (1.0 - s2 / 6.0 * (1.0 - s2 / 20.0 * (1.0 - s2 / 42.0)));
+        const double c = ca * cd + sa * sd, s = sa * cd - ca * sd;  // alpha - step
+        ca = c;
+        sa = s;
+      } else {
+        ca = std::cos(alpha);
+        sa = std::sin(alpha);
+      }
       if (std::abs(step) < kNewtonTolerance) break;
     }
     if (valid && alpha > 0.0 && alpha < alphaMax_) {
-      const double g = gain(std::cos(alpha), std::sin(alpha));
+      const double g = gain(ca, sa);
       if (g > bestGain) {
         bestAlpha = alpha;
+        bestCos = ca;
+        bestSin = sa;
         bestGain = g;
       }
     }
   }
   out.alpha = bestAlpha;
+  out.cosAlpha = bestCos;
+  out.sinAlpha = bestSin;
   out.jPerG0 = -bestGain * scale;
   // At alpha = pi/2 there is no force (J = 0): that is "no authority" too.
   return out.jPerG0 < 0.0 ? Status::kOk : Status::kNoControlAuthority;

@@ -55,21 +55,29 @@ Status OrbitController::steer(ControlMode mode, const Vec3& chi_ACH, double d, C
   out.alpha = cmd.alpha;
   out.beta = cmd.beta;
   // No Lyapunov function is steered here: V and vDotControl stay 0 (the mode says so).
-  attitudeFrames(cmd.alpha, cmd.beta, out);
-  out.a_srp_ACH = srp_.accelerationACH(cmd.alpha, cmd.beta, d);
+  attitudeFrames(cmd, out);
+  out.a_srp_ACH = srp_.g0(d) * srp_.unitAccelerationACH(out.n_ACH);
   return st;
 }
 
 void OrbitController::attitudeFrames(double alpha, double beta, ControllerOutput& out) noexcept {
-  out.dcm_P_ACH = srp::panelFrameACH(alpha, beta);
+  AttitudeCommand cmd;
+  cmd.cosAlpha = std::cos(alpha);
+  cmd.sinAlpha = std::sin(alpha);
+  cmd.cosBeta = std::cos(beta);
+  cmd.sinBeta = std::sin(beta);
+  attitudeFrames(cmd, out);
+}
+
+void OrbitController::attitudeFrames(const AttitudeCommand& cmd, ControllerOutput& out) noexcept {
+  out.dcm_P_ACH = srp::panelFrameACH(cmd.cosAlpha, cmd.sinAlpha, cmd.cosBeta, cmd.sinBeta);
   out.n_ACH = out.dcm_P_ACH.row(2).transpose();
   out.quat_ACH_P = Eigen::Quaterniond(Mat3(out.dcm_P_ACH.transpose()));
   out.quat_ACH_P.normalize();
 }
 
 Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) const noexcept {
-  out = ControllerOutput{};
-  attitudeFrames(0.0, 0.0, out);
+  out = ControllerOutput{};  // the idle attitude's frames until a command is found
   if (!configured_) return Status::kNotConfigured;
   if (!allFinite(in.r_SA_N) || !allFinite(in.v_SA_N) || !allFinite(in.sun.r_AO_N) || !allFinite(in.sun.v_AO_N) ||
       !std::isfinite(in.sun.d) || !(in.sun.d > 0.0)) {
@@ -80,8 +88,9 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   out.v_SA_ACH = ach.dcm_ACH_N * in.v_SA_N;
   out.g0 = srp_.g0(in.sun.d);
 
-  out.elementsStatus =
-      elementsFromCartesian(out.r_SA_ACH - controllerOrigin_ACH(params_), out.v_SA_ACH, params_.mu, out.elements);
+  ElementTrig trig;
+  out.elementsStatus = elementsFromCartesian(out.r_SA_ACH - controllerOrigin_ACH(params_), out.v_SA_ACH, params_.mu,
+                                             out.elements, &trig);
   if (out.elementsStatus == Status::kNonFinite) return Status::kNonFinite;
   out.energy = orbit::twoBodyEnergy(out.r_SA_ACH, out.v_SA_ACH, params_.mu);
   out.stark = orbit::starkConfinement(out.r_SA_ACH, out.v_SA_ACH, params_.mu, out.g0 * srp_.coefficients().sum(),
@@ -111,8 +120,9 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   gi.xRef = xRef_;
   gi.g0 = out.g0;
   gi.mu = params_.mu;
+  gi.trig = &trig;
   out.elementErrors = wrappedElementErrors(gi.x, xRef_);
-  if (out.elementsStatus != Status::kOk || gaussMatrixAch(out.elements, params_.mu, gi.B_ACH) != Status::kOk) {
+  if (out.elementsStatus != Status::kOk || gaussMatrixAch(out.elements, trig, params_.mu, gi.B_ACH) != Status::kOk) {
     out.a_srp_ACH = srp_.accelerationACH(0.0, 0.0, in.sun.d);
     return Status::kSingularElements;
   }
@@ -140,8 +150,8 @@ Status OrbitController::step(const ControllerInput& in, ControllerOutput& out) c
   out.alpha = cmd.alpha;
   out.beta = cmd.beta;
   out.vDotControl = cmd.jPerG0 * out.g0;
-  attitudeFrames(cmd.alpha, cmd.beta, out);
-  out.a_srp_ACH = srp_.accelerationACH(cmd.alpha, cmd.beta, in.sun.d);
+  attitudeFrames(cmd, out);
+  out.a_srp_ACH = out.g0 * srp_.unitAccelerationACH(out.n_ACH);
   return status;
 }
 

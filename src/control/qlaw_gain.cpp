@@ -20,8 +20,8 @@ ParamStatus QlawGain::configure(const QlawParams& p) noexcept {
   }
   if (p.wp < 0.0) return {Status::kInvalidParameter, "wp", "must be >= 0"};
   if (!(p.m > 0.0)) return {Status::kInvalidParameter, "m", "must be > 0"};
-  if (!(p.n > 0.0) || std::fmod(p.n, 2.0) != 0.0) {
-    return {Status::kInvalidParameter, "n", "must be a positive even number"};
+  if (!(p.n > 0.0) || !(p.n <= kMaxExponentN) || std::fmod(p.n, 2.0) != 0.0) {
+    return {Status::kInvalidParameter, "n", "must be a positive even number up to 64"};
   }
   if (!(p.r > 0.0)) return {Status::kInvalidParameter, "r", "must be > 0"};
   if (p.b < 0.0) return {Status::kInvalidParameter, "b", "must be >= 0"};
@@ -44,20 +44,25 @@ double QlawGain::cosTrueAnomalyOmegaMax(double e) noexcept {
   // u = cbrt(A + s) - cbrt(s - A) is the real root of u^3 + u = 2 A (Cardano). Both
   // subtractions cancel for small e (A ~ 1/(2 e^3)): s - A = (1/27)/(s + A) exactly, and with
   // w = e u, cos f* = u - 1/e = (u^3 - 1/e^3)/(u^2 + u/e + 1/e^2) = -e (w + 1)/(w^2 + w + 1).
-  const double w = e * (std::cbrt(a + s) - std::cbrt((1.0 / 27.0) / (s + a)));
+  // cbrt((1/27)/(s + A)) = 1/(3 cbrt(s + A)): one cube root.
+  const double c = std::cbrt(a + s);
+  const double w = e * (c - 1.0 / (3.0 * c));
   return -e * (w + 1.0) / (w * w + w + 1.0);
 }
 
-Status QlawGain::rates(const Vec5& x, double g0, double mu, double b, QlawRates& out) noexcept {
+Status QlawGain::rates(const Vec5& x, double g0, double mu, double b, QlawRates& out,
+                       const orbit::ElementTrig* trig) noexcept {
   out = QlawRates{};
   const double a = x(kA), e = x(kE), inc = x(kI), omega = x(kOmega);
-  const double sinI = std::sin(inc);
+  // omega = theta - f: its cosine and sine from theirs when given.
+  const double sinI = trig != nullptr ? trig->sinI : std::sin(inc), cosI = trig != nullptr ? trig->cosI : std::cos(inc);
   if (!(a > 0.0) || !(e > 0.0) || !(e < 1.0) || !(std::abs(sinI) > 0.0) || !(g0 > 0.0) || !(mu > 0.0)) {
     return Status::kSingularElements;
   }
   const double p = a * (1.0 - e * e);
   const double h = std::sqrt(mu * p);
-  const double so = std::sin(omega), co = std::cos(omega);
+  const double so = trig != nullptr ? trig->sinTheta * trig->cosF - trig->cosTheta * trig->sinF : std::sin(omega);
+  const double co = trig != nullptr ? trig->cosTheta * trig->cosF + trig->sinTheta * trig->sinF : std::cos(omega);
   // Eq. 19.
   out.xdotMax(kA) = 2.0 * g0 * std::sqrt(a * a * a * (1.0 + e) / (mu * (1.0 - e)));
   out.xdotMax(kE) = 2.0 * g0 * std::sqrt(p / mu);
@@ -69,7 +74,7 @@ Status QlawGain::rates(const Vec5& x, double g0, double mu, double b, QlawRates&
   const double sf2 = std::max(0.0, 1.0 - cf * cf);
   const double rStar = p / (1.0 + e * cf);
   const double omegaIn = g0 / (e * h) * std::sqrt(p * p * cf * cf + (p + rStar) * (p + rStar) * sf2);
-  const double omegaOut = raanDot * std::abs(std::cos(inc));
+  const double omegaOut = raanDot * std::abs(cosI);
   out.xdotMax(kOmega) = (omegaIn + b * omegaOut) / (1.0 + b);
   // Eq. 20: only the a and e partials are kept.
   out.dXdotMaxDx(kA) = 3.0 * g0 * std::sqrt(a * (1.0 + e) / (mu * (1.0 - e)));
@@ -164,23 +169,24 @@ Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
     return Status::kNonFinite;
   }
   const QlawParams& q = params_;
-  // Distances (Eq. 11) and their derivatives.
+  // Distances (Eq. 11) and their derivatives; the angles' distance acos(cos(delta)) is the
+  // magnitude of delta wrapped to [-pi, pi], the sign of sin(delta) its sign.
+  out.error = wrappedElementErrors(in.x, in.xRef);
   Vec5 d, dd;
   for (int j = 0; j < 5; ++j) {
-    const double delta = in.x(j) - in.xRef(j);
+    const double delta = out.error(j);
     if (j == kOmega || j == kRaan) {
-      d(j) = std::acos(std::cos(delta));
-      const double s = std::sin(delta);
-      dd(j) = q.angleDerivative == AngleDistanceDerivative::kPaper ? 1.0 : (s > 0.0 ? 1.0 : (s < 0.0 ? -1.0 : 0.0));
+      d(j) = std::abs(delta);
+      dd(j) =
+          q.angleDerivative == AngleDistanceDerivative::kPaper ? 1.0 : (delta > 0.0 ? 1.0 : (delta < 0.0 ? -1.0 : 0.0));
     } else {
       d(j) = delta;
       dd(j) = 1.0;
     }
   }
-  out.error = wrappedElementErrors(in.x, in.xRef);
   QlawRates rt;
   const Status rateStatus = q.bestRates == BestCaseRates::kSrpAware ? srpRates(in.x, d, in.g0, in.mu, rt)
-                                                                    : rates(in.x, in.g0, in.mu, q.b, rt);
+                                                                    : rates(in.x, in.g0, in.mu, q.b, rt, in.trig);
   if (rateStatus != Status::kOk) return rateStatus;
 
   // Scaled distances x^_j = d_j / xdot~_j and Eq. 15's first line (docs/design.md §4 correction).
@@ -193,10 +199,13 @@ Status QlawGain::evaluate(const GainInput& in, GainOutput& out) const noexcept {
 
   // S_a (Eq. 11) and its derivative with the chain factor 1/(m a_r) (docs/design.md §4).
   const double aRef = in.xRef(kA);
+  // n is a positive even integer (configure): u^(n-1) and u^n by products, one pow for the r-th root.
   const double u = (in.x(kA) - aRef) / (q.m * aRef);
-  const double un = std::pow(u, q.n);
-  const double sa = std::pow(1.0 + un, 1.0 / q.r);
-  const double dSa = (q.n / q.r) * std::pow(1.0 + un, 1.0 / q.r - 1.0) * std::pow(u, q.n - 1.0) / (q.m * aRef);
+  double unm1 = 1.0;
+  for (int k = 1; k < static_cast<int>(q.n); ++k) unm1 *= u;
+  const double un = unm1 * u;
+  const double sa = q.r == 1.0 ? 1.0 + un : (q.r == 2.0 ? std::sqrt(1.0 + un) : std::pow(1.0 + un, 1.0 / q.r));
+  const double dSa = (q.n / q.r) * (sa / (1.0 + un)) * unm1 / (q.m * aRef);
 
   // Penalty P (Eq. 11) with the exact partials of exp(k (1 - a (1 - e) / rp_min)).
   const double rp = in.x(kA) * (1.0 - in.x(kE));

@@ -6,8 +6,16 @@
 
 namespace srpgnc::orbit {
 
-Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu, OrbitalElements& out) noexcept {
+ElementTrig elementTrig(const OrbitalElements& el) noexcept {
+  const double theta = el.omega + el.f;
+  return {std::cos(el.i),  std::sin(el.i),  std::cos(el.raan), std::sin(el.raan),
+          std::cos(theta), std::sin(theta), std::cos(el.f),    std::sin(el.f)};
+}
+
+Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu, OrbitalElements& out,
+                             ElementTrig* trig) noexcept {
   out = OrbitalElements{};
+  if (trig != nullptr) *trig = ElementTrig{};
   if (!allFinite(r) || !allFinite(v) || !std::isfinite(mu) || mu <= 0.0) return Status::kNonFinite;
   const Vec3 h = r.cross(v);
   const double hMag = h.norm();
@@ -46,6 +54,19 @@ Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu, OrbitalEle
   out.raan = wrapOnce(raan);
   out.f = wrapOnce(f);
   out.omega = circular ? 0.0 : wrapOnce(u - f);
+  if (trig != nullptr) {
+    // The arguments of the atan2 calls above, normalised (r lies in the plane of nodeHat and
+    // inPlanePerp; theta = omega + f is u up to 2 pi).
+    const double cu = r.dot(nodeHat) / rMag, su = r.dot(inPlanePerp) / rMag;
+    trig->cosI = h.z() / hMag;
+    trig->sinI = sinI;
+    trig->cosRaan = equatorial ? 1.0 : -h.y() / hxy;
+    trig->sinRaan = equatorial ? 0.0 : h.x() / hxy;
+    trig->cosTheta = cu;
+    trig->sinTheta = su;
+    trig->cosF = circular ? cu : eCosF / e;
+    trig->sinF = circular ? su : eSinF / e;
+  }
 
   const double oneMinusE2 = (1.0 - e) * (1.0 + e);
   if (std::abs(1.0 - e) < kParabolicTolerance) {

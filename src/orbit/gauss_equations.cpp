@@ -6,13 +6,11 @@ namespace srpgnc::orbit {
 
 namespace {
 
-//! B^SCH and the trigonometric values it shares with dcm_SCH_X.
-Status fillSch(const OrbitalElements& el, double mu, Mat53& B, double& ct, double& st, double& ci,
-               double& sinI) noexcept {
+//! B^SCH from the elements and their angles' cosines and sines.
+Status fillSch(const OrbitalElements& el, const ElementTrig& trig, double mu, Mat53& B) noexcept {
   B.setZero();
   const double p = el.p > 0.0 ? el.p : semiLatusRectum(el.a, el.e);
-  sinI = std::sin(el.i);
-  ci = std::cos(el.i);
+  const double sinI = trig.sinI, ci = trig.cosI;
   if (!std::isfinite(p) || !std::isfinite(el.e) || !std::isfinite(el.f) || !std::isfinite(el.omega) || !(p > 0.0) ||
       !(el.e >= kCircularEccentricity) || !(el.e < 1.0) || !(std::abs(sinI) >= kEquatorialSinInclination) ||
       !(mu > 0.0)) {
@@ -20,10 +18,7 @@ Status fillSch(const OrbitalElements& el, double mu, Mat53& B, double& ct, doubl
   }
   const double e = el.e;
   const double a = p / (1.0 - e * e);
-  const double cf = std::cos(el.f), sf = std::sin(el.f);
-  const double theta = el.omega + el.f;
-  ct = std::cos(theta);
-  st = std::sin(theta);
+  const double cf = trig.cosF, sf = trig.sinF, ct = trig.cosTheta, st = trig.sinTheta;
   const double h = std::sqrt(mu * p);
   const double r = p / (1.0 + e * cf);
 
@@ -42,19 +37,21 @@ Status fillSch(const OrbitalElements& el, double mu, Mat53& B, double& ct, doubl
 }  // namespace
 
 Status gaussMatrixSch(const OrbitalElements& el, double mu, Mat53& B_SCH) noexcept {
-  double ct = 0.0, st = 0.0, ci = 0.0, si = 0.0;
-  return fillSch(el, mu, B_SCH, ct, st, ci, si);
+  return fillSch(el, elementTrig(el), mu, B_SCH);
 }
 
 Status gaussMatrixAch(const OrbitalElements& el, double mu, Mat53& B_ACH) noexcept {
+  return gaussMatrixAch(el, elementTrig(el), mu, B_ACH);
+}
+
+Status gaussMatrixAch(const OrbitalElements& el, const ElementTrig& trig, double mu, Mat53& B_ACH) noexcept {
   Mat53 B_SCH;
-  double ct = 0.0, st = 0.0, ci = 0.0, si = 0.0;
-  const Status status = fillSch(el, mu, B_SCH, ct, st, ci, si);
+  const Status status = fillSch(el, trig, mu, B_SCH);
   if (status != Status::kOk) {
     B_ACH.setZero();
     return status;
   }
-  B_ACH = B_SCH * dcmSchFromAngles(ct, st, ci, si, std::cos(el.raan), std::sin(el.raan));
+  B_ACH = B_SCH * dcmSchFromAngles(trig.cosTheta, trig.sinTheta, trig.cosI, trig.sinI, trig.cosRaan, trig.sinRaan);
   return status;
 }
 

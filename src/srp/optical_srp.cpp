@@ -18,12 +18,15 @@ Vec3 panelNormalACH(double alpha, double beta) noexcept {
 }
 
 Mat3 panelFrameACH(double alpha, double beta) noexcept {
-  const Vec3 zP = panelNormalACH(alpha, beta);
-  const Vec3 xP = panelNormalACH(alpha + 0.5 * kPi, beta);  // dn/dalpha: unit, orthogonal to n
+  return panelFrameACH(std::cos(alpha), std::sin(alpha), std::cos(beta), std::sin(beta));
+}
+
+Mat3 panelFrameACH(double ca, double sa, double cb, double sb) noexcept {
+  // z_P = n = (-ca, sa sb, sa cb); x_P = dn/dalpha = (sa, ca sb, ca cb); y_P = z_P x x_P = (0, cb, -sb).
   Mat3 dcm_P_ACH;
-  dcm_P_ACH.row(0) = xP.transpose();
-  dcm_P_ACH.row(1) = zP.cross(xP).transpose();
-  dcm_P_ACH.row(2) = zP.transpose();
+  dcm_P_ACH << sa, ca * sb, ca * cb,  //
+      0.0, cb, -sb,                   //
+      -ca, sa * sb, sa * cb;
   return dcm_P_ACH;
 }
 
@@ -58,6 +61,15 @@ Vec3 OpticalSrp::unitAccelerationACH(double alpha, double beta) const noexcept {
   SRPGNC_ASSERT(alpha >= 0.0 && alpha <= 0.5 * kPi + 1e-12, alpha);
   const SrpForceParts f = srpForceParts(coeff_, std::cos(alpha), std::sin(alpha));  // Eq. 3
   return {f.axial, -f.lateral * std::sin(beta), -f.lateral * std::cos(beta)};
+}
+
+Vec3 OpticalSrp::unitAccelerationACH(const Vec3& n_ACH) const noexcept {
+  // Eq. 3 with cos alpha = -n_x and (sin alpha sin beta, sin alpha cos beta) = (n_y, n_z).
+  const double ca = -n_ACH.x();
+  SRPGNC_ASSERT(ca >= -1e-12, ca);
+  const double lateralPerSa = ca * (coeff_.c1 * ca + coeff_.c2);
+  return {ca * (coeff_.c1 * ca * ca + coeff_.c2 * ca + coeff_.c3), -lateralPerSa * n_ACH.y(),
+          -lateralPerSa * n_ACH.z()};
 }
 
 Vec3 OpticalSrp::accelerationACH(double alpha, double beta, double d) const noexcept {

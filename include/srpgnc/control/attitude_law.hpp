@@ -13,6 +13,8 @@ struct AttitudeCommand {
   double beta = 0.0;   //!< [rad] clock angle, in (-pi, pi]
   //! [unit of chi] J / g0 = -chi . ghat at the command (the control part of dV/dt per unit g0).
   double jPerG0 = 0.0;
+  double cosAlpha = 1.0, sinAlpha = 0.0;  //!< [-] of alpha, from the law's own terms
+  double cosBeta = 1.0, sinBeta = 0.0;    //!< [-] of beta, from the law's own terms
 };
 
 class SrpAttitudeLaw {

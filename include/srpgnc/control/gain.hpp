@@ -3,6 +3,7 @@
 //! reference and the Gauss matrix to V and the steering vector chi (paper Eqs. 7, 16).
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"
+#include "srpgnc/orbit/elements.hpp"
 
 namespace srpgnc::control {
 
@@ -12,6 +13,9 @@ struct GainInput {
   Mat53 B_ACH = Mat53::Zero();  //!< [s, s/m, s/m, s/m, s/m rows] Gauss matrix B^ACH (Eq. 5)
   double g0 = 0.0;              //!< [m/s^2] characteristic SRP acceleration sigma P(d)
   double mu = 0.0;              //!< [m^3/s^2] gravitational parameter of the body
+  //! Cosines and sines of the angles of x when the caller has them (elementsFromCartesian's),
+  //! nullptr: from std::cos and std::sin.
+  const orbit::ElementTrig* trig = nullptr;
 };
 
 struct GainOutput {

@@ -77,15 +77,26 @@ struct ControllerInput {
   ephemeris::HeliocentricState sun{};  //!< heliocentric state of the body at t
 };
 
+//! ACH -> P of the idle attitude alpha = beta = 0 (srp::panelFrameACH(0, 0)): x_P = z_ACH,
+//! y_P = y_ACH, z_P = n = -x_ACH.
+[[nodiscard]] inline Mat3 idlePanelFrameACH() noexcept {
+  Mat3 m;
+  m << 0.0, 0.0, 1.0,  //
+      0.0, 1.0, 0.0,   //
+      -1.0, 0.0, 0.0;
+  return m;
+}
+
 struct ControllerOutput {
   double alpha = 0.0;                 //!< [rad] commanded pitch
   double beta = 0.0;                  //!< [rad] commanded clock
   Vec3 n_ACH = Vec3(-1.0, 0.0, 0.0);  //!< [-] panel normal in ACH (alpha = 0: -x_ACH)
   //! [-] ACH -> panel frame P: z_P = n, x_P = dn/dalpha (unit), y_P = z_P x x_P.
-  Mat3 dcm_P_ACH = Mat3::Identity();
-  Eigen::Quaterniond quat_ACH_P = Eigen::Quaterniond::Identity();  //!< rotation matrix = dcm_ACH_P
-  Vec3 chi_ACH = Vec3::Zero();                                     //!< steering vector the command was computed from
-  double V = 0.0;                                                  //!< Lyapunov function value
+  Mat3 dcm_P_ACH = idlePanelFrameACH();
+  //! Rotation matrix = dcm_ACH_P (idle: a turn of -90 deg about y_ACH).
+  Eigen::Quaterniond quat_ACH_P = Eigen::Quaterniond(std::sqrt(0.5), 0.0, -std::sqrt(0.5), 0.0);
+  Vec3 chi_ACH = Vec3::Zero();                //!< steering vector the command was computed from
+  double V = 0.0;                             //!< Lyapunov function value
   double vDotControl = 0.0;                   //!< [V/s] control part of dV/dt at the command (0 in kEscapeGuard)
   double g0 = 0.0;                            //!< [m/s^2] sigma P(d)
   orbit::OrbitalElements elements{};          //!< osculating elements about the controller origin
@@ -150,6 +161,8 @@ class OrbitController {
 
   //! Panel frame and quaternion of an attitude (alpha, beta).
   static void attitudeFrames(double alpha, double beta, ControllerOutput& out) noexcept;
+  //! The same from a command's own cosines and sines.
+  static void attitudeFrames(const AttitudeCommand& cmd, ControllerOutput& out) noexcept;
 
  private:
   ControllerParams params_{};

@@ -33,7 +33,7 @@ struct QlawParams {
   double wp = 0.0;                                      //!< [-] penalty weight W_p (Table 3: 0)
   std::array<double, 5> w = {1.0, 1.0, 1.0, 1.0, 1.0};  //!< [-] W_1..W_5 (Table 3), >= 0
   double m = 3.0;                                       //!< [-] S_a scale (Table 3)
-  double n = 4.0;                                       //!< [-] S_a exponent (Table 3), even
+  double n = 4.0;                                       //!< [-] S_a exponent (Table 3), even, at most kMaxExponentN
   double r = 2.0;                                       //!< [-] S_a root (Table 3)
   double b = 0.01;                                      //!< [-] omega blending (Table 3)
   double rpMin = 283.0;                                 //!< [m] minimum periapsis radius r_p,min (Table 3)
@@ -53,6 +53,9 @@ struct QlawRates {
   Vec5 xdotMax = Vec5::Zero();     //!< [m/s, 1/s, rad/s, rad/s, rad/s] xdot~_i
   Vec5 dXdotMaxDx = Vec5::Zero();  //!< [per element unit] d xdot~_i / d x_i (only a and e non-zero, Eq. 20)
 };
+
+//! [-] largest S_a exponent n accepted (Table 3 uses 4).
+inline constexpr double kMaxExponentN = 64.0;
 
 class QlawGain final : public Gain {
  public:
@@ -75,7 +78,8 @@ class QlawGain final : public Gain {
 
   //! Eq. 19 and Eq. 20 for elements x with maximum acceleration g0. kSingularElements for
   //! e <= 0, e >= 1, a <= 0 or sin i = 0.
-  [[nodiscard]] static Status rates(const Vec5& x, double g0, double mu, double b, QlawRates& out) noexcept;
+  [[nodiscard]] static Status rates(const Vec5& x, double g0, double mu, double b, QlawRates& out,
+                                    const orbit::ElementTrig* trig = nullptr) noexcept;
 
   //! cos f* of the in-plane omega rate maximum (Petropoulos 2005), for e in (0, 1).
   [[nodiscard]] static double cosTrueAnomalyOmegaMax(double e) noexcept;

@@ -9,6 +9,7 @@ namespace srpgnc {
 
 //! Wrap an angle to [-pi, pi).
 [[nodiscard]] inline double wrapToPi(double angle) noexcept {
+  if (angle >= -kPi && angle < kPi) return angle;        // what remainder returns there, without its cost
   const double wrapped = std::remainder(angle, kTwoPi);  // in [-pi, pi]
   return wrapped >= kPi ? wrapped - kTwoPi : wrapped;
 }

@@ -26,11 +26,25 @@ struct OrbitalElements {
   double p = 0.0;      //!< [m] semi-latus rectum h^2/mu (always defined for r x v != 0)
 };
 
+//! Cosines and sines of the angles of a set of elements: inclination i, node raan, argument of
+//! latitude theta = omega + f and true anomaly f.
+struct ElementTrig {
+  double cosI = 1.0, sinI = 0.0;
+  double cosRaan = 1.0, sinRaan = 0.0;
+  double cosTheta = 1.0, sinTheta = 0.0;
+  double cosF = 1.0, sinF = 0.0;
+};
+
+//! The same by std::cos and std::sin of the angles.
+[[nodiscard]] ElementTrig elementTrig(const OrbitalElements& el) noexcept;
+
 //! Elements of the state (r, v) [m, m/s] relative to the origin, gravitational parameter mu
 //! [m^3/s^2]. Never produces NaN: singular cases return a status and conventional angle values
 //! (circular: omega = 0, f = argument of latitude; equatorial: raan = 0, node on +x).
 //! kNonFinite for NaN/inf input or r x v = 0 (rectilinear; every output then 0).
-[[nodiscard]] Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu, OrbitalElements& out) noexcept;
+//! With `trig`, also the cosines and sines of the angles, from the vectors (no trigonometry).
+[[nodiscard]] Status elementsFromCartesian(const Vec3& r, const Vec3& v, double mu, OrbitalElements& out,
+                                           ElementTrig* trig = nullptr) noexcept;
 
 //! Position and velocity from elements (uses p, e, i, omega, raan, f; a only through p when
 //! el.p == 0, i.e. p = a(1 - e^2)). kInvalidParameter when p <= 0, e < 0 or 1 + e cos f <= 0.

@@ -28,5 +28,8 @@ enum ElementIndex : int { kA = 0, kE = 1, kI = 2, kOmega = 3, kRaan = 4 };
 
 //! B^ACH = B^SCH dcm_SCH_ACH for elements whose angles are in ACH axes (Eq. 5).
 [[nodiscard]] Status gaussMatrixAch(const OrbitalElements& el, double mu, Mat53& B_ACH) noexcept;
+//! The same with the angles' cosines and sines given (elementsFromCartesian's `trig`).
+[[nodiscard]] Status gaussMatrixAch(const OrbitalElements& el, const ElementTrig& trig, double mu,
+                                    Mat53& B_ACH) noexcept;
 
 }  // namespace srpgnc::orbit

@@ -47,6 +47,8 @@ struct SrpForceParts {
 
 //! ACH -> P for the attitude (alpha, beta): rows x_P = dn/dalpha (unit), y_P = z_P x x_P, z_P = n.
 [[nodiscard]] Mat3 panelFrameACH(double alpha, double beta) noexcept;
+//! The same from the cosines and sines of alpha and beta (no trigonometry).
+[[nodiscard]] Mat3 panelFrameACH(double cosAlpha, double sinAlpha, double cosBeta, double sinBeta) noexcept;
 
 class OpticalSrp {
  public:
@@ -64,6 +66,8 @@ class OpticalSrp {
 
   //! [-] unit-g0 acceleration direction-and-magnitude ghat^ACH (Eq. 3 divided by g0).
   [[nodiscard]] Vec3 unitAccelerationACH(double alpha, double beta) const noexcept;
+  //! The same from the attitude's panel normal n^ACH (panelNormalACH): no trigonometry.
+  [[nodiscard]] Vec3 unitAccelerationACH(const Vec3& n_ACH) const noexcept;
 
   //! [rad] cone angle lambda between the force and +x_ACH (Eq. 4).
   [[nodiscard]] double coneAngle(double alpha) const noexcept;

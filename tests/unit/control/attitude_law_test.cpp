@@ -61,6 +61,11 @@ void bruteForceCheck(double alphaMaxDeg) {
     ASSERT_GE(cmd.alpha, 0.0);
     ASSERT_LE(cmd.alpha, law.alphaMax());
     ASSERT_NEAR(cmd.jPerG0, law.costPerG0(chi, cmd.alpha, cmd.beta), 1e-12 * chi.norm());
+    // The command's cosines and sines (carried through the Newton steps) against std::cos/sin.
+    ASSERT_NEAR(cmd.cosAlpha, std::cos(cmd.alpha), 1e-14);
+    ASSERT_NEAR(cmd.sinAlpha, std::sin(cmd.alpha), 1e-14);
+    ASSERT_NEAR(cmd.cosBeta, std::cos(cmd.beta), 1e-15);
+    ASSERT_NEAR(cmd.sinBeta, std::sin(cmd.beta), 1e-15);
     double gridMin = INFINITY;
     for (const Vec3& g : grid.ghat) gridMin = std::min(gridMin, -chi.dot(g));
     // Never worse than any grid point (up to rounding) ...

@@ -179,9 +179,7 @@ struct UpdateLog final : sim::SimObserver {
   void onControlUpdate(double t, const control::ControllerOutput& out) override {
     updates.push_back({t, out.alpha, out.beta});
   }
-  void onAttitude(double t, double alpha, double beta, bool beforeUpdate) override {
-    writer->onAttitude(t, alpha, beta, beforeUpdate);
-  }
+  void onAttitude(const sim::AttitudeKnot& knot) override { writer->onAttitude(knot); }
 };
 
 //! The panel normal in EME2000 at t [s] from the AEM's rows with the file's own LINEAR

@@ -2,6 +2,10 @@
 // accepted format (TDB only, valid calendar dates).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <ctime>
+#include <random>
+
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/io/input_error.hpp"
 
@@ -19,6 +23,30 @@ TEST(EpochParse, FormatRoundTrips) {
   for (const char* s : {"2025-01-01T00:00:00.000 TDB", "2011-01-01T00:00:00.000 TDB", "2024-02-29T23:59:59.250 TDB",
                         "1999-12-31T12:00:00.000 TDB"}) {
     EXPECT_EQ(formatEpoch(parseEpoch(s, "t")), s);
+  }
+}
+
+// Oracle: the C library's civil calendar (gmtime_r of the POSIX time 2000-01-01T12:00:00 + s, a
+// count without leap seconds, as TDB seconds are) and printf, on random epochs of +-150 years
+// to the millisecond, each moved by up to 0.45 ms (the Julian date holds 4e-5 s here), which the
+// format rounds away; every 4th epoch is a midnight, so that a move back carries into the date.
+TEST(EpochParse, FormatMatchesTheCLibraryCalendar) {
+  constexpr long long kJ2000Posix = 946728000;  // [s] 2000-01-01T12:00:00 UTC as POSIX time
+  std::mt19937_64 rng(17);
+  std::uniform_int_distribution<long long> msDraw(-150LL * 365 * 86400000, 150LL * 365 * 86400000);
+  std::uniform_real_distribution<double> jitter(-4.5e-4, 4.5e-4);  // [s]
+  for (int k = 0; k < 20000; ++k) {
+    long long ms = msDraw(rng);
+    if (k % 4 == 0) ms = (ms / 86400000) * 86400000 + 43200000;  // a midnight (J2000 is noon)
+    const srpgnc::time::Epoch e{static_cast<double>(ms) / 1000.0 + jitter(rng)};
+    const long long s = (ms >= 0 ? ms / 1000 : (ms - 999) / 1000), milli = ms - 1000 * s;
+    const std::time_t posix = static_cast<std::time_t>(kJ2000Posix + s);
+    std::tm c{};
+    ASSERT_NE(gmtime_r(&posix, &c), nullptr);
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "%04d-%02d-%02dT%02d:%02d:%02d.%03lld TDB", c.tm_year + 1900, c.tm_mon + 1,
+                  c.tm_mday, c.tm_hour, c.tm_min, c.tm_sec, milli);
+    ASSERT_EQ(formatEpoch(e), expected) << "ms " << ms;
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/orbit/elements.hpp"
+#include "srpgnc/orbit/gauss_equations.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
@@ -17,19 +18,27 @@ using namespace srpgnc::orbit;
 //! Round-trip tolerance: 1e-12 relative (a few thousand ulp through the trigonometry).
 constexpr double kRoundTripRel = 1e-12;
 
+namespace {
+//! Random elliptic elements: a in [300, 10300] m, e in [1e-4, 0.95], i in (0, pi), angles uniform.
+OrbitalElements drawElements(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  OrbitalElements el;
+  el.a = 300.0 + 1e4 * u(rng);
+  el.e = 1e-4 + 0.95 * u(rng);
+  el.i = 1e-3 + (kPi - 2e-3) * u(rng);
+  el.omega = kTwoPi * u(rng) - kPi;
+  el.raan = kTwoPi * u(rng) - kPi;
+  el.f = kTwoPi * u(rng) - kPi;
+  return el;
+}
+}  // namespace
+
 TEST(Elements, CartesianRoundTripOverRandomOrbits) {
   std::mt19937 rng(test::testSeed());
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   const double mu = 4.0;
   double worst = 0.0;
   for (int k = 0; k < 5000; ++k) {
-    OrbitalElements el;
-    el.a = 300.0 + 1e4 * u(rng);
-    el.e = 1e-4 + 0.95 * u(rng);
-    el.i = 1e-3 + (kPi - 2e-3) * u(rng);
-    el.omega = kTwoPi * u(rng) - kPi;
-    el.raan = kTwoPi * u(rng) - kPi;
-    el.f = kTwoPi * u(rng) - kPi;
+    const OrbitalElements el = drawElements(rng);
     Vec3 r, v;
     ASSERT_EQ(cartesianFromElements(el, mu, r, v), Status::kOk);
     OrbitalElements back;
@@ -125,4 +134,40 @@ TEST(Elements, CartesianFromInvalidElements) {
   el = OrbitalElements{2000.0, NAN, 1.0, 0.0, 0.0, 0.0, 0.0};
   EXPECT_EQ(cartesianFromElements(el, 4.0, r, v), Status::kNonFinite);
   EXPECT_TRUE(r.allFinite() && v.allFinite());
+}
+
+// Oracle: std::cos and std::sin of the angles elementsFromCartesian returns (elementTrig), for
+// the cosines and sines it forms from the vectors, over random orbits and the singular classes
+// (circular: theta = f = u; equatorial: raan = 0).
+TEST(Elements, TrigFromTheVectorsMatchesTheAngles) {
+  std::mt19937 rng(test::testSeed());
+  const double mu = 4.0;
+  double worst = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    OrbitalElements el = drawElements(rng);
+    if (k % 10 == 0) el.e = 0.0;  // circular
+    if (k % 10 == 1) el.i = 0.0;  // equatorial
+    Vec3 r, v;
+    ASSERT_EQ(cartesianFromElements(el, mu, r, v), Status::kOk);
+    OrbitalElements back;
+    ElementTrig trig;
+    (void)elementsFromCartesian(r, v, mu, back, &trig);
+    const ElementTrig ref = elementTrig(back);
+    const double got[] = {trig.cosI,     trig.sinI,     trig.cosRaan, trig.sinRaan,
+                          trig.cosTheta, trig.sinTheta, trig.cosF,    trig.sinF};
+    const double want[] = {ref.cosI,     ref.sinI,     ref.cosRaan, ref.sinRaan,
+                           ref.cosTheta, ref.sinTheta, ref.cosF,    ref.sinF};
+    for (int j = 0; j < 8; ++j) {
+      worst = std::max(worst, std::abs(got[j] - want[j]));
+      ASSERT_NEAR(got[j], want[j], 1e-13) << "orbit " << k << " value " << j;
+    }
+    // The Gauss matrix from either set (the controller's path and the elements' own).
+    Mat53 fromTrig, fromAngles;
+    const Status st = gaussMatrixAch(back, trig, mu, fromTrig);
+    ASSERT_EQ(st, gaussMatrixAch(back, mu, fromAngles));
+    if (st == Status::kOk) {
+      ASSERT_LE((fromTrig - fromAngles).norm(), 1e-12 * fromAngles.norm()) << "orbit " << k;
+    }
+  }
+  RecordProperty("worst_abs", std::to_string(worst));
 }

@@ -7,7 +7,6 @@
 //! piecewise-linear history, so that its LINEAR interpolation reproduces the panel normal.
 #include <string>
 
-#include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/sim/simulate.hpp"
 
@@ -31,7 +30,7 @@ class CcsdsWriter final : public sim::SimObserver {
  public:
   CcsdsWriter(const Scenario& scenario, const std::string& dir, bool oem, bool aem);
   void onSample(const sim::Sample& sample) override;
-  void onAttitude(double t, double alpha, double beta, bool beforeUpdate) override;
+  void onAttitude(const sim::AttitudeKnot& knot) override;
   void close();
 
   //! [s] how long before a control update the AEM's row of the command that ends is dated: the
@@ -42,7 +41,6 @@ class CcsdsWriter final : public sim::SimObserver {
   const Scenario& scenario_;
   std::string dir_;
   bool oem_, aem_;
-  ephemeris::HeliocentricOrbit orbit_;
   Mat3 dcmEmeN_;
   std::string oemData_, aemData_;      //!< data lines; the metadata (start and stop times) needs the last row
   double tFirst_ = 0.0, tLast_ = 0.0;  //!< [s] first and last sample (OEM)
@@ -55,7 +53,7 @@ class CcsdsWriter final : public sim::SimObserver {
   bool pending_ = false;
   double tPending_ = 0.0;
   Eigen::Vector4d qPending_ = Eigen::Vector4d::Zero();
-  [[nodiscard]] Eigen::Vector4d attitudeQuaternion(double t, double alpha, double beta) const;
+  [[nodiscard]] Eigen::Vector4d attitudeQuaternion(const sim::AttitudeKnot& knot) const;
   void aemRow(double t, const Eigen::Vector4d& q);
 };
 

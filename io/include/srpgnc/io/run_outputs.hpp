@@ -56,7 +56,8 @@ class TrajectoryCsvWriter final : public sim::SimObserver {
   std::string path_;
   std::string partial_;
   std::ofstream out_;
-  std::string line_;
+  static constexpr std::size_t kRowBlockBytes = 1 << 20;
+  std::string rows_;  //!< rows not yet written
   bool navigation_ = false;
 };
 

@@ -12,6 +12,7 @@ struct Sample {
   double t = 0.0;                     //!< [s] since the epoch
   Vec3 r_SA_ACH = Vec3::Zero();       //!< [m] about the centre
   Vec3 v_SA_ACH = Vec3::Zero();       //!< [m/s] inertial velocity, ACH axes
+  Mat3 dcm_ACH_N = Mat3::Identity();  //!< the truth's ACH axes at t (N components to ACH components)
   orbit::OrbitalElements elements{};  //!< about the controller's origin (its own signals)
   Status elementsStatus = Status::kOk;
   //! About the reference orbit's own origin r - x_offset x_ACH: what convergence is judged on.

@@ -12,6 +12,14 @@
 
 namespace srpgnc::sim {
 
+//! One knot of the flown panel attitude (SimObserver::onAttitude).
+struct AttitudeKnot {
+  double t = 0.0;                     //!< [s] since the epoch
+  double alpha = 0.0, beta = 0.0;     //!< [rad] the panel's attitude in ACH
+  Mat3 dcm_ACH_N = Mat3::Identity();  //!< the truth's ACH axes at t (N components to ACH components)
+  bool beforeUpdate = false;          //!< the last knot of a command, at the update that ends it
+};
+
 //! How a caller sees a run as it goes (CSV writer, progress bar, Python arrays, campaign
 //! statistics). Every method has an empty default.
 class SimObserver {
@@ -21,12 +29,11 @@ class SimObserver {
   virtual void onEvent(const Event& /*event*/) {}
   //! After each control update at t [s]: the controller's output (the command now held).
   virtual void onControlUpdate(double /*t*/, const control::ControllerOutput& /*output*/) {}
-  //! The flown panel attitude [rad] at t [s], as knots of a piecewise-linear history: at t = 0,
-  //! at each control update once before the new command (its flag `beforeUpdate`) and once
-  //! after it, and along a slew every kSlewKnotAngle and at its end. Linear interpolation
-  //! between consecutive knots reproduces the flown attitude (a jump at an update lies between
-  //! its two knots, which share t).
-  virtual void onAttitude(double /*t*/, double /*alpha*/, double /*beta*/, bool /*beforeUpdate*/) {}
+  //! The flown panel attitude as knots of a piecewise-linear history: at t = 0, at each control
+  //! update once before the new command (its flag `beforeUpdate`) and once after it, and along
+  //! a slew every kSlewKnotAngle and at its end. Linear interpolation between consecutive knots
+  //! reproduces the flown attitude (a jump at an update lies between its two knots, which share t).
+  virtual void onAttitude(const AttitudeKnot& /*knot*/) {}
   //! After each control tick: simulated time so far and the run length [s].
   virtual void onProgress(double /*t*/, double /*duration*/) {}
   //! Polled after each tick: true stops the run (an event kStopped; the result is incomplete).
