@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "srpgnc/io/scenario.hpp"
+#include "srpgnc/sim/dormand_prince.hpp"
 #include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/ephemeris/heliocentric_orbit.hpp"
 #include "srpgnc/frames/body_fixed_frame.hpp"
@@ -40,15 +41,9 @@ BENCHMARK(BM_S2_35day_point_mass)->Unit(benchmark::kMillisecond)->Iterations(5);
 // counter final_m is the distance of its final state from simulate()'s.
 namespace {
 using State6 = sim::State6;
-// Dormand & Prince (1980), the 5th-order weights (its last stage is the new solution: FSAL).
-constexpr double kC[7] = {0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0};
-constexpr double kA[7][6] = {{},
-                             {1.0 / 5.0},
-                             {3.0 / 40.0, 9.0 / 40.0},
-                             {44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0},
-                             {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0},
-                             {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0},
-                             {35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0}};
+// The Dormand & Prince (1980) table (its last stage is the new solution: FSAL).
+using sim::dormand_prince::kA;
+using sim::dormand_prince::kC;
 
 State6 plainLoop(const sim::SimConfig& c, long& rhsEvals) {
   sim::TruthDynamics dynamics(c);

@@ -3,6 +3,7 @@
 find_package(SUNDIALS 6.4 REQUIRED)
 srpgnc_add_layer(sim SOURCES
     src/sundials_integrator.cpp
+    src/dormand_prince.cpp
     src/sim_config.cpp
     src/events.cpp
     src/truth_dynamics.cpp

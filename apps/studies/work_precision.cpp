@@ -89,8 +89,8 @@ int main(int argc, char** argv) {
   std::fprintf(csv, "method,rtol,fixed_step_s,rhs_evals,wall_s,error_m\n");
   std::printf("\nOpen-loop replay, final position error at %.0f d:\n\n", secondsToDays(base.duration));
   std::printf("| method | rtol / step | RHS evaluations | wall [s] | error [m] |\n|---|---|---|---|---|\n");
-  const Method adaptive[] = {Method::kCvodeAdams, Method::kCvodeBdf, Method::kErkDp54, Method::kErkVerner65,
-                             Method::kErkFehlberg78};
+  const Method adaptive[] = {Method::kCvodeAdams, Method::kCvodeBdf,    Method::kDp54,
+                             Method::kErkDp54,    Method::kErkVerner65, Method::kErkFehlberg78};
   for (const Method m : adaptive) {
     for (const double rtol : {1e-8, 1e-9, 1e-10, 1e-11, 1e-12}) {
       const Run r = run(open, options(m, rtol));
@@ -119,12 +119,12 @@ int main(int argc, char** argv) {
                 (r.r - closedRef.r).norm(), r.tConv);
   }
   // 4. The control period, with the default method.
-  std::printf("\nControl period (erk_dp54, rtol 1e-10), closed loop:\n\n");
+  std::printf("\nControl period (dp54, rtol 1e-10), closed loop:\n\n");
   std::printf("| control period [s] | RHS evaluations | wall [s] | t_conv [d] |\n|---|---|---|---|\n");
   for (const double period : {60.0, 300.0, 1800.0}) {
     sim::SimConfig c = base;
     c.controlPeriod = period;
-    const Run r = run(c, options(Method::kErkDp54, 1e-10));
+    const Run r = run(c, options(Method::kDp54, 1e-10));
     std::printf("| %.0f | %ld | %.3f | %.2f |\n", period, r.rhs, r.wall, r.tConv);
   }
   return 0;

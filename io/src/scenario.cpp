@@ -454,7 +454,7 @@ void readIntegrator(YamlMap& m, sim::IntegratorOptions& o) {
     o.fixedStep = num(m, "integrator.fixed_step_s");
     if (o.method == sim::IntegratorOptions::Method::kCvodeAdams ||
         o.method == sim::IntegratorOptions::Method::kCvodeBdf) {
-      m.fail("fixed_step_s", "applies to the erk_* methods and rk4 only (CVODE chooses its own steps)");
+      m.fail("fixed_step_s", "applies to dp54, the erk_* methods and rk4 only (CVODE chooses its own steps)");
     }
   }
   o.maxSteps = readInteger(m, scenarioKey("integrator.max_steps"));

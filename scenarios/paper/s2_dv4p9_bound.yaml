@@ -41,7 +41,7 @@ controller:                     # Table 3
   element_origin: shifted
 control_period_s: 300
 integrator:
-  method: erk_dp54
+  method: dp54
   rtol: 1.0e-10
   atol_position_m: 1.0e-7
   atol_velocity_mps: 1.0e-12

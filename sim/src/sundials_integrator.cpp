@@ -1,5 +1,7 @@
 #include "srpgnc/sim/sundials_integrator.hpp"
 
+#include "srpgnc/sim/dormand_prince.hpp"
+
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -239,6 +241,9 @@ IntegratorStats SundialsIntegrator::stats() const {
 
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorOptions& options, Integrator::Rhs rhs, int nRoots,
                                            Integrator::Roots roots) {
+  if (options.method == IntegratorOptions::Method::kDp54) {
+    return std::make_unique<DormandPrince>(options, std::move(rhs), nRoots, std::move(roots));
+  }
   return std::make_unique<SundialsIntegrator>(options, std::move(rhs), nRoots, std::move(roots));
 }
 

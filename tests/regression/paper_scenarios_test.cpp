@@ -272,10 +272,13 @@ TEST(PaperScenarios, OpenLoopReplayMatchesAConvergedReference) {
   };
   const Vec3 ref = finalPosition(IntegratorOptions::Method::kErkFehlberg78, 15.0);
   const double dp54 = (finalPosition(IntegratorOptions::Method::kErkDp54, 0.0) - ref).norm();
+  const double ownDp54 = (finalPosition(IntegratorOptions::Method::kDp54, 0.0) - ref).norm();
   const double adams = (finalPosition(IntegratorOptions::Method::kCvodeAdams, 0.0) - ref).norm();
-  std::printf("S2 5 d open-loop replay against fehlberg78 at 15 s: erk_dp54 %.2e m, cvode_adams %.2e m\n", dp54, adams);
-  EXPECT_LT(dp54, 1.3e-8);  // measured 1.3e-9 m (35 d: 9e-8 m)
-  EXPECT_LT(adams, 5e-2);   // measured 5.3e-3 m: CVODE's restart error (35 d: 1.7 m)
+  std::printf("S2 5 d open-loop replay against fehlberg78 at 15 s: dp54 %.2e m, erk_dp54 %.2e m, cvode_adams %.2e m\n",
+              ownDp54, dp54, adams);
+  EXPECT_LT(dp54, 1.3e-8);     // measured 1.3e-9 m (35 d: 9e-8 m)
+  EXPECT_LT(ownDp54, 1.3e-8);  // the same pair without SUNDIALS
+  EXPECT_LT(adams, 5e-2);      // measured 5.3e-3 m: CVODE's restart error (35 d: 1.7 m)
   EXPECT_LT(dp54, 1e-3 * adams);
 }
 

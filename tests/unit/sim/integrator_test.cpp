@@ -54,6 +54,7 @@ const Case kCases[] = {
     {Method::kCvodeAdams, 0.0, 4e-5, 7e-9, 0.12},       // 4.0e-6 m, 6.8e-10, 1.2e-2 m
     {Method::kCvodeBdf, 0.0, 2e-2, 7e-7, 0.4},          // 2.2e-3 m, 7.1e-8, 3.9e-2 m
     {Method::kErkDp54, 0.0, 2e-4, 7e-9, 5e-8},          // 2.0e-5 m, 6.6e-10, 5.1e-9 m
+    {Method::kDp54, 0.0, 2e-4, 7e-9, 5e-8},             // measured below (RecordProperty)
     {Method::kErkVerner65, 0.0, 3e-4, 1.2e-8, 8e-10},   // 2.9e-5 m, 1.2e-9, 7.5e-11 m
     {Method::kErkFehlberg78, 0.0, 5e-5, 1.3e-9, 3e-9},  // 4.3e-6 m, 1.3e-10, 2.5e-10 m
     {Method::kRk4, 30.0, 7e-9, 1e-14, 5e-9},            // 6.3e-10 m, 8.7e-16, 4.7e-10 m
@@ -166,9 +167,11 @@ TEST_P(EveryMethod, FailingRightHandSideIsANamedError) {
     FAIL() << "no error";
   } catch (const NumericalError& ex) {
     const bool cvode = c.method == Method::kCvodeAdams || c.method == Method::kCvodeBdf;
-    EXPECT_NE(std::string(ex.what()).find(cvode ? "CVode failed: CV_" : "ERKStepEvolve failed: ARK_"),
-              std::string::npos)
-        << ex.what();
+    const char* expected = c.method == Method::kDp54
+                               ? "dp54: the right-hand side failed unrecoverably (a value not finite)"
+                           : cvode ? "CVode failed: CV_"
+                                   : "ERKStepEvolve failed: ARK_";
+    EXPECT_NE(std::string(ex.what()).find(expected), std::string::npos) << ex.what();
   }
 }
 
@@ -178,7 +181,7 @@ INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::ValuesIn(kCases),
                          });
 
 TEST(Integrators, TooFewStepsIsExitCode3FromTheCli) {
-  for (const std::string method : {"cvode_adams", "erk_dp54"}) {
+  for (const std::string method : {"cvode_adams", "erk_dp54", "dp54"}) {
     const auto dir = test::sourceDir() / "scenarios/paper";
     std::ifstream in(dir / "s2_stationkeeping_qlaw.yaml");
     std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -198,7 +201,7 @@ TEST(Integrators, TooFewStepsIsExitCode3FromTheCli) {
     while (fgets(buf, sizeof buf, pipe) != nullptr) output += buf;
     const int status = pclose(pipe);
     EXPECT_EQ(WEXITSTATUS(status), 3) << output;
-    EXPECT_NE(output.find("TOO_MUCH_WORK"), std::string::npos) << output;
+    EXPECT_NE(output.find(method == "dp54" ? "dp54: too much work" : "TOO_MUCH_WORK"), std::string::npos) << output;
     // Outputs are written for the data produced, with no NaN.
     std::ifstream csv(outDir / "trajectory.csv");
     std::string all((std::istreambuf_iterator<char>(csv)), {});
@@ -257,6 +260,7 @@ TEST(Integrators, EveryFixedStepPathHasItsOrder) {
   };
   const OrderCase cases[] = {{Method::kRk4, 4, 0.2},
                              {Method::kErkDp54, 5, 0.4},
+                             {Method::kDp54, 5, 0.4},
                              {Method::kErkVerner65, 6, 0.5},
                              {Method::kErkFehlberg78, 8, 0.8}};
   for (const OrderCase& c : cases) {
@@ -266,5 +270,44 @@ TEST(Integrators, EveryFixedStepPathHasItsOrder) {
                 nameOf(kIntegratorMethodNames, c.method), c.h, coarse, fine, ratio, c.order, needed);
     EXPECT_GE(ratio, needed) << nameOf(kIntegratorMethodNames, c.method);
     EXPECT_GT(fine, 1e-13) << "rounding floor reached: the ratio says nothing";
+  }
+}
+
+// dp54's root search over several functions and several crossings. Oracle: the closed form of the
+// crossing times of r = 1900 m and r = 2000 m on an ellipse (periapsis 1600 m, apoapsis 2400 m):
+// out through 1900, then 2000, back through 2000, then 1900; each return names only the function
+// that crossed, and the integration goes on from the root.
+TEST(Integrators, Dp54FindsEachCrossingInTurn) {
+  orbit::OrbitalElements el;
+  const State6 y0 = initial(el);
+  IntegratorOptions o;
+  o.method = Method::kDp54;
+  const auto integ = makeIntegrator(o, twoBody, 2, [](double, const State6& x, double* g) {
+    const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    g[0] = r - 1900.0;
+    g[1] = r - 2000.0;
+  });
+  integ->reset(0.0, y0);
+  const double p = el.a * (1.0 - el.e * el.e), nMean = std::sqrt(kMu / std::pow(el.a, 3));
+  const auto timeAt = [&](double f) {  // [s] from the initial true anomaly, f in (f0, f0 + 2 pi)
+    const auto mean = [&](double ff) {
+      return ephemeris::meanAnomalyFromEccentric(ephemeris::eccentricAnomalyFromTrue(ff, el.e), el.e);
+    };
+    double dm = mean(f) - mean(el.f);
+    if (dm < 0.0) dm += kTwoPi;
+    return dm / nMean;
+  };
+  const double f1900 = std::acos((p / 1900.0 - 1.0) / el.e), f2000 = std::acos((p / 2000.0 - 1.0) / el.e);
+  const struct {
+    double t;
+    std::size_t which;
+  } expected[] = {{timeAt(f1900), 0}, {timeAt(f2000), 1}, {timeAt(kTwoPi - f2000), 1}, {timeAt(kTwoPi - f1900), 0}};
+  double t = 0.0;
+  State6 y{};
+  for (const auto& e : expected) {
+    ASSERT_EQ(integ->advance(1e7, 1e7, t, y), Integrator::Outcome::kRoot);
+    EXPECT_NEAR(t, e.t, 1e-2);
+    EXPECT_NE(integ->rootsFound()[e.which], 0);
+    EXPECT_EQ(integ->rootsFound()[1 - e.which], 0);
   }
 }

@@ -1,7 +1,8 @@
 #pragma once
-//! The integrators of the closed loop behind one interface: CVODE (Adams, BDF) and ARKODE's
-//! explicit Runge-Kutta pairs (ERKStep), and a fixed-step RK4 for studies, each with root
-//! functions, stop times, re-initialisation at control ticks and statistics (SUNDIALS 6.4).
+//! The integrators of the closed loop behind one interface: Dormand-Prince 5(4) written here
+//! (the default), CVODE (Adams, BDF) and ARKODE's explicit Runge-Kutta pairs (ERKStep), and a
+//! fixed-step RK4 for studies, each with root functions, stop times, re-initialisation at
+//! control ticks and statistics (SUNDIALS 6.4).
 #include <array>
 #include <functional>
 #include <memory>
@@ -28,13 +29,14 @@ struct IntegratorOptions {
     kErkVerner65,    //!< ARKODE ERKStep, Verner 6(5), 8 stages
     kErkFehlberg78,  //!< ARKODE ERKStep, Fehlberg 7(8), 13 stages
     kRk4,            //!< classical 4th-order Runge-Kutta with a fixed step (studies)
+    kDp54,           //!< Dormand-Prince 5(4) written in srpgnc (sim/dormand_prince.hpp), no SUNDIALS
   };
-  Method method = Method::kErkDp54;  //!< the work-precision study's choice (docs/runner.md)
-  double rtol = 1e-10;               //!< [-] relative tolerance (adaptive methods)
-  double atolPosition = 1e-7;        //!< [m] absolute tolerance of the position components
-  double atolVelocity = 1e-12;       //!< [m/s] absolute tolerance of the velocity components
-  double fixedStep = 0.0;            //!< [s] > 0: fixed steps for the ERK methods (required by kRk4)
-  long maxSteps = 100000;            //!< maximum internal steps per advance()
+  Method method = Method::kDp54;  //!< the work-precision study's method, without SUNDIALS (docs/runner.md)
+  double rtol = 1e-10;            //!< [-] relative tolerance (adaptive methods)
+  double atolPosition = 1e-7;     //!< [m] absolute tolerance of the position components
+  double atolVelocity = 1e-12;    //!< [m/s] absolute tolerance of the velocity components
+  double fixedStep = 0.0;         //!< [s] > 0: fixed steps for dp54 and the ERK methods (required by kRk4)
+  long maxSteps = 100000;         //!< maximum internal steps per advance()
   //! [-] largest step growth factor in the first steps after a (re)start. CVODE's default, 10,
   //! overshoots after each control-update restart (in S2 every fourth step failed its error
   //! test); 3 removes those failures and 21 % of the right-hand-side evaluations.
@@ -58,8 +60,9 @@ struct IntegratorStats {
 };
 
 //! Stable names of the integration methods (YAML values and summary.json).
-inline constexpr std::array<EnumName<IntegratorOptions::Method>, 6> kIntegratorMethodNames{
-    {{IntegratorOptions::Method::kCvodeAdams, "cvode_adams"},
+inline constexpr std::array<EnumName<IntegratorOptions::Method>, 7> kIntegratorMethodNames{
+    {{IntegratorOptions::Method::kDp54, "dp54"},
+     {IntegratorOptions::Method::kCvodeAdams, "cvode_adams"},
      {IntegratorOptions::Method::kCvodeBdf, "cvode_bdf"},
      {IntegratorOptions::Method::kErkDp54, "erk_dp54"},
      {IntegratorOptions::Method::kErkVerner65, "erk_verner65"},
