@@ -92,7 +92,7 @@ double DormandPrince::startingStep(double tEnd) {
   return std::min({100.0 * h0, h1, tEnd - t_});
 }
 
-bool DormandPrince::tryStep(double h, State6& yNew, State6& fNew, double& errNorm) {
+bool DormandPrince::tryStep(double h, double tNew, State6& yNew, State6& fNew, double& errNorm) {
   std::array<State6, 7> k{};
   k[0] = f_;
   State6 ys{};
@@ -102,14 +102,15 @@ bool DormandPrince::tryStep(double h, State6& yNew, State6& fNew, double& errNor
       for (std::size_t j = 0; j < s; ++j) acc += kA[s][j] * k[j][i];
       ys[i] = y_[i] + h * acc;
     }
-    const int status = rhs_(t_ + kC[s] * h, ys, k[s]);
+    const double ts = kC[s] == 1.0 ? tNew : t_ + kC[s] * h;  // the step's end exactly (a restart's first stage)
+    const int status = rhs_(ts, ys, k[s]);
     ++stats_.rhsEvals;
     bool finite = true;
     for (double v : k[s]) finite = finite && std::isfinite(v);
     if (status < 0 || !finite) {  // a NaN derivative is unrecoverable, as for SUNDIALS
       throw NumericalError("dp54: the right-hand side failed unrecoverably (" +
                            std::string(finite ? "its status" : "a value not finite") +
-                           ") at t = " + std::to_string(t_ + kC[s] * h) + " s");
+                           ") at t = " + std::to_string(ts) + " s");
     }
     if (status > 0) return false;
   }
@@ -198,7 +199,7 @@ Integrator::Outcome DormandPrince::advance(double tout, double tstop, double& t,
     double errNorm = 0.0;
     bool rejected = false;
     for (;;) {
-      const bool ok = tryStep(h, yNew, fNew, errNorm);
+      const bool ok = tryStep(h, h >= tEnd - t_ ? tEnd : t_ + h, yNew, fNew, errNorm);
       if (ok && errNorm <= 1.0) break;
       if (ok) ++stats_.errTestFails;
       rejected = true;

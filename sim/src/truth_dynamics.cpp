@@ -78,9 +78,14 @@ void TruthDynamics::attitudeAt(double t, double& alpha, double& beta) const noex
 }
 
 void TruthDynamics::beginSegment(double t0, double t1) noexcept {
+  // A segment that starts where the last one ended takes its end state (the same evaluation).
+  if (t0 == segment_.t1) {
+    segment_.s0 = segment_.s1;
+  } else {
+    helio_.evaluate(config_->epoch.plusSeconds(t0), segment_.s0);
+  }
   segment_.t0 = t0;
   segment_.t1 = t1;
-  helio_.evaluate(config_->epoch.plusSeconds(t0), segment_.s0);
   helio_.evaluate(config_->epoch.plusSeconds(t1), segment_.s1);
 }
 
@@ -172,6 +177,26 @@ Vec3 TruthDynamics::bodyLightAccelerationN(double t, const Vec3& r_N, double alp
 Vec3 TruthDynamics::acceleration(double t, const Vec3& r_N) const noexcept {
   const TimeTerms& c = at(t);
   const TruthModel& truth = config_->truth;
+  // Gravity and tide depend on (t, r) only: at a control tick the integrator restarts where its
+  // last stage ended, and only the attitude's terms below change (one field evaluation less per
+  // segment).
+  if (!(t == lastFree_.t && r_N == lastFree_.r_N)) {
+    lastFree_.t = t;
+    lastFree_.r_N = r_N;
+    lastFree_.a_N = attitudeFreeAcceleration(c, r_N);
+  }
+  Vec3 a_N = lastFree_.a_N;
+  if (truth.srp) {
+    double alpha = 0.0, beta = 0.0;
+    attitudeAt(t, alpha, beta);  // the held command, or the slewing normal's attitude
+    a_N += sunlitFraction(t, r_N) * (c.dcm_ACH_N.transpose() * srpAccelerationACH(alpha, beta, c.sun.d));
+    a_N += bodyLightAccelerationN(t, r_N, alpha, beta);
+  }
+  return a_N;
+}
+
+Vec3 TruthDynamics::attitudeFreeAcceleration(const TimeTerms& c, const Vec3& r_N) const noexcept {
+  const TruthModel& truth = config_->truth;
   Vec3 a_N = Vec3::Zero();
   switch (truth.gravity) {
     case GravityModel::kPointMass:
@@ -192,12 +217,6 @@ Vec3 TruthDynamics::acceleration(double t, const Vec3& r_N) const noexcept {
     }
   }
   if (truth.solarTide) a_N += gravity::solarTidalAcceleration(config_->body.orbit.muSun, r_N, c.sun.r_AO_N);
-  if (truth.srp) {
-    double alpha = 0.0, beta = 0.0;
-    attitudeAt(t, alpha, beta);  // the held command, or the slewing normal's attitude
-    a_N += sunlitFraction(t, r_N) * (c.dcm_ACH_N.transpose() * srpAccelerationACH(alpha, beta, c.sun.d));
-    a_N += bodyLightAccelerationN(t, r_N, alpha, beta);
-  }
   return a_N;
 }
 

@@ -180,6 +180,36 @@ TEST(TruthDynamics, SegmentInterpolationOfTheSunChangesNothingTheDynamicsSee) {
   EXPECT_LT(worstV, 1e-4);
 }
 
+TEST(TruthDynamics, ANewHoldAtTheLastStateChangesOnlyTheAttitudeTerms) {
+  // Oracle: a fresh TruthDynamics evaluated once at (t, y) under the new command. The reused
+  // gravity and tide of the last evaluation at the same (t, y) (a restart at a control tick)
+  // must give the same derivative to the last bit; under the old command, the SRP difference.
+  SimConfig c = s2PointMass();
+  c.truth.gravity = GravityModel::kSphericalHarmonics;  // a degree-2 field by hand
+  c.truth.field.mu = 4.0;
+  c.truth.field.radius = 250.0;
+  c.truth.field.degree = 2;
+  c.truth.field.c(0, 0) = 1.0;
+  c.truth.field.c(2, 0) = -0.02;
+  c.truth.field.c(2, 2) = 0.005;
+  c.truth.field.s(2, 2) = -0.003;
+  const State6 y{1200.0, -500.0, 1500.0, 0.01, 0.03, -0.02};
+  const double t = 600.0;
+  TruthDynamics reused(c), fresh(c);
+  for (TruthDynamics* d : {&reused, &fresh}) d->beginSegment(300.0, 600.0);
+  reused.hold(0.0, 0.2, 1.1);
+  State6 before{}, after{}, direct{};
+  (void)reused.rhs(t, y, before);
+  reused.hold(t, 0.1, -0.4);
+  (void)reused.rhs(t, y, after);
+  fresh.hold(0.0, 0.1, -0.4);
+  (void)fresh.rhs(t, y, direct);
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(after[k], direct[k]) << k;
+  const Vec3 dSrp = reused.at(t).dcm_ACH_N.transpose() * (reused.srpAccelerationACH(0.1, -0.4, reused.at(t).sun.d) -
+                                                          reused.srpAccelerationACH(0.2, 1.1, reused.at(t).sun.d));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(after[3 + k] - before[3 + k], dSrp(k), 1e-20) << k;
+}
+
 TEST(TruthDynamics, SlewFollowsTheGreatCircleAtTheRateLimit) {
   // Oracle: the closed form of a slew between two panel normals n1, n2 at rate w: at t0 + dt the
   // normal is at angle w dt from n1 in the plane of n1 and n2, it reaches n2 at angle/w and stays.

@@ -42,10 +42,10 @@ class DormandPrince final : public Integrator {
   [[nodiscard]] IntegratorStats stats() const override { return stats_; }
 
  private:
-  //! One try of a step of size h from (t_, y_, f_): the new state, its derivative and the
-  //! weighted RMS norm of the error estimate; false when the right-hand side failed
-  //! recoverably (the try is repeated with a smaller step).
-  bool tryStep(double h, State6& yNew, State6& fNew, double& errNorm);
+  //! One try of a step of size h from (t_, y_, f_) to tNew (t_ + h, or the stop time exactly):
+  //! the new state, its derivative and the weighted RMS norm of the error estimate; false when
+  //! the right-hand side failed recoverably (the try is repeated with a smaller step).
+  bool tryStep(double h, double tNew, State6& yNew, State6& fNew, double& errNorm);
   [[nodiscard]] double weightedRms(const State6& v, const State6& yScale) const noexcept;
   [[nodiscard]] double startingStep(double tEnd);
   void evaluate(double t, const State6& y, State6& f);

@@ -117,6 +117,14 @@ class TruthDynamics {
     ephemeris::HeliocentricState s0{}, s1{};
   } segment_;
   [[nodiscard]] ephemeris::HeliocentricState sunAt(double t) const noexcept;
+  //! [m/s^2] body gravity and solar tide in N (no attitude dependence) at the time terms c.
+  [[nodiscard]] Vec3 attitudeFreeAcceleration(const TimeTerms& c, const Vec3& r_N) const noexcept;
+  //! The last attitude-free acceleration, reused at the same (t, r).
+  mutable struct {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    Vec3 r_N = Vec3::Zero();
+    Vec3 a_N = Vec3::Zero();
+  } lastFree_;
   mutable long insideSphere_ = 0;
 };
 
