@@ -130,7 +130,16 @@ const Mat3& TruthDynamics::panelFrame(double alpha, double beta) const noexcept 
 }
 
 Vec3 TruthDynamics::srpAccelerationACH(double alpha, double beta, double d) const noexcept {
-  if (facets_.count() == 0) return srp_.accelerationACH(alpha, beta, d);
+  if (facets_.count() == 0) {
+    // The plate's force direction per unit g0 depends on the attitude only: its trigonometry
+    // once per attitude held (OpticalSrp::accelerationACH is g0(d) times the same vector).
+    if (alpha != plate_.alpha || beta != plate_.beta) {
+      plate_.unit_ACH = srp_.unitAccelerationACH(alpha, beta);
+      plate_.alpha = alpha;
+      plate_.beta = beta;
+    }
+    return srp_.g0(d) * plate_.unit_ACH;
+  }
   return facets_.accelerationACH(panelFrame(alpha, beta), d);  // the frame of the attitude held
 }
 

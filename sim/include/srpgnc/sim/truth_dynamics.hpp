@@ -112,6 +112,11 @@ class TruthDynamics {
     Mat3 dcm_P_ACH = Mat3::Identity();
   } panel_;
   [[nodiscard]] const Mat3& panelFrame(double alpha, double beta) const noexcept;
+  //! The plate's unit-g0 SRP acceleration of the last attitude asked.
+  mutable struct {
+    double alpha = std::numeric_limits<double>::quiet_NaN(), beta = 0.0;
+    Vec3 unit_ACH = Vec3::Zero();
+  } plate_;
   struct Segment {
     double t0 = 0.0, t1 = -1.0;  //!< [s] empty until beginSegment()
     ephemeris::HeliocentricState s0{}, s1{};
