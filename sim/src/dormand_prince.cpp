@@ -14,6 +14,8 @@ using dormand_prince::kC;
 using dormand_prince::kE;
 
 constexpr double kSafety = 0.9, kGrowthMax = 10.0, kShrinkMin = 0.2;
+//! [-] errors below which the growth factor kSafety err^(-1/5) exceeds kGrowthMax: (0.09)^5.
+constexpr double kErrorForMaxGrowth = 0.09 * 0.09 * 0.09 * 0.09 * 0.09;
 constexpr double kShrinkOnFailure = 0.25;  //!< after a recoverable right-hand-side failure
 
 //! Cubic Hermite interpolant of a step [0, h] at theta in [0, 1].
@@ -214,9 +216,10 @@ Integrator::Outcome DormandPrince::advance(double tout, double tstop, double& t,
     const double tNew = last ? tEnd : t_ + h;
     // The next step: grown or shrunk from this one's error; a step shortened to end at tEnd
     // keeps the proposal it was cut from.
-    double hControl = fixed ? options_.fixedStep
-                            : h * std::clamp(errNorm > 0.0 ? kSafety * std::pow(errNorm, -0.2) : kGrowthMax, kShrinkMin,
-                                             rejected ? 1.0 : kGrowthMax);
+    double hControl =
+        fixed ? options_.fixedStep
+              : h * std::clamp(errNorm > kErrorForMaxGrowth ? kSafety * std::pow(errNorm, -0.2) : kGrowthMax,
+                               kShrinkMin, rejected ? 1.0 : kGrowthMax);
     if (last && !rejected && h < hProposed) hControl = std::max(hControl, hProposed);
     hNext_ = hControl;
     ++stats_.steps;
