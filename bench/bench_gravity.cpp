@@ -32,8 +32,9 @@ static void BM_ShAcceleration(benchmark::State& state) {
 }
 BENCHMARK(BM_ShAcceleration)->Arg(4)->Arg(8)->Arg(16);
 
-// The plain C++ kernel at the target's baseline instruction set (x86-64: SSE2), skipping the
-// AVX2 dispatch: what the portable build (SRPGNC_PORTABLE) and a target without AVX2 run.
+// The kernel on Eigen's packets at the target's baseline instruction set (x86-64: SSE2),
+// skipping the AVX2 dispatch: what the portable build (SRPGNC_PORTABLE) and a target without
+// AVX2 run.
 static void BM_ShAccelerationBaselineKernel(benchmark::State& state) {
   const gravity::ShGravity<16> g = bennuField(16);
   Vec3 r(1200.0, -800.0, 1500.0), a;

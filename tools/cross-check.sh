@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The flight core as a flight computer would build it: plain C++20 (SRPGNC_PORTABLE: no GCC
-# vectors, no x86 CPU detection), cross compiled for aarch64 with Debian's
+# The flight core as a flight computer would build it: plain C++20 (SRPGNC_PORTABLE: no AVX2
+# dispatch, no x86 CPU detection), cross compiled for aarch64 with Debian's
 # g++-aarch64-linux-gnu, its unit tests run under qemu-user. Core and ground tools only (Eigen,
 # GoogleTest from Debian's sources); CI runs it after the test command (.ci/run).
 # usage: bash tools/cross-check.sh

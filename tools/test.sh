@@ -5,7 +5,7 @@
 #   2. build-check/  AddressSanitizer and UndefinedBehaviorSanitizer, asserts kept (tests at -O0,
 #                    the libraries and the executable at -O1, the flight core and the ground
 #                    tools in unity batches), the flight core in its portable
-#                    form (SRPGNC_PORTABLE: plain C++20, no GCC vectors, no AVX2 dispatch)
+#                    form (SRPGNC_PORTABLE: plain C++20, no AVX2 dispatch)
 #                    (any sanitizer report fails the test that caused it): everything memory
 #                    errors can affect (unit tests, fuzzing, the golden run, the campaign and
 #                    CLI process tests), not the packaging checks, the 35-day physics

@@ -10,18 +10,19 @@
 #include <complex>
 #include <cstring>
 
+#include <Eigen/Core>
+
 #include "srpgnc/core/capacity.hpp"
 #include "srpgnc/core/status.hpp"
 #include "srpgnc/core/types.hpp"
 
-// Unless SRPGNC_PORTABLE is defined (a CMake option of the core, docs/conventions.md), GCC and
-// Clang run the kernel's dot products on generic vectors, and on x86-64 the AVX2 + FMA build of
-// the kernel is chosen at run time where the CPU has it. The portable build is plain C++20.
-#if !defined(SRPGNC_PORTABLE) && (defined(__GNUC__) || defined(__clang__))
-#define SRPGNC_SH_VECTOR_LANES 1
-#if defined(__x86_64__)
+// The kernel's dot products run on Eigen's packets (SSE2 or NEON at a target's baseline, AVX
+// where the build enables it): portable C++20 on every compiler. Unless SRPGNC_PORTABLE is
+// defined (a CMake option of the core, docs/conventions.md), on x86-64 with GCC or Clang
+// configure() chooses a copy of the kernel built for AVX2 + FMA when the CPU has them
+// (src/gravity/sh_gravity_avx2.cpp: the CPU test and the 4-wide lanes live there).
+#if !defined(SRPGNC_PORTABLE) && (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
 #define SRPGNC_SH_AVX2_DISPATCH 1
-#endif
 #endif
 
 namespace srpgnc::gravity {
@@ -53,6 +54,21 @@ struct ShCoefficients {
   return std::sqrt((m == 0 ? 1.0 : 2.0) * (2.0 * n + 1.0) * ratio);
 }
 
+//! Partial sums in one dot product of the degree-16 kernel.
+inline constexpr int kShLanes = 4;
+
+//! kShLanes partial sums of a dot product on Eigen's packets: the same sums in the same order on
+//! every path (src/gravity/sh_gravity_avx2.cpp has the AVX2 copy's lanes, with this interface).
+struct ShLanes {
+  using Pack = Eigen::Array<double, kShLanes, 1>;
+  Pack l = Pack::Zero();
+  [[gnu::always_inline]] void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
+    using In = Eigen::Map<const Pack>;  // unaligned loads
+    l += In(cv) * In(v) + In(cw) * In(w);
+  }
+  [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
+};
+
 template <int N = kMaxGravityDegree>
 class ShGravity {
  public:
@@ -62,11 +78,14 @@ class ShGravity {
   //! [m/s^2] acceleration at r [m], both in ACAF. kInsideReferenceSphere when |r| < R (the
   //! series may diverge there; the value is still returned), kNonFinite for r = 0 or NaN.
   [[nodiscard]] Status acceleration(const Vec3& r, Vec3& a) const noexcept;
-  //! The acceleration kernel, plain C++20: inlined into acceleration() (the target's baseline
-  //! instruction set) and, on x86-64 unless SRPGNC_PORTABLE is defined, into
-  //! shAccelerationAvx2() (compiled for AVX2 + FMA, chosen at configure() when the CPU has them).
+  //! The acceleration kernel on the lanes L (ShLanes, or another type with its interface):
+  //! inlined into acceleration() (the target's baseline instruction set) and, on x86-64 unless
+  //! SRPGNC_PORTABLE is defined, into shAccelerationAvx2() (compiled for AVX2 + FMA, chosen at
+  //! configure() when the CPU has them).
+  template <class L = ShLanes>
   [[gnu::always_inline]] static inline Status kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept;
   //! The same for degree == N, with every row's length known at compile time.
+  template <class L = ShLanes>
   [[gnu::always_inline]] static inline Status kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noexcept;
   //! [m^2/s^2] potential with the sign of point_mass.hpp (U = -mu/r + ...; a = -grad U).
   [[nodiscard]] Status potential(const Vec3& r, double& u) const noexcept;
@@ -92,40 +111,18 @@ class ShGravity {
   // Acceleration kernel: the coefficient of V_kj and W_kj (row k = n + 1 of the harmonics) in
   // each acceleration component, combined at configure() from the three terms of Montenbruck &
   // Gill (2000) Eq. 3.33 that use that harmonic; rows padded to kLanes with zeros.
-  static constexpr int kLanes = 4;
-  //! kLanes partial sums of a dot product: the same sums in the same order on every path.
-  struct Lanes {
-#if defined(SRPGNC_SH_VECTOR_LANES)
-    // GCC/Clang generic vectors (any architecture: two SSE2 or NEON registers, one AVX2
-    // register in shAccelerationAvx2), which GCC 12 does not reach from plain code (2-3x
-    // slower measured in bench_gravity).
-    using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
-    Pack l = {};
-    [[gnu::always_inline]] void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
-      Pack a, b, c, d;  // loads through memcpy: no aliasing question, no alignment assumed
-      std::memcpy(&a, cv, sizeof a);
-      std::memcpy(&b, v, sizeof b);
-      std::memcpy(&c, cw, sizeof c);
-      std::memcpy(&d, w, sizeof d);
-      l += a * b + c * d;
-    }
-    [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
-#else
-    // Plain C++20 (SRPGNC_PORTABLE, or a compiler without GCC vectors).
-    double l[kLanes] = {};
-    void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
-      for (int i = 0; i < kLanes; ++i) l[i] += cv[i] * v[i] + cw[i] * w[i];
-    }
-    [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
-#endif
-  };
+  static constexpr int kLanes = kShLanes;
+  template <class L>
   struct Sums {
-    Lanes x, y, z;
+    L x, y, z;
   };
+  template <class L>
   [[gnu::always_inline]] static inline void row(const ShGravity& g, int k, const double* v1, const double* w1,
                                                 const double* v2, const double* w2, double* vk, double* wk, double x0,
-                                                double y0, double z0, double rho2, Sums& sums) noexcept;
-  [[gnu::always_inline]] static inline Status finish(const ShGravity& g, const Sums& sums, double r2, Vec3& a) noexcept;
+                                                double y0, double z0, double rho2, Sums<L>& sums) noexcept;
+  template <class L>
+  [[gnu::always_inline]] static inline Status finish(const ShGravity& g, const Sums<L>& sums, double r2,
+                                                     Vec3& a) noexcept;
   static constexpr int kRowStride = ((N + 2 + kLanes - 1) / kLanes) * kLanes;  // j = 0..N+1, padded
   using RowTable = std::array<double, static_cast<std::size_t>((N + 2) * kRowStride)>;
   [[nodiscard]] static constexpr std::size_t ridx(int k, int j) noexcept {
@@ -146,6 +143,8 @@ class ShGravity {
 #if defined(SRPGNC_SH_AVX2_DISPATCH)
 //! ShGravity<kMaxGravityDegree>::kernel compiled for AVX2 + FMA (src/gravity/sh_gravity_avx2.cpp).
 [[nodiscard]] Status shAccelerationAvx2(const ShGravity<kMaxGravityDegree>& g, const Vec3& r, Vec3& a) noexcept;
+//! True when the CPU runs shAccelerationAvx2 (AVX2 and FMA).
+[[nodiscard]] bool shAvx2Available() noexcept;
 #endif
 
 // ---------------------------------------------------------------------------------------------
@@ -220,10 +219,7 @@ ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
   radius_ = k.radius;
   degree_ = k.degree;
 #if defined(SRPGNC_SH_AVX2_DISPATCH)
-  if constexpr (N == kMaxGravityDegree) {
-    __builtin_cpu_init();
-    useAvx2_ = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  }
+  if constexpr (N == kMaxGravityDegree) useAvx2_ = shAvx2Available();
 #endif
   return {};
 }
@@ -277,6 +273,7 @@ Status ShGravity<N>::acceleration(const Vec3& r, Vec3& a) const noexcept {
 }
 
 template <int N>
+template <class L>
 Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept {
   // Rows k = 1..degree + 1 of the harmonics (V + i W, Cunningham's recursion as buildRow) are
   // built in three rotating buffers, and each is consumed right away by six dot products with
@@ -298,7 +295,7 @@ Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept
   double* vk = bufV[2];  // row k
   double* wk = bufW[2];
   v1[0] = radius / std::sqrt(r2);  // row 0
-  Sums sums;
+  Sums<L> sums;
   for (int k = 1; k <= g.degree_ + 1; ++k) {
     row(g, k, v1, w1, v2, w2, vk, wk, x0, y0, z0, rho2, sums);
     double* tv = v2;  // rotate: k - 2 <- k - 1 <- k <- (old k - 2)
@@ -314,11 +311,12 @@ Status ShGravity<N>::kernel(const ShGravity& g, const Vec3& r, Vec3& a) noexcept
 }
 
 template <int N>
+template <class L>
 [[gnu::always_inline]] inline void ShGravity<N>::row(const ShGravity& g, int k, const double* __restrict v1,
                                                      const double* __restrict w1, const double* __restrict v2,
                                                      const double* __restrict w2, double* __restrict vk,
                                                      double* __restrict wk, double x0, double y0, double z0,
-                                                     double rho2, Sums& sums) noexcept {
+                                                     double rho2, Sums<L>& sums) noexcept {
   // Row k of V + i W (Cunningham's recursion, as buildRow), zero-padded to whole lanes, then
   // its six dot products with the combined coefficient rows.
   const double f = 2.0 * k - 1.0;
@@ -349,7 +347,8 @@ template <int N>
 }
 
 template <int N>
-[[gnu::always_inline]] inline Status ShGravity<N>::finish(const ShGravity& g, const Sums& sums, double r2,
+template <class L>
+[[gnu::always_inline]] inline Status ShGravity<N>::finish(const ShGravity& g, const Sums<L>& sums, double r2,
                                                           Vec3& a) noexcept {
   const double scale = g.mu_ / (g.radius_ * g.radius_);
   a = Vec3(scale * sums.x.total(), scale * sums.y.total(), scale * sums.z.total());
@@ -357,6 +356,7 @@ template <int N>
 }
 
 template <int N>
+template <class L>
 Status ShGravity<N>::kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noexcept {
   a.setZero();
   if (g.degree_ < 0) return Status::kNotConfigured;
@@ -371,7 +371,7 @@ Status ShGravity<N>::kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noex
   alignas(32) double V[N + 3][kRowStride], W[N + 3][kRowStride];
   V[1][0] = radius / std::sqrt(r2);  // row 0
   W[1][0] = 0.0;
-  Sums sums;
+  Sums<L> sums;
   // k = Ks + 1 a constant in each call: the loops unroll and vectorise.
   [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
     (row(g, Ks + 1, V[Ks + 1], W[Ks + 1], V[Ks], W[Ks], V[Ks + 2], W[Ks + 2], x0, y0, z0, rho2, sums), ...);

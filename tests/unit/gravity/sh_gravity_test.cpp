@@ -208,9 +208,7 @@ TEST(ShGravity, EveryKernelPathMatchesTheIndependentEvaluator) {
       check(g.acceleration(r, a), a, "dispatch");
       if (degree == 16) check(ShGravity<16>::kernelFull(g, r, a), a, "compile-time degree");
 #if defined(SRPGNC_SH_AVX2_DISPATCH)
-      __builtin_cpu_init();
-      if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-        check(shAccelerationAvx2(g, r, a), a, "avx2");
+      if (shAvx2Available()) check(shAccelerationAvx2(g, r, a), a, "avx2");
 #endif
     }
   }
