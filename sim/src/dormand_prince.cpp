@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace srpgnc::sim {
 
@@ -95,33 +96,39 @@ double DormandPrince::startingStep(double tEnd) {
 }
 
 bool DormandPrince::tryStep(double h, double tNew, State6& yNew, State6& fNew, double& errNorm) {
-  std::array<State6, 7> k{};
+  std::array<State6, 7> k;
   k[0] = f_;
-  State6 ys{};
-  for (std::size_t s = 1; s < 7; ++s) {
+  State6 ys;
+  // Stage S with its number of terms known at compile time (the sums unroll and vectorise).
+  const auto stage = [&]<std::size_t S>() {
     for (std::size_t i = 0; i < 6; ++i) {
-      double acc = 0.0;
-      for (std::size_t j = 0; j < s; ++j) acc += kA[s][j] * k[j][i];
+      double acc = kA[S][0] * k[0][i];
+      for (std::size_t j = 1; j < S; ++j) acc += kA[S][j] * k[j][i];
       ys[i] = y_[i] + h * acc;
     }
-    const double ts = kC[s] == 1.0 ? tNew : t_ + kC[s] * h;  // the step's end exactly (a restart's first stage)
-    const int status = rhs_(ts, ys, k[s]);
+    const double ts = kC[S] == 1.0 ? tNew : t_ + kC[S] * h;  // the step's end exactly (a restart's first stage)
+    const int status = rhs_(ts, ys, k[S]);
     ++stats_.rhsEvals;
     bool finite = true;
-    for (double v : k[s]) finite = finite && std::isfinite(v);
+    for (double v : k[S]) finite = finite && std::isfinite(v);
     if (status < 0 || !finite) {  // a NaN derivative is unrecoverable, as for SUNDIALS
       throw NumericalError("dp54: the right-hand side failed unrecoverably (" +
                            std::string(finite ? "its status" : "a value not finite") +
                            ") at t = " + std::to_string(ts) + " s");
     }
-    if (status > 0) return false;
+    return status == 0;
+  };
+  const bool ok = [&]<std::size_t... S>(std::index_sequence<S...>) {
+    return (stage.template operator()<S + 1>() && ...);
   }
+  (std::make_index_sequence<6>{});
+  if (!ok) return false;
   yNew = ys;  // the last stage's argument is the 5th-order solution (FSAL)
   fNew = k[6];
-  State6 err{};
+  State6 err;
   for (std::size_t i = 0; i < 6; ++i) {
-    double acc = 0.0;
-    for (std::size_t j = 0; j < 7; ++j) acc += kE[j] * k[j][i];
+    double acc = kE[0] * k[0][i];
+    for (std::size_t j = 2; j < 7; ++j) acc += kE[j] * k[j][i];  // kE[1] = 0
     err[i] = h * acc;
   }
   errNorm = options_.fixedStep > 0.0 ? 0.0 : weightedRms(err, y_);
