@@ -6,6 +6,8 @@
 // build (SRPGNC_PORTABLE).
 #include "srpgnc/gravity/sh_gravity.hpp"
 
+#include <cstring>
+
 #if defined(SRPGNC_SH_AVX2_DISPATCH)
 namespace srpgnc::gravity {
 

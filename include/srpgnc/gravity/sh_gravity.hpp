@@ -8,7 +8,6 @@
 #include <utility>
 #include <cmath>
 #include <complex>
-#include <cstring>
 
 #include <Eigen/Core>
 
