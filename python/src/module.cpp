@@ -604,11 +604,12 @@ class PyNavigation {
       if (!r.contains("range_m") || !r.contains("sigma_m"))
         throw py::value_error("ranges: a dict with range_m (M,) and sigma_m");
       const Array v = py::cast<Array>(r["range_m"]);
+      const double sigma = py::cast<double>(r["sigma_m"]);
       for (py::ssize_t k = 0; k < v.size(); ++k) {
         nav::Measurement m;
         m.kind = nav::MeasurementKind::kRange;
         m.range = v.data()[k];
-        m.sigma = py::cast<double>(r["sigma_m"]);
+        m.sigma = sigma;
         ms.push_back(m);
       }
     }
@@ -618,11 +619,12 @@ class PyNavigation {
         throw py::value_error("positions: a dict with r_N (K, 3) and sigma_m");
       const Array v = py::cast<Array>(p["r_N"]);
       const std::size_t n = rowsOf(v, 3, "positions['r_N']");
+      const double sigma = py::cast<double>(p["sigma_m"]);
       for (std::size_t k = 0; k < n; ++k) {
         nav::Measurement m;
         m.kind = nav::MeasurementKind::kPosition;
         m.value = Vec3(v.data()[3 * k], v.data()[3 * k + 1], v.data()[3 * k + 2]);
-        m.sigma = py::cast<double>(p["sigma_m"]);
+        m.sigma = sigma;
         ms.push_back(m);
       }
     }

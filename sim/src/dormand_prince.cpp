@@ -45,15 +45,22 @@ DormandPrince::DormandPrince(const IntegratorOptions& options, Rhs rhs, int nRoo
   }
 }
 
-void DormandPrince::evaluate(double t, const State6& y, State6& f) {
+int DormandPrince::callRhs(double t, const State6& y, State6& f) {
   const int status = rhs_(t, y, f);
   ++stats_.rhsEvals;
   bool finite = true;
   for (double v : f) finite = finite && std::isfinite(v);
-  if (status != 0 || !finite) {
-    throw NumericalError("dp54: the right-hand side failed (" +
+  if (status < 0 || !finite) {  // a NaN derivative is unrecoverable, as for SUNDIALS
+    throw NumericalError("dp54: the right-hand side failed unrecoverably (" +
                          std::string(finite ? "its status" : "a value not finite") + ") at t = " + std::to_string(t) +
                          " s");
+  }
+  return status;
+}
+
+void DormandPrince::evaluate(double t, const State6& y, State6& f) {
+  if (callRhs(t, y, f) != 0) {
+    throw NumericalError("dp54: the right-hand side failed (its status) at t = " + std::to_string(t) + " s");
   }
 }
 
@@ -107,16 +114,7 @@ bool DormandPrince::tryStep(double h, double tNew, State6& yNew, State6& fNew, d
       ys[i] = y_[i] + h * acc;
     }
     const double ts = kC[S] == 1.0 ? tNew : t_ + kC[S] * h;  // the step's end exactly (a restart's first stage)
-    const int status = rhs_(ts, ys, k[S]);
-    ++stats_.rhsEvals;
-    bool finite = true;
-    for (double v : k[S]) finite = finite && std::isfinite(v);
-    if (status < 0 || !finite) {  // a NaN derivative is unrecoverable, as for SUNDIALS
-      throw NumericalError("dp54: the right-hand side failed unrecoverably (" +
-                           std::string(finite ? "its status" : "a value not finite") +
-                           ") at t = " + std::to_string(ts) + " s");
-    }
-    return status == 0;
+    return callRhs(ts, ys, k[S]) == 0;
   };
   const bool ok = [&]<std::size_t... S>(std::index_sequence<S...>) {
     return (stage.template operator()<S + 1>() && ...);
@@ -207,8 +205,12 @@ Integrator::Outcome DormandPrince::advance(double tout, double tstop, double& t,
     State6 yNew{}, fNew{};
     double errNorm = 0.0;
     bool rejected = false;
+    bool last = false;
+    double tNew = 0.0;
     for (;;) {
-      const bool ok = tryStep(h, h >= tEnd - t_ ? tEnd : t_ + h, yNew, fNew, errNorm);
+      last = h >= tEnd - t_;
+      tNew = last ? tEnd : t_ + h;
+      const bool ok = tryStep(h, tNew, yNew, fNew, errNorm);
       if (ok && errNorm <= 1.0) break;
       if (ok) ++stats_.errTestFails;
       rejected = true;
@@ -219,8 +221,6 @@ Integrator::Outcome DormandPrince::advance(double tout, double tstop, double& t,
             " at t = " + std::to_string(t_) + " s with the step at " + std::to_string(h) + " s");
       }
     }
-    const bool last = h >= tEnd - t_;
-    const double tNew = last ? tEnd : t_ + h;
     // The next step: grown or shrunk from this one's error; a step shortened to end at tEnd
     // keeps the proposal it was cut from.
     double hControl =

@@ -67,9 +67,8 @@ Vec3 OpticalSrp::unitAccelerationACH(const Vec3& n_ACH) const noexcept {
   // Eq. 3 with cos alpha = -n_x and (sin alpha sin beta, sin alpha cos beta) = (n_y, n_z).
   const double ca = -n_ACH.x();
   SRPGNC_ASSERT(ca >= -1e-12, ca);
-  const double lateralPerSa = ca * (coeff_.c1 * ca + coeff_.c2);
-  return {ca * (coeff_.c1 * ca * ca + coeff_.c2 * ca + coeff_.c3), -lateralPerSa * n_ACH.y(),
-          -lateralPerSa * n_ACH.z()};
+  const SrpForceParts f = srpForceParts(coeff_, ca, 1.0);  // the lateral part per unit sin alpha
+  return {f.axial, -f.lateral * n_ACH.y(), -f.lateral * n_ACH.z()};
 }
 
 Vec3 OpticalSrp::accelerationACH(double alpha, double beta, double d) const noexcept {

@@ -48,6 +48,10 @@ class DormandPrince final : public Integrator {
   bool tryStep(double h, double tNew, State6& yNew, State6& fNew, double& errNorm);
   [[nodiscard]] double weightedRms(const State6& v, const State6& yScale) const noexcept;
   [[nodiscard]] double startingStep(double tEnd);
+  //! f(t, y) counted; NumericalError for a failure it cannot recover from (status < 0 or a
+  //! value not finite); the status otherwise (> 0: recoverable).
+  int callRhs(double t, const State6& y, State6& f);
+  //! f(t, y) where no smaller step can retry: any failure is a NumericalError.
   void evaluate(double t, const State6& y, State6& f);
   //! The earliest root in (t_, t1] of the functions that change sign between g_ and g1, on the
   //! interpolant from (y_, f_) to (y1, f1); fills rootsFound_, the root's time and state and
