@@ -21,7 +21,10 @@ find_package(MPI COMPONENTS CXX)
 option(SRPGNC_MPI "Run campaigns under mpirun" ${MPI_CXX_FOUND})
 if(SRPGNC_MPI)
   target_link_libraries(srpgnc_cli PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(srpgnc_cli PRIVATE SRPGNC_HAVE_MPI)
+  # The C API only: without the deprecated C++ bindings' header, and with --as-needed, the
+  # executable does not load libmpi_cxx (each shared library costs every run's start).
+  target_compile_definitions(srpgnc_cli PRIVATE SRPGNC_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_options(srpgnc_cli PRIVATE $<$<PLATFORM_ID:Linux>:LINKER:--as-needed>)
 endif()
 
 # Studies behind the numbers in docs/ (run by hand; not part of ctest, nor of `all`):

@@ -14,6 +14,7 @@ srpgnc_add_layer(io SOURCES
     src/scenario_keys.cpp
     src/scenario.cpp
     src/run_outputs.cpp
+    src/run_writer.cpp
     src/campaign.cpp
     src/campaign_runner.cpp
     src/ccsds.cpp)

@@ -10,9 +10,9 @@
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "srpgnc/core/units.hpp"
-#include "srpgnc/io/ccsds.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/io/run_writer.hpp"
 
 namespace srpgnc::app {
 
@@ -24,20 +24,12 @@ namespace {
 volatile std::sig_atomic_t gStopSignal = 0;
 extern "C" void onStopSignal(int signal) { gStopSignal = signal; }
 
-//! The CSV writer, the CCSDS files when asked for, and a progress bar on a TTY.
+//! The run's files (written on their own thread) and a progress bar on a TTY.
 class RunObserver final : public sim::SimObserver {
  public:
-  RunObserver(const io::Scenario& sc, const std::string& outDir, bool bar)
-      : csv_(outDir + "/trajectory.csv", sc.config.navigation.enabled), bar_(bar) {
-    if (sc.writeOem || sc.writeAem) ccsds_ = std::make_unique<io::CcsdsWriter>(sc, outDir, sc.writeOem, sc.writeAem);
-  }
-  void onSample(const sim::Sample& s) override {
-    csv_.onSample(s);
-    if (ccsds_) ccsds_->onSample(s);
-  }
-  void onAttitude(const sim::AttitudeKnot& knot) override {
-    if (ccsds_) ccsds_->onAttitude(knot);
-  }
+  RunObserver(const io::Scenario& sc, const std::string& outDir, bool bar) : files_(sc, outDir), bar_(bar) {}
+  void onSample(const sim::Sample& s) override { files_.onSample(s); }
+  void onAttitude(const sim::AttitudeKnot& knot) override { files_.onAttitude(knot); }
   void onProgress(double t, double duration) override {
     if (!bar_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -50,14 +42,10 @@ class RunObserver final : public sim::SimObserver {
                  "##############################", days, total, elapsed, days / std::max(elapsed, 1e-9));
   }
   bool stopRequested() override { return gStopSignal != 0; }
-  void close() {
-    csv_.close();
-    if (ccsds_) ccsds_->close();
-  }
+  void close() { files_.close(); }
 
  private:
-  io::TrajectoryCsvWriter csv_;
-  std::unique_ptr<io::CcsdsWriter> ccsds_;
+  io::RunWriter files_;
   bool bar_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point lastDraw_ = start_;

@@ -170,7 +170,7 @@ void CcsdsWriter::close() {
     t += "REF_FRAME = EME2000\nTIME_SYSTEM = TDB\nSTART_TIME = " + start + "\nSTOP_TIME = " + stop + "\n";
     t += "INTERPOLATION = HERMITE\nINTERPOLATION_DEGREE = 5\nMETA_STOP\n\n";
     t += frameNote + "COMMENT epoch (TDB), position X Y Z [km], velocity X_DOT Y_DOT Z_DOT [km/s]\n";
-    writeFileAtomically(dir_ + "/trajectory.oem", t + oemData_);
+    writeFileAtomically(dir_ + "/trajectory.oem", {t, oemData_});
   }
   if (aem_) {
     const std::string start = ccsdsTime(epoch0.plusSeconds(tAemFirst_)),
@@ -190,7 +190,7 @@ void CcsdsWriter::close() {
          "COMMENT at most 1 deg apart; linear interpolation between rows reproduces the panel normal\n"
          "COMMENT epoch (TDB), Q1 Q2 Q3 QC: scalar last, the sign continuous from row to row; the attitude\n"
          "COMMENT matrix (QC^2 - |q|^2) I + 2 q q^T - 2 QC [q x] maps EME2000 components to SC_BODY_1 components\n";
-    writeFileAtomically(dir_ + "/attitude.aem", t + aemData_ + "DATA_STOP\n");
+    writeFileAtomically(dir_ + "/attitude.aem", {t, aemData_, "DATA_STOP\n"});
   }
 }
 

@@ -136,6 +136,28 @@ TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, bool navigatio
   out_ << "\n";
 }
 
+namespace {
+//! The OutputError of a failed write to PATH.partial, once the partial file is removed.
+[[noreturn]] void failedWrite(const std::string& partial, const std::string& path) {
+  const int err = errno;
+  std::remove(partial.c_str());
+  throw OutputError(path + ": write failed (" +
+                    (err != 0 ? std::string(std::strerror(err)) : "disk full or file too large?") + ")");
+}
+
+//! Flush and close a PATH.partial stream and rename it to PATH; on a failed write the partial
+//! file is removed. The one way an output file becomes visible.
+void closeAndRename(std::ofstream& out, const std::string& partial, const std::string& path) {
+  out.flush();
+  const bool flushed = static_cast<bool>(out);
+  out.close();
+  if (!flushed || !out) failedWrite(partial, path);
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    throw OutputError(path + ": cannot rename " + partial + " (" + std::strerror(errno) + ")");
+  }
+}
+}  // namespace
+
 void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   char buf[64];
   for (const TrajectoryColumn& c : kTrajectoryColumns) {
@@ -153,31 +175,14 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
     rows_ += text[k];
     rows_.push_back(k + 1 < text.size() ? ',' : '\n');
   }
-  // The rows go to the file in blocks of about 1 MiB (one write each, not one per row).
+  // The rows go to the file in blocks of about 1 MiB (one write each, not one per row); a
+  // failed write (a full disk) stops the run there, not at its end.
   if (rows_.size() >= kRowBlockBytes) {
     out_ << rows_;
     rows_.clear();
+    if (!out_) failedWrite(partial_, path_);
   }
 }
-
-namespace {
-//! Flush and close a PATH.partial stream and rename it to PATH; on a failed write the partial
-//! file is removed. The one way an output file becomes visible.
-void closeAndRename(std::ofstream& out, const std::string& partial, const std::string& path) {
-  out.flush();
-  const bool flushed = static_cast<bool>(out);
-  out.close();
-  if (!flushed || !out) {
-    std::remove(partial.c_str());
-    const int err = errno;
-    throw OutputError(path + ": write failed (" +
-                      (err != 0 ? std::string(std::strerror(err)) : "disk full or file too large?") + ")");
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    throw OutputError(path + ": cannot rename " + partial + " (" + std::strerror(errno) + ")");
-  }
-}
-}  // namespace
 
 void TrajectoryCsvWriter::close() {
   out_ << rows_;
@@ -185,7 +190,9 @@ void TrajectoryCsvWriter::close() {
   closeAndRename(out_, partial_, path_);
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
+void writeFileAtomically(const std::string& path, const std::string& text) { writeFileAtomically(path, {text}); }
+
+void writeFileAtomically(const std::string& path, std::initializer_list<std::string_view> pieces) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     if (S_ISDIR(st.st_mode)) throw OutputError(path + ": is a directory");
@@ -193,16 +200,18 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     // rename would replace the device node with a file.
     const int fd = ::open(path.c_str(), O_WRONLY);
     if (fd < 0) throw OutputError(path + ": cannot write file (" + std::strerror(errno) + ")");
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        const int err = errno;
-        ::close(fd);
-        throw OutputError(path + ": write failed (" + std::strerror(err) + ")");
+    for (const std::string_view text : pieces) {
+      std::size_t done = 0;
+      while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+          const int err = errno;
+          ::close(fd);
+          throw OutputError(path + ": write failed (" + std::strerror(err) + ")");
+        }
+        done += static_cast<std::size_t>(n);
       }
-      done += static_cast<std::size_t>(n);
     }
     if (::close(fd) != 0) throw OutputError(path + ": write failed (" + std::strerror(errno) + ")");
     return;
@@ -210,7 +219,7 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string partial = path + ".partial";
   std::ofstream out(partial, std::ios::binary | std::ios::trunc);
   if (!out) throw OutputError(partial + ": cannot write file (" + std::strerror(errno) + ")");
-  out << text;
+  for (const std::string_view text : pieces) out.write(text.data(), static_cast<std::streamsize>(text.size()));
   closeAndRename(out, partial, path);
 }
 

@@ -3,6 +3,7 @@
 //! (columns documented in scenarios/README.md), and summary.json.
 #include <array>
 #include <fstream>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
@@ -48,6 +49,8 @@ class TrajectoryCsvWriter final : public sim::SimObserver {
   //! Opens PATH.partial and writes the header; OutputError when it cannot be written. With
   //! `navigation` the filter's error columns are written too.
   explicit TrajectoryCsvWriter(const std::string& path, bool navigation = false);
+  //! Rows go to the file in blocks of about 1 MiB: OutputError (the partial file removed) when
+  //! a block cannot be written.
   void onSample(const sim::Sample& sample) override;
   //! Flush, close and rename; OutputError when any write failed (the partial file is removed).
   void close();
@@ -68,5 +71,7 @@ void writeSummaryJson(const std::string& path, const Scenario& scenario, const s
 
 //! Write `text` to `path` through PATH.partial and a rename; OutputError naming the path.
 void writeFileAtomically(const std::string& path, const std::string& text);
+//! The same for the concatenation of `pieces` (a header and a large body, without joining them).
+void writeFileAtomically(const std::string& path, std::initializer_list<std::string_view> pieces);
 
 }  // namespace srpgnc::io

@@ -1,0 +1,141 @@
+// The run's files written on their own thread (io::RunWriter). Oracle: the same writers called
+// in turn on the loop's thread (TrajectoryCsvWriter, CcsdsWriter), fed by the same run; and a
+// write that fails on the writing thread (a full disk: /dev/full) reported to the caller.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "srpgnc/core/units.hpp"
+#include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/run_writer.hpp"
+#include "test_support.hpp"
+
+using namespace srpgnc;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("srpgnc_run_writer_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+//! The file's text without its CREATION_DATE line (the wall-clock time it was written).
+std::string textWithoutCreationDate(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("CREATION_DATE", 0) != 0) out << line << '\n';
+  return out.str();
+}
+
+//! Every callback to both observers, in turn.
+class Both final : public sim::SimObserver {
+ public:
+  Both(sim::SimObserver& a, sim::SimObserver& b) : a_(a), b_(b) {}
+  void onSample(const sim::Sample& s) override {
+    a_.onSample(s);
+    b_.onSample(s);
+    ++samples;
+  }
+  void onAttitude(const sim::AttitudeKnot& k) override {
+    a_.onAttitude(k);
+    b_.onAttitude(k);
+    ++knots;
+  }
+  long samples = 0, knots = 0;
+
+ private:
+  sim::SimObserver& a_;
+  sim::SimObserver& b_;
+};
+
+//! The loop's thread writing trajectory.csv and the CCSDS files itself.
+class InTurn final : public sim::SimObserver {
+ public:
+  InTurn(const io::Scenario& sc, const fs::path& dir)
+      : csv_((dir / "trajectory.csv").string(), sc.config.navigation.enabled), ccsds_(sc, dir.string(), true, true) {}
+  void onSample(const sim::Sample& s) override {
+    csv_.onSample(s);
+    ccsds_.onSample(s);
+  }
+  void onAttitude(const sim::AttitudeKnot& k) override { ccsds_.onAttitude(k); }
+  void close() {
+    csv_.close();
+    ccsds_.close();
+  }
+
+ private:
+  io::TrajectoryCsvWriter csv_;
+  io::CcsdsWriter ccsds_;
+};
+
+}  // namespace
+
+TEST(RunWriter, FilesAreThoseOfTheWritersCalledInTurn) {
+  io::Scenario sc = io::loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
+  ASSERT_TRUE(sc.writeOem && sc.writeAem) << "S2 asks for both CCSDS files";
+  sc.config.duration = daysToSeconds(3.0);
+  sc.config.keepSamples = false;
+  const fs::path threaded = freshDir("threaded"), inTurn = freshDir("in_turn");
+  io::RunWriter writer(sc, threaded.string());
+  InTurn direct(sc, inTurn);
+  Both both(writer, direct);
+  const sim::SimResult result = sim::simulate(sc.config, both);
+  writer.close();
+  direct.close();
+  ASSERT_TRUE(result.complete);
+  // Several hand-overs of 256 items, and a last batch that is not full.
+  EXPECT_GT(both.samples + both.knots, 4 * 256) << both.samples << " samples, " << both.knots << " knots";
+  for (const char* name : {"trajectory.csv", "trajectory.oem", "attitude.aem"}) {
+    const std::string a = textWithoutCreationDate(threaded / name), b = textWithoutCreationDate(inTurn / name);
+    EXPECT_GT(a.size(), 10000u) << name;
+    EXPECT_EQ(a, b) << name;
+    EXPECT_FALSE(fs::exists(threaded / (std::string(name) + ".partial"))) << name;
+  }
+}
+
+TEST(RunWriter, AFailedWriteOnTheWritingThreadStopsTheRun) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
+  io::Scenario sc = io::loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
+  sc.config.keepSamples = false;
+  const fs::path dir = freshDir("full");
+  // trajectory.csv.partial is the full device: its first 1 MiB block (about 11 days of S2's
+  // rows) fails with ENOSPC on the writing thread.
+  fs::create_symlink("/dev/full", dir / "trajectory.csv.partial");
+  io::RunWriter writer(sc, dir.string());
+  long samples = 0;
+  class Counting final : public sim::SimObserver {
+   public:
+    Counting(io::RunWriter& w, long& n) : w_(w), n_(n) {}
+    void onSample(const sim::Sample& s) override {
+      ++n_;
+      w_.onSample(s);
+    }
+    void onAttitude(const sim::AttitudeKnot& k) override { w_.onAttitude(k); }
+
+   private:
+    io::RunWriter& w_;
+    long& n_;
+  } counting(writer, samples);
+  try {
+    (void)sim::simulate(sc.config, counting);
+    writer.close();
+    FAIL() << "a write to /dev/full succeeded";
+  } catch (const io::OutputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find((dir / "trajectory.csv").string() + ": write failed (No space left on device)"),
+        std::string::npos)
+        << e.what();
+  }
+  // Stopped within a few batches of the failed block, long before the run's 5,041 samples.
+  EXPECT_LT(samples, 2500) << "the run went on after the failed write";
+  EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
+  EXPECT_FALSE(fs::exists(dir / "trajectory.csv.partial")) << "the partial file (here the link) is removed";
+}
