@@ -157,6 +157,11 @@ SimResult simulate(const SimConfig& config, SimObserver& observer) {
   ZeroOrderHold hold(config, dynamics);
   const EventFunctions events(config.events, config.body.mu);
   SampleRecorder recorder(config, hold, dynamics, observer, res);
+  if (config.keepSamples && config.outputCadence > 0.0 && config.duration > 0.0) {
+    // One allocation for the rows on the cadence (and a few at events): no copies as it grows.
+    constexpr double kMaxReserved = 1e7;  // rows: a bound on the guess, not on the run
+    res.samples.reserve(static_cast<std::size_t>(std::min(config.duration / config.outputCadence + 8.0, kMaxReserved)));
+  }
   const Integrator::Rhs rhs = [&dynamics](double t, const State6& y, State6& dy) { return dynamics.rhs(t, y, dy); };
   // The roots: the events that end the run, then the shadow's boundaries (kinks of the force,
   // where the integration restarts).
