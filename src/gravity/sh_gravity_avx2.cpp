@@ -16,15 +16,45 @@ namespace {
 struct Avx2Lanes {
   using Pack = double __attribute__((vector_size(kShLanes * sizeof(double))));
   Pack l = {};
+  //! One lane group of a harmonic row (ShLanes::group).
+  [[gnu::always_inline]] static void group(const double* ra, const double* rb, double z0, double rho2, const double* v1,
+                                           const double* w1, const double* v2, const double* w2, const double* unit,
+                                           double sv, double sw, double* vk, double* wk) noexcept {
+    Pack a, b, pv1, pw1, pv2, pw2;
+    load(a, ra);
+    load(b, rb);
+    load(pv1, v1);
+    load(pw1, w1);
+    load(pv2, v2);
+    load(pw2, w2);
+    const Pack fa = a * z0, fb = b * rho2;
+    Pack vv = fa * pv1 - fb * pv2, ww = fa * pw1 - fb * pw2;
+    if (unit != nullptr) {
+      Pack u;
+      load(u, unit);
+      vv += u * sv;
+      ww += u * sw;
+    }
+    std::memcpy(vk, &vv, sizeof vv);
+    std::memcpy(wk, &ww, sizeof ww);
+  }
+  [[gnu::always_inline]] static void zero(double* p) noexcept {
+    const Pack z = {};
+    std::memcpy(p, &z, sizeof z);
+  }
   [[gnu::always_inline]] void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
-    Pack a, b, c, d;  // loads through memcpy: no aliasing question, no alignment assumed
-    std::memcpy(&a, cv, sizeof a);
-    std::memcpy(&b, v, sizeof b);
-    std::memcpy(&c, cw, sizeof c);
-    std::memcpy(&d, w, sizeof d);
+    Pack a, b, c, d;
+    load(a, cv);
+    load(b, v);
+    load(c, cw);
+    load(d, w);
     l += a * b + c * d;
   }
   [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
+
+ private:
+  //! Through memcpy: no aliasing question, no alignment assumed.
+  [[gnu::always_inline]] static void load(Pack& v, const double* p) noexcept { std::memcpy(&v, p, sizeof v); }
 };
 }  // namespace
 

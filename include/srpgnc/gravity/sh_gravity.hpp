@@ -60,9 +60,28 @@ inline constexpr int kShLanes = 4;
 //! every path (src/gravity/sh_gravity_avx2.cpp has the AVX2 copy's lanes, with this interface).
 struct ShLanes {
   using Pack = Eigen::Array<double, kShLanes, 1>;
+  using In = Eigen::Map<const Pack>;  // unaligned loads
   Pack l = Pack::Zero();
+  //! One lane group of a harmonic row: vk = (ra z0) v1 - (rb rho2) v2, the same for w, plus
+  //! the sectoral (sv, sw) on the unit lane when `unit` is given; stored whole.
+  [[gnu::always_inline]] static void group(const double* ra, const double* rb, double z0, double rho2, const double* v1,
+                                           const double* w1, const double* v2, const double* w2, const double* unit,
+                                           double sv, double sw, double* vk, double* wk) noexcept {
+    const Pack fa = In(ra) * z0, fb = In(rb) * rho2;
+    Pack vv = fa * In(v1) - fb * In(v2), ww = fa * In(w1) - fb * In(w2);
+    if (unit != nullptr) {
+      vv += In(unit) * sv;
+      ww += In(unit) * sw;
+    }
+    Eigen::Map<Pack> outV(vk), outW(wk);
+    outV = vv;
+    outW = ww;
+  }
+  [[gnu::always_inline]] static void zero(double* p) noexcept {
+    Eigen::Map<Pack> out(p);
+    out.setZero();
+  }
   [[gnu::always_inline]] void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
-    using In = Eigen::Map<const Pack>;  // unaligned loads
     l += In(cv) * In(v) + In(cw) * In(w);
   }
   [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
@@ -128,6 +147,11 @@ class ShGravity {
     return static_cast<std::size_t>(k) * static_cast<std::size_t>(kRowStride) + static_cast<std::size_t>(j);
   }
   alignas(32) RowTable xv_{}, xw_{}, yv_{}, yw_{}, zv_{}, zw_{};
+  //! Cunningham's recursion of row k on whole lanes: recA, recB for j <= k - 2, (2k - 1, 0) at
+  //! j = k - 1 (the first sub-diagonal: row k - 2 is zero there), zeros beyond.
+  alignas(32) RowTable rowA_{}, rowB_{};
+  //! Row k's sectoral harmonic (j = k) enters its last lane group as this unit lane (k mod kLanes).
+  alignas(32) std::array<double, kShLanes * kShLanes> unitLane_{};
 
   Table c_{};     //!< unnormalized C_nm
   Table s_{};     //!< unnormalized S_nm
@@ -177,6 +201,17 @@ ParamStatus ShGravity<N>::configure(const ShCoefficients<N>& k) noexcept {
       recB_[idx(n, m)] = (n + m - 1.0) / (n - m);
     }
   }
+  rowA_.fill(0.0);
+  rowB_.fill(0.0);
+  for (int kk = 1; kk <= N + 1; ++kk) {
+    for (int j = 0; j <= kk - 2; ++j) {
+      rowA_[ridx(kk, j)] = recA_[idx(kk, j)];
+      rowB_[ridx(kk, j)] = recB_[idx(kk, j)];
+    }
+    rowA_[ridx(kk, kk - 1)] = 2.0 * kk - 1.0;
+  }
+  unitLane_.fill(0.0);
+  for (int lane = 0; lane < kShLanes; ++lane) unitLane_[static_cast<std::size_t>(lane) * (kShLanes + 1)] = 1.0;
   // Combined kernel coefficients: harmonic (k, j) enters degree n = k - 1 through the orders
   // m = j - 1 (the d/dx + i d/dy ladder), m = j + 1 (the d/dx - i d/dy ladder, factor
   // L = (n - m + 2)(n - m + 1)) and m = j (d/dz, factor n - m + 1).
@@ -316,32 +351,35 @@ template <class L>
                                                      const double* __restrict w2, double* __restrict vk,
                                                      double* __restrict wk, double x0, double y0, double z0,
                                                      double rho2, Sums<L>& sums) noexcept {
-  // Row k of V + i W (Cunningham's recursion, as buildRow), zero-padded to whole lanes, then
-  // its six dot products with the combined coefficient rows.
+  // Row k of V + i W (Cunningham's recursion, as buildRow) one lane group at a time, each group
+  // consumed from registers by the six dot products with the combined coefficient rows and
+  // stored whole for the next two rows (no scalar store under a vector load). Rows k - 1 and
+  // k - 2 are zero past their ends, so the recursion gives j = k - 1 and the zero padding; the
+  // sectoral j = k is added to the last group as a unit lane.
+  const int groups = (k + kLanes) / kLanes;  // j = 0..k
   const double f = 2.0 * k - 1.0;
-  const double* __restrict ra = &g.recA_[idx(k, 0)];
-  const double* __restrict rb = &g.recB_[idx(k, 0)];
-  for (int j = 0; j <= k - 2; ++j) {
-    const double fa = ra[j] * z0, fb = rb[j] * rho2;
-    vk[j] = fa * v1[j] - fb * v2[j];
-    wk[j] = fa * w1[j] - fb * w2[j];
-  }
-  vk[k - 1] = f * z0 * v1[k - 1];
-  wk[k - 1] = f * z0 * w1[k - 1];
-  vk[k] = f * (x0 * v1[k - 1] - y0 * w1[k - 1]);
-  wk[k] = f * (x0 * w1[k - 1] + y0 * v1[k - 1]);
-  const int end = ((k + kLanes) / kLanes) * kLanes;  // j = 0..k rounded up to whole lanes
-  for (int j = k + 1; j < end; ++j) vk[j] = wk[j] = 0.0;
+  const double sv = f * (x0 * v1[k - 1] - y0 * w1[k - 1]), sw = f * (x0 * w1[k - 1] + y0 * v1[k - 1]);
+  const double* __restrict ra = &g.rowA_[ridx(k, 0)];
+  const double* __restrict rb = &g.rowB_[ridx(k, 0)];
   const double* __restrict xv = &g.xv_[ridx(k, 0)];
   const double* __restrict xw = &g.xw_[ridx(k, 0)];
   const double* __restrict yv = &g.yv_[ridx(k, 0)];
   const double* __restrict yw = &g.yw_[ridx(k, 0)];
   const double* __restrict zv = &g.zv_[ridx(k, 0)];
   const double* __restrict zw = &g.zw_[ridx(k, 0)];
-  for (int j = 0; j < end; j += kLanes) {
+  const double* unit = &g.unitLane_[static_cast<std::size_t>(k % kLanes) * kLanes];
+  for (int q = 0; q < groups; ++q) {
+    const int j = q * kLanes;
+    L::group(ra + j, rb + j, z0, rho2, v1 + j, w1 + j, v2 + j, w2 + j, q == groups - 1 ? unit : nullptr, sv, sw, vk + j,
+             wk + j);
     sums.x.add(xv + j, vk + j, xw + j, wk + j);
     sums.y.add(yv + j, vk + j, yw + j, wk + j);
     sums.z.add(zv + j, vk + j, zw + j, wk + j);
+  }
+  // Row k + 1 reads one group further (when k + 1 is a multiple of kLanes): zeros there.
+  if (groups * kLanes < kRowStride) {
+    L::zero(vk + groups * kLanes);
+    L::zero(wk + groups * kLanes);
   }
 }
 
@@ -365,11 +403,11 @@ Status ShGravity<N>::kernelFull(const ShGravity& g, const Vec3& r, Vec3& a) noex
   const double rho = radius / r2;
   const double x0 = r.x() * rho, y0 = r.y() * rho, z0 = r.z() * rho;
   const double rho2 = radius * rho;
-  // Rows 0..N + 1 at index k + 1 (index 0 is never read); not zero-filled: each row writes all
+  // Rows 0..N + 1 at index k + 1 (index 0: row -1, zero); not zero-filled: each row writes all
   // it is read at, its padding included.
   alignas(32) double V[N + 3][kRowStride], W[N + 3][kRowStride];
-  V[1][0] = radius / std::sqrt(r2);  // row 0
-  W[1][0] = 0.0;
+  for (int j = 0; j < kLanes; ++j) V[0][j] = W[0][j] = V[1][j] = W[1][j] = 0.0;  // rows -1 and 0 (one group is read)
+  V[1][0] = radius / std::sqrt(r2);                                              // row 0
   Sums<L> sums;
   // k = Ks + 1 a constant in each call: the loops unroll and vectorise.
   [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
