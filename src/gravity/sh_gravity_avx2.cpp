@@ -19,7 +19,7 @@ struct Avx2Lanes {
   //! One lane group of a harmonic row (ShLanes::group).
   [[gnu::always_inline]] static void group(const double* ra, const double* rb, double z0, double rho2, const double* v1,
                                            const double* w1, const double* v2, const double* w2, const double* unit,
-                                           double sv, double sw, double* vk, double* wk) noexcept {
+                                           double sv, double sw, double* vk, double* wk, Pack& vv, Pack& ww) noexcept {
     Pack a, b, pv1, pw1, pv2, pw2;
     load(a, ra);
     load(b, rb);
@@ -28,7 +28,8 @@ struct Avx2Lanes {
     load(pv2, v2);
     load(pw2, w2);
     const Pack fa = a * z0, fb = b * rho2;
-    Pack vv = fa * pv1 - fb * pv2, ww = fa * pw1 - fb * pw2;
+    vv = fa * pv1 - fb * pv2;
+    ww = fa * pw1 - fb * pw2;
     if (unit != nullptr) {
       Pack u;
       load(u, unit);
@@ -42,13 +43,11 @@ struct Avx2Lanes {
     const Pack z = {};
     std::memcpy(p, &z, sizeof z);
   }
-  [[gnu::always_inline]] void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
-    Pack a, b, c, d;
+  [[gnu::always_inline]] void add(const double* cv, const Pack& v, const double* cw, const Pack& w) noexcept {
+    Pack a, c;
     load(a, cv);
-    load(b, v);
     load(c, cw);
-    load(d, w);
-    l += a * b + c * d;
+    l += a * v + c * w;
   }
   [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
 

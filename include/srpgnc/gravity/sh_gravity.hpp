@@ -66,9 +66,10 @@ struct ShLanes {
   //! the sectoral (sv, sw) on the unit lane when `unit` is given; stored whole.
   [[gnu::always_inline]] static void group(const double* ra, const double* rb, double z0, double rho2, const double* v1,
                                            const double* w1, const double* v2, const double* w2, const double* unit,
-                                           double sv, double sw, double* vk, double* wk) noexcept {
+                                           double sv, double sw, double* vk, double* wk, Pack& vv, Pack& ww) noexcept {
     const Pack fa = In(ra) * z0, fb = In(rb) * rho2;
-    Pack vv = fa * In(v1) - fb * In(v2), ww = fa * In(w1) - fb * In(w2);
+    vv = fa * In(v1) - fb * In(v2);
+    ww = fa * In(w1) - fb * In(w2);
     if (unit != nullptr) {
       vv += In(unit) * sv;
       ww += In(unit) * sw;
@@ -81,8 +82,8 @@ struct ShLanes {
     Eigen::Map<Pack> out(p);
     out.setZero();
   }
-  [[gnu::always_inline]] void add(const double* cv, const double* v, const double* cw, const double* w) noexcept {
-    l += In(cv) * In(v) + In(cw) * In(w);
+  [[gnu::always_inline]] void add(const double* cv, const Pack& v, const double* cw, const Pack& w) noexcept {
+    l += In(cv) * v + In(cw) * w;
   }
   [[nodiscard]] double total() const noexcept { return (l[0] + l[1]) + (l[2] + l[3]); }
 };
@@ -370,11 +371,12 @@ template <class L>
   const double* unit = &g.unitLane_[static_cast<std::size_t>(k % kLanes) * kLanes];
   for (int q = 0; q < groups; ++q) {
     const int j = q * kLanes;
+    typename L::Pack vv, ww;  // the group, also stored for the next two rows
     L::group(ra + j, rb + j, z0, rho2, v1 + j, w1 + j, v2 + j, w2 + j, q == groups - 1 ? unit : nullptr, sv, sw, vk + j,
-             wk + j);
-    sums.x.add(xv + j, vk + j, xw + j, wk + j);
-    sums.y.add(yv + j, vk + j, yw + j, wk + j);
-    sums.z.add(zv + j, vk + j, zw + j, wk + j);
+             wk + j, vv, ww);
+    sums.x.add(xv + j, vv, xw + j, ww);
+    sums.y.add(yv + j, vv, yw + j, ww);
+    sums.z.add(zv + j, vv, zw + j, ww);
   }
   // Row k + 1 reads one group further (when k + 1 is a multiple of kLanes): zeros there.
   if (groups * kLanes < kRowStride) {
