@@ -4,6 +4,7 @@
 #include "srpgnc/gravity/point_mass.hpp"
 #include "srpgnc/gravity/solar_tide.hpp"
 #include "srpgnc/core/constants.hpp"
+#include "srpgnc/core/math.hpp"
 #include "srpgnc/srp/shadow.hpp"
 
 #include <algorithm>
@@ -87,6 +88,11 @@ void TruthDynamics::beginSegment(double t0, double t1) noexcept {
   segment_.t0 = t0;
   segment_.t1 = t1;
   helio_.evaluate(config_->epoch.plusSeconds(t1), segment_.s1);
+  if (config_->truth.gravity != GravityModel::kPointMass) {
+    const double w0 = spin_.spinAngle(config_->epoch.plusSeconds(t0));
+    segment_.cosW0 = std::cos(w0);
+    segment_.sinW0 = std::sin(w0);
+  }
 }
 
 ephemeris::HeliocentricState TruthDynamics::sunAt(double t) const noexcept {
@@ -114,7 +120,19 @@ const TimeTerms& TruthDynamics::at(double t) const noexcept {
     const time::Epoch epoch = config_->epoch.plusSeconds(t);
     cache_.sun = sunAt(t);
     cache_.dcm_ACH_N = frames::AchFrame::fromHeliocentricState(cache_.sun).dcm_ACH_N;
-    if (config_->truth.gravity != GravityModel::kPointMass) cache_.dcm_ACAF_N = spin_.dcm_ACAF_N(epoch);
+    if (config_->truth.gravity != GravityModel::kPointMass) {
+      // Inside a segment, W = W0 + rate (t - t0) by the angle sum, with the series of the small
+      // turn (not sincos of W itself, reduced from its value since the reference epoch).
+      const double dw = spin_.spinRate() * (t - segment_.t0);
+      if (t >= segment_.t0 && t <= segment_.t1 && std::abs(dw) <= kSinCosSeriesMax) {
+        double s = 0.0, c = 1.0;
+        sinCosSeries(dw, s, c);
+        cache_.dcm_ACAF_N =
+            spin_.dcm_ACAF_N(segment_.cosW0 * c - segment_.sinW0 * s, segment_.sinW0 * c + segment_.cosW0 * s);
+      } else {
+        cache_.dcm_ACAF_N = spin_.dcm_ACAF_N(epoch);
+      }
+    }
     cache_.t = t;
   }
   return cache_;

@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "srpgnc/core/math.hpp"
+
 namespace srpgnc::control {
 
 namespace {
 //! Newton iterations on F(alpha) = 0 from Eq. 9's alpha0 (the paper stops after the first).
 constexpr int kNewtonIterations = 6;
 constexpr double kNewtonTolerance = 1e-13;  //!< [rad]
-//! [rad] Newton steps below this turn (cos alpha, sin alpha) by the series of the step's cosine
-//! and sine (terms beyond the last below 1e-20 there).
-constexpr double kSeriesStep = 0.1;
 }  // namespace
 
 ParamStatus SrpAttitudeLaw::configure(const srp::OpticalCoefficients& coefficients, double alphaMax) noexcept {
@@ -72,7 +71,7 @@ Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexce
     const double k = kx / kl;
     // Newton on alpha with (cos alpha, sin alpha) carried along: from alpha0 = atan(x) they are
     // (1, x) / sqrt(1 + x^2), and each step turns them by -step (sin and cos of the step by
-    // their series when it is below kSeriesStep).
+    // their series when it is below kSinCosSeriesMax).
     const double x0 = 0.25 * (-3.0 * k + std::sqrt(8.0 + 9.0 * k * k));  // tan alpha0 (Eq. 9)
     double alpha = std::atan(x0);
     const double norm0 = 1.0 / std::sqrt(1.0 + x0 * x0);
@@ -92,16 +91,9 @@ Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexce
       alpha -= step;
       valid = std::isfinite(alpha) && alpha > -0.5 * kPi && alpha < kPi;
       if (!valid) break;
-      if (std::abs(step) < kSeriesStep) {
-        const double s2 = step * step;
-        // Taylor series to the 10th (cos) and 11th (sin) power, Horner with the inverse factorials.
-        const double cd =
-            1.0 + s2 * (-1.0 / 2.0 +
-                        s2 * (1.0 / 24.0 + s2 * (-1.0 / 720.0 + s2 * (1.0 / 40320.0 + s2 * (-1.0 / 3628800.0)))));
-        const double sd =
-            step *
-            (1.0 + s2 * (-1.0 / 6.0 +
-                         s2 * (1.0 / 120.0 + s2 * (-1.0 / 5040.0 + s2 * (1.0 / 362880.0 + s2 * (-1.0 / 39916800.0))))));
+      if (std::abs(step) <= kSinCosSeriesMax) {
+        double sd = 0.0, cd = 1.0;
+        sinCosSeries(step, sd, cd);
         const double c = ca * cd + sa * sd, s = sa * cd - ca * sd;  // alpha - step
         ca = c;
         sa = s;

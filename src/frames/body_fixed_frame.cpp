@@ -33,9 +33,23 @@ ParamStatus BodyFixedFrame::configure(const BodyRotationParams& p) noexcept {
   return {};
 }
 
-Mat3 BodyFixedFrame::dcm_ACAF_N(time::Epoch t) const noexcept {
+double BodyFixedFrame::spinAngle(time::Epoch t) const noexcept {
   const double w = params_.primeMeridianAngle + params_.spinRate * time::secondsBetween(params_.referenceEpoch, t);
-  return rot3(std::remainder(w, kTwoPi)) * dcm_POLE_N_;
+  return std::remainder(w, kTwoPi);
+}
+
+Mat3 BodyFixedFrame::dcm_ACAF_N(time::Epoch t) const noexcept {
+  const double w = spinAngle(t);
+  return dcm_ACAF_N(std::cos(w), std::sin(w));
+}
+
+Mat3 BodyFixedFrame::dcm_ACAF_N(double cosW, double sinW) const noexcept {
+  // R3(W) = [c s 0; -s c 0; 0 0 1] times the pole frame, row by row (rotations.hpp's rot3).
+  Mat3 m;
+  m.row(0) = cosW * dcm_POLE_N_.row(0) + sinW * dcm_POLE_N_.row(1);
+  m.row(1) = cosW * dcm_POLE_N_.row(1) - sinW * dcm_POLE_N_.row(0);
+  m.row(2) = dcm_POLE_N_.row(2);
+  return m;
 }
 
 }  // namespace srpgnc::frames

@@ -36,6 +36,12 @@ class BodyFixedFrame {
 
   //! [-] N -> ACAF at epoch t.
   [[nodiscard]] Mat3 dcm_ACAF_N(time::Epoch t) const noexcept;
+  //! [rad] the spin angle W at epoch t, reduced to [-pi, pi].
+  [[nodiscard]] double spinAngle(time::Epoch t) const noexcept;
+  //! [-] N -> ACAF for the spin angle of cosine cosW and sine sinW: R3(W) times the pole frame.
+  [[nodiscard]] Mat3 dcm_ACAF_N(double cosW, double sinW) const noexcept;
+  //! [rad/s] the constant spin rate.
+  [[nodiscard]] double spinRate() const noexcept { return params_.spinRate; }
   //! [rad/s] angular velocity of ACAF relative to N, in N axes (constant).
   [[nodiscard]] Vec3 omega_ACAF_N_N() const noexcept { return params_.spinRate * pole_N_; }
   //! [-] unit pole vector in N.

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "srpgnc/control/orbit_controller.hpp"
+#include "srpgnc/core/math.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/sim/simulate.hpp"
 #include "srpgnc/sim/truth_dynamics.hpp"
@@ -22,6 +23,7 @@
 #include "srpgnc/gravity/solar_tide.hpp"
 #include "srpgnc/srp/optical_srp.hpp"
 #include "srpgnc/frames/ach_frame.hpp"
+#include "srpgnc/frames/body_fixed_frame.hpp"
 #include "srpgnc/io/scenario.hpp"
 #include "bennu_fixture.hpp"
 #include "test_support.hpp"
@@ -208,6 +210,42 @@ TEST(TruthDynamics, ANewHoldAtTheLastStateChangesOnlyTheAttitudeTerms) {
   const Vec3 dSrp = reused.at(t).dcm_ACH_N.transpose() * (reused.srpAccelerationACH(0.1, -0.4, reused.at(t).sun.d) -
                                                           reused.srpAccelerationACH(0.2, 1.1, reused.at(t).sun.d));
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(after[3 + k] - before[3 + k], dSrp(k), 1e-20) << k;
+}
+
+TEST(TruthDynamics, BodyAxesInsideASegmentAreThoseOfTheSpinAngle) {
+  // Oracle: frames::BodyFixedFrame at the spin angle W0 + rate (t - t0), its sine and cosine
+  // from libm, W0 the angle at the segment's start. Inside a segment the truth turns the axes
+  // of its start by the series of the small turn (core/math.hpp): the same matrix to rounding,
+  // at the stages of a 300 s step and of a step of nearly 0.5 rad of spin (Bennu's 4.3 h: 1,217 s).
+  // The axes from W itself (reduced from its value since the reference epoch, ~3e5 rad here)
+  // agree to that reduction's rounding; outside the segment the truth takes them, bit for bit.
+  SimConfig c = s2PointMass();
+  c.truth.gravity = GravityModel::kSphericalHarmonics;
+  c.truth.field.mu = 4.0;
+  c.truth.field.radius = 250.0;
+  c.truth.field.degree = 2;
+  c.truth.field.c(0, 0) = 1.0;
+  c.body.rotation.primeMeridianAngle = 2.9;
+  frames::BodyFixedFrame spin;
+  ASSERT_TRUE(spin.configure(c.body.rotation).ok());
+  const double hMax = 0.99 * kSinCosSeriesMax / std::abs(c.body.rotation.spinRate);
+  for (const double h : {300.0, hMax}) {
+    for (const double t0 : {0.0, 8.64e5, 3.0e6}) {
+      TruthDynamics d(c);
+      d.beginSegment(t0, t0 + h);
+      const double w0 = spin.spinAngle(c.epoch.plusSeconds(t0));
+      for (const double u : {0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0}) {
+        const double t = t0 + u * h;
+        const double w = w0 + c.body.rotation.spinRate * (t - t0);
+        const Mat3 exact = spin.dcm_ACAF_N(std::cos(w), std::sin(w));
+        EXPECT_LT((d.at(t).dcm_ACAF_N - exact).cwiseAbs().maxCoeff(), 2e-15) << "t0 " << t0 << " h " << h << " u " << u;
+        const Mat3 fromW = spin.dcm_ACAF_N(c.epoch.plusSeconds(t));
+        EXPECT_LT((d.at(t).dcm_ACAF_N - fromW).cwiseAbs().maxCoeff(), 2e-10) << "t0 " << t0 << " h " << h << " u " << u;
+      }
+      const double outside = t0 + 1.5 * h;
+      EXPECT_EQ(d.at(outside).dcm_ACAF_N, spin.dcm_ACAF_N(c.epoch.plusSeconds(outside)));
+    }
+  }
 }
 
 TEST(TruthDynamics, SlewFollowsTheGreatCircleAtTheRateLimit) {

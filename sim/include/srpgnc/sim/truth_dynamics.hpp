@@ -120,6 +120,7 @@ class TruthDynamics {
   struct Segment {
     double t0 = 0.0, t1 = -1.0;  //!< [s] empty until beginSegment()
     ephemeris::HeliocentricState s0{}, s1{};
+    double cosW0 = 1.0, sinW0 = 0.0;  //!< the body's spin angle at t0 (not for point-mass gravity)
   } segment_;
   [[nodiscard]] ephemeris::HeliocentricState sunAt(double t) const noexcept;
   //! [m/s^2] body gravity and solar tide in N (no attitude dependence) at the time terms c.
