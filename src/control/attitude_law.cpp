@@ -10,7 +10,9 @@ namespace srpgnc::control {
 namespace {
 //! Newton iterations on F(alpha) = 0 from Eq. 9's alpha0 (the paper stops after the first).
 constexpr int kNewtonIterations = 6;
-constexpr double kNewtonTolerance = 1e-13;  //!< [rad]
+//! [rad] a step below this ends the iteration: Newton's error after a step is of the order of
+//! the step squared (quadratic convergence), below 1e-15 rad here.
+constexpr double kNewtonLastStep = 1e-8;
 }  // namespace
 
 ParamStatus SrpAttitudeLaw::configure(const srp::OpticalCoefficients& coefficients, double alphaMax) noexcept {
@@ -101,7 +103,7 @@ Status SrpAttitudeLaw::solve(const Vec3& chi, AttitudeCommand& out) const noexce
         ca = std::cos(alpha);
         sa = std::sin(alpha);
       }
-      if (std::abs(step) < kNewtonTolerance) break;
+      if (std::abs(step) < kNewtonLastStep) break;
     }
     if (valid && alpha > 0.0 && alpha < alphaMax_) {
       const double g = gain(ca, sa);
