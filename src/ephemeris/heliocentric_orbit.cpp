@@ -36,17 +36,20 @@ void HeliocentricOrbit::evaluate(time::Epoch t, HeliocentricState& out) const no
   const double dt = time::secondsBetween(elements_.epoch, t);
   const double meanAnomaly = elements_.meanAnomaly + meanMotion_ * dt;
   const double ecc = eccentricAnomalyFromMean(meanAnomaly, e);
-  const double f = trueAnomalyFromEccentric(ecc, e);
-  const double cf = std::cos(f), sf = std::sin(f);
-  const double r = p_ / (1.0 + e * cf);
-  const double vScale = std::sqrt(elements_.muSun / p_);
-  const Vec3 r_PF(r * cf, r * sf, 0.0);
-  const Vec3 v_PF(-vScale * sf, vScale * (e + cf), 0.0);
+  // Position and velocity from E itself (the true anomaly's own sine and cosine are not needed):
+  // r = a (1 - e cos E), perifocal (a (cos E - e), a sqrt(1 - e^2) sin E), and the velocity
+  // d/dt of that with dE/dt = n a / r.
+  const double a = elements_.a, beta = std::sqrt(1.0 - e * e);
+  const double cE = std::cos(ecc), sE = std::sin(ecc);
+  const double r = a * (1.0 - e * cE);
+  const double vScale = meanMotion_ * a * a / r;
+  const Vec3 r_PF(a * (cE - e), a * beta * sE, 0.0);
+  const Vec3 v_PF(-vScale * sE, vScale * beta * cE, 0.0);
   out.r_AO_N = dcm_N_PF_ * r_PF;
   out.v_AO_N = dcm_N_PF_ * v_PF;
-  out.d = r;
-  out.f = f;
-  out.fdot = std::sqrt(elements_.muSun * p_) / (r * r);
+  out.d = out.r_AO_N.norm();              // |r_AO_N| to the last bit, as a state built from the vectors has it
+  out.f = std::atan2(beta * sE, cE - e);  // trueAnomalyFromEccentric
+  out.fdot = std::sqrt(elements_.muSun * p_) / (out.d * out.d);
 }
 
 }  // namespace srpgnc::ephemeris
