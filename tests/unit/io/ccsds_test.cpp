@@ -278,7 +278,7 @@ TEST(Ccsds, DataNumbersAreWhatPrintfWrites) {
   for (int k = 0; k < 20000; ++k) values.push_back(mantissa(rng) * std::pow(10.0, std::round(exponent(rng))));
   for (const double v : values) {
     std::string line;
-    appendCcsdsNumbers(line, &v, 1);
+    io::appendCcsdsNumbers(line, &v, 1);
     char buf[48];
     std::snprintf(buf, sizeof buf, " % .15e", v);
     ASSERT_EQ(line, buf) << v;
