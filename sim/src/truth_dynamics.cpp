@@ -117,7 +117,6 @@ ephemeris::HeliocentricState TruthDynamics::sunAt(double t) const noexcept {
 
 const TimeTerms& TruthDynamics::at(double t) const noexcept {
   if (t != cache_.t) {
-    const time::Epoch epoch = config_->epoch.plusSeconds(t);
     cache_.sun = sunAt(t);
     cache_.dcm_ACH_N = frames::AchFrame::fromHeliocentricState(cache_.sun).dcm_ACH_N;
     if (config_->truth.gravity != GravityModel::kPointMass) {
@@ -130,7 +129,7 @@ const TimeTerms& TruthDynamics::at(double t) const noexcept {
         cache_.dcm_ACAF_N =
             spin_.dcm_ACAF_N(segment_.cosW0 * c - segment_.sinW0 * s, segment_.sinW0 * c + segment_.cosW0 * s);
       } else {
-        cache_.dcm_ACAF_N = spin_.dcm_ACAF_N(epoch);
+        cache_.dcm_ACAF_N = spin_.dcm_ACAF_N(config_->epoch.plusSeconds(t));
       }
     }
     cache_.t = t;

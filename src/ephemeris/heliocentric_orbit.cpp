@@ -47,8 +47,8 @@ void HeliocentricOrbit::evaluate(time::Epoch t, HeliocentricState& out) const no
   const Vec3 v_PF(-vScale * sE, vScale * beta * cE, 0.0);
   out.r_AO_N = dcm_N_PF_ * r_PF;
   out.v_AO_N = dcm_N_PF_ * v_PF;
-  out.d = out.r_AO_N.norm();              // |r_AO_N| to the last bit, as a state built from the vectors has it
-  out.f = std::atan2(beta * sE, cE - e);  // trueAnomalyFromEccentric
+  out.d = out.r_AO_N.norm();  // |r_AO_N| to the last bit, as a state built from the vectors has it
+  out.f = trueAnomalyFromEccentric(cE, sE, e);
   out.fdot = std::sqrt(elements_.muSun * p_) / (out.d * out.d);
 }
 

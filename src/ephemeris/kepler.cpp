@@ -30,8 +30,11 @@ double meanAnomalyFromEccentric(double eccentricAnomaly, double e) noexcept {
 }
 
 double trueAnomalyFromEccentric(double eccentricAnomaly, double e) noexcept {
-  const double beta = std::sqrt(1.0 - e * e);
-  return std::atan2(beta * std::sin(eccentricAnomaly), std::cos(eccentricAnomaly) - e);
+  return trueAnomalyFromEccentric(std::cos(eccentricAnomaly), std::sin(eccentricAnomaly), e);
+}
+
+double trueAnomalyFromEccentric(double cosE, double sinE, double e) noexcept {
+  return std::atan2(std::sqrt(1.0 - e * e) * sinE, cosE - e);
 }
 
 double eccentricAnomalyFromTrue(double trueAnomaly, double e) noexcept {

@@ -13,6 +13,8 @@ namespace srpgnc::ephemeris {
 
 //! [rad] true anomaly from eccentric anomaly, quadrant-safe.
 [[nodiscard]] double trueAnomalyFromEccentric(double eccentricAnomaly, double e) noexcept;
+//! The same from the eccentric anomaly's cosine and sine.
+[[nodiscard]] double trueAnomalyFromEccentric(double cosE, double sinE, double e) noexcept;
 
 //! [rad] eccentric anomaly from true anomaly, quadrant-safe.
 [[nodiscard]] double eccentricAnomalyFromTrue(double trueAnomaly, double e) noexcept;
