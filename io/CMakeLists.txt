@@ -13,6 +13,7 @@ srpgnc_add_layer(io SOURCES
     src/shape_field.cpp
     src/scenario_keys.cpp
     src/scenario.cpp
+    src/output_file.cpp
     src/run_outputs.cpp
     src/run_writer.cpp
     src/campaign.cpp

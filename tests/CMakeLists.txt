@@ -110,7 +110,8 @@ srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
     unit/io/campaign_test.cpp
     unit/io/ccsds_test.cpp
     unit/io/run_writer_test.cpp
-    unit/io/input_robustness_test.cpp)
+    unit/io/input_robustness_test.cpp
+    unit/io/reliability_test.cpp)
 add_dependencies(test_io srpgnc_cli)
 if(SRPGNC_MPI)
   find_program(SRPGNC_MPIRUN mpirun)

@@ -16,6 +16,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from plot_common import save  # noqa: E402
+
 
 def main(run_dir):
     run = Path(run_dir)
@@ -49,7 +52,7 @@ def main(run_dir):
     fig.suptitle(f"{run.name}: navigation error against the filter's 3 sigma")
     fig.tight_layout()
     out = run / "navigation_error.png"
-    fig.savefig(out, dpi=110)
+    save(fig, str(out))
     print(f"wrote {out}")
 
 

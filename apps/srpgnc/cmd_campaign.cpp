@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <thread>
 
 #ifdef SRPGNC_HAVE_MPI
@@ -17,6 +18,7 @@
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/campaign_runner.hpp"
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/output_file.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 
 namespace srpgnc::app {
@@ -70,7 +72,9 @@ int commandCampaign(const CampaignOptions& o) {
   fs::create_directories(outDir, ec);
   if (ec || !fs::is_directory(outDir)) throw OutputError(outDir + ": cannot create the output folder");
 
+  std::optional<OutputFolderLock> lock;  // a second writer into this folder is refused (exit 5)
   if (o.exportCase) {
+    lock.emplace(outDir);
     const long k = *o.exportCase;
     if (k >= spec.cases) {
       throw InputError("option --export-case: value " + std::to_string(k) + " must be below the campaign's " +
@@ -99,6 +103,7 @@ int commandCampaign(const CampaignOptions& o) {
         "this srpgnc was built without MPI (libopenmpi-dev): run campaigns with --jobs N instead of mpirun");
   }
 #endif
+  lock.emplace(outDir);  // rank 0 (or the one process) owns the folder; worker ranks write into it
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   // Under MPI each rank is one process on one core: rank 0 runs one worker thread beside
   // handing out cases, unless --jobs says otherwise.

@@ -1,10 +1,14 @@
 //! `srpgnc gravity-from-shape SHAPE --degree N --mu MU --ref-radius-m R|auto --out FILE`
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "commands.hpp"
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/output_file.hpp"
 #include "srpgnc/io/shape_field.hpp"
 
 namespace srpgnc::app {
@@ -34,7 +38,15 @@ int commandGravityFromShape(const GravityFromShapeOptions& o) {
   const bool autoRadius = o.refRadius == "auto";
 
   const ShapeField field = computeShapeField(o.shape, o.degree, mu, radius);
-  writeShFile(o.out, field.coefficients, field.header);
+  {
+    // The folder of a file output is locked while it is written (a device is written in place).
+    struct stat st {};
+    const bool device = ::stat(o.out.c_str(), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode));
+    const std::string folder = std::filesystem::path(o.out).parent_path().string();
+    std::optional<OutputFolderLock> lock;
+    if (!device) lock.emplace(folder.empty() ? "." : folder);
+    writeShFile(o.out, field.coefficients, field.header);
+  }
 
   const auto& c = field.coefficients;
   const Mat3& I = field.mass.inertiaPerMass;

@@ -11,6 +11,7 @@
 #include "data_dir.hpp"
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/output_file.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/io/run_writer.hpp"
 
@@ -68,6 +69,7 @@ int commandRun(const RunOptions& o) {
     throw OutputError(outDir + ": cannot create the output folder" +
                       (ec ? " (" + ec.message() + ")" : " (not a folder)"));
   }
+  const io::OutputFolderLock lock(outDir);  // a second run into this folder is refused (exit 5)
   // An older run's files must never pass for this run's: remove them first (each is written
   // under a temporary name and renamed when complete).
   for (const char* stale : {"trajectory.csv", "summary.json", "trajectory.oem", "attitude.aem"}) {

@@ -10,6 +10,7 @@
 #include "data_dir.hpp"
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/output_file.hpp"
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/io/yaml_reader.hpp"
 
@@ -43,6 +44,7 @@ int commandPlot(const std::string& dirName) {
   } else {
     throw InputError(dir.string() + ": neither a run folder (trajectory.csv) nor a campaign folder (cases.csv)");
   }
+  const OutputFolderLock lock(dir.string());  // no run or campaign writes into it meanwhile
   const std::string script = (fs::path(dataDir()) / "tools" / tool).string();
   // Debian's interpreter has matplotlib (python3-matplotlib); another python3 first on PATH may not.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";

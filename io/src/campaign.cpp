@@ -46,15 +46,30 @@ std::string absolute(const std::string& dir, const std::string& path) {
   return fs::absolute(p.is_absolute() ? p : fs::path(dir) / p).lexically_normal().string();
 }
 
-//! Make the file keys of a scenario-like document absolute (so a case runs from anywhere).
+//! Make the file keys of a scenario-like document absolute (so a case runs from anywhere): every
+//! key of kind "path" in the key table, and those of `gravity` again inside `truth.gravity`.
 void absolutePaths(YAML::Node doc, const std::string& dir) {
-  if (doc["body"] && doc["body"].IsScalar()) doc["body"] = absolute(dir, doc["body"].Scalar());
-  for (const char* block : {"gravity", "navigation"}) {
-    YAML::Node g = doc[block];
-    if (!g || !g.IsMap()) continue;
-    for (const char* key : {"file", "shape_file"}) {
-      if (g[key] && g[key].IsScalar()) g[key] = absolute(dir, g[key].Scalar());
+  const auto fix = [&](const std::string& path) {
+    YAML::Node n;
+    n.reset(doc);
+    std::size_t from = 0;
+    for (;;) {
+      if (!n.IsMap()) return;
+      const std::size_t dot = path.find('.', from);
+      const std::string key = path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+      if (!n[key]) return;
+      if (dot == std::string::npos) {
+        if (n[key].IsScalar()) n[key] = absolute(dir, n[key].Scalar());
+        return;
+      }
+      n.reset(n[key]);  // rebinds (operator= would overwrite the node n refers to)
+      from = dot + 1;
     }
+  };
+  for (const KeySpec& k : scenarioKeys()) {
+    if (k.unit != "path") continue;
+    fix(std::string(k.path));
+    if (k.path.rfind("gravity.", 0) == 0) fix("truth." + std::string(k.path));
   }
 }
 
@@ -84,6 +99,21 @@ std::optional<Distribution> readDistribution(YamlMap& parent, const std::string&
 }
 
 double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
+
+//! A path as one word of the journal header (NAME=DIGEST words): blanks and '=' escaped.
+std::string digestName(const std::string& path) {
+  std::string out;
+  for (const char ch : path) {
+    if (ch == '%' || ch == '=' || static_cast<unsigned char>(ch) <= 0x20) {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(ch));
+      out += hex;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -196,8 +226,6 @@ CampaignSpec loadCampaign(const std::string& file) {
   }
   c.inputDigests = {{"version", sha256Hex(kVersionString)}, {"campaign", sha256Hex(c.yamlText)}};
   if (!baseText.empty()) c.inputDigests.emplace_back("base", sha256Hex(baseText));
-  c.inputDigests.emplace_back("body", sha256OfFile(c.nominal.body.file));
-  if (!c.nominal.gravityFile.empty()) c.inputDigests.emplace_back("gravity", sha256OfFile(c.nominal.gravityFile));
   c.cases = root.requireInt("cases", 1, 10000000);
   if (!root.has("seed")) (void)root.requireString("seed");  // names the missing key
   c.seed = root.optionalUint64("seed", 0);
@@ -273,12 +301,16 @@ CampaignSpec loadCampaign(const std::string& file) {
     d->finish();
   }
   root.finish();
-  // Case 0 must build: the dispersions' keys are checked once, with the file named.
+  // Case 0 must build: the dispersions' keys are checked once, with the file named. Every file
+  // it reads (body, fields, shapes of the knowledge, the truth and the navigation) is digested
+  // for --resume: every case reads the same files.
+  ScenarioFiles read;
   try {
-    (void)buildScenario(YamlMap::fromNode(drawCase(c, 0).scenario, file + " (case 0)"), baseDir);
+    (void)buildScenario(YamlMap::fromNode(drawCase(c, 0).scenario, file + " (case 0)"), baseDir, &read);
   } catch (const InputError& ex) {
     throw InputError(std::string(ex.what()) + " [the dispersions of " + file + " make an invalid scenario]");
   }
+  for (const std::string& path : read.paths()) c.inputDigests.emplace_back("file:" + digestName(path), sha256OfFile(path));
   return c;
 }
 
@@ -323,7 +355,7 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
     static std::mutex cloneLock;
     const std::lock_guard<std::mutex> guard(cloneLock);
     doc = YAML::Clone(c.baseTree);
-    if (c.truthGravity) truthGravity = YAML::Clone(c.truthGravity);
+    if (c.truthGravity.IsMap()) truthGravity = YAML::Clone(c.truthGravity);
   }
   doc["name"] = c.name + "_case_" + std::to_string(k);
   doc["description"] = "case " + std::to_string(k) + " of campaign " + c.name + " (" + c.file + ")";
@@ -377,7 +409,9 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
   truthValue(c.muScale, "mu_m3_per_s2", "truth_mu_m3ps2", c.nominal.body.mu, false);
   truthValue(c.c20Scale, "c20_scale", "truth_c20_scale", 1.0, false);
   truthValue(c.c22Scale, "c22_scale", "truth_c22_scale", 1.0, false);
-  if (c.truthGravity) t["gravity"] = truthGravity;
+  // A default YAML::Node is "defined" (null): only a dispersion's gravity map replaces the
+  // scenario's own truth.gravity.
+  if (c.truthGravity.IsMap()) t["gravity"] = truthGravity;
   if (t.size() == 0) doc.remove("truth");
   if (c.navPositionSigma_m > 0.0 || c.navVelocitySigma_mps > 0.0 || c.navPositionBiasSigma_m > 0.0 ||
       c.navVelocityBiasSigma_mps > 0.0 || c.pointingSigma_deg > 0.0 || c.pointingBiasSigma_deg > 0.0) {
@@ -595,6 +629,10 @@ std::map<long, std::string> readJournal(const std::string& path, const CampaignS
   std::string line;
   std::getline(in, line);
   const std::string expected = journalHeader(spec);
+  if (line.rfind("# srpgnc campaign journal", 0) != 0) {
+    throw InputError(path + ":1: the journal has no header (an empty file, or not a campaign journal): run without "
+                     "--resume to start afresh");
+  }
   if (line + "\n" != expected) {
     // Name each input whose digest differs (or the line when it is no journal header at all).
     std::string changed;

@@ -5,12 +5,13 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/output_file.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 
 namespace srpgnc::io {
@@ -52,7 +53,7 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
   std::map<long, std::pair<CaseResult, std::string>> known;  // by case: result and row
   CampaignProgress progress;                                 // its `damaged` is filled on resume, before the first case
   const fs::path journal = toFiles ? fs::path(o.outDir) / "cases.partial.csv" : fs::path();
-  std::ofstream out;
+  std::unique_ptr<AppendFile> out;
   if (toFiles) {
     // Resume: the intact rows of the journal, written for the same inputs, are done; a damaged
     // line's case runs again (readJournal).
@@ -67,7 +68,7 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
     for (const auto& [k, entry] : known) text += journalLine(entry.second);
     writeFileAtomically(journal.string(), text);
     if (spec.keep != KeepTrajectories::kNone) fs::create_directories(fs::path(o.outDir) / "trajectories", ec);
-    out.open(journal, std::ios::app);
+    out = std::make_unique<AppendFile>(journal.string());
   }
   std::vector<long> pending;
   for (long k = 0; k < spec.cases; ++k) {
@@ -89,9 +90,7 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
   const auto record = [&](CaseResult r, std::string row) {
     const std::lock_guard<std::mutex> g(lock);
     if (toFiles) {
-      out << journalLine(row);
-      out.flush();
-      if (!out && !outputFailed.exchange(true))
+      if (!out->append(journalLine(row)) && !outputFailed.exchange(true))
         outputError = journal.string() + ": write failed (" + std::strerror(errno) + ")";
     }
     ++progress.done;
@@ -131,7 +130,7 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
     o.remote(nextCase, recordRow);
   }
   for (std::thread& t : pool) t.join();
-  if (toFiles) out.close();
+  out.reset();
   if (outputFailed) throw OutputError(outputError);
   run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.ran = progress.done;

@@ -1,21 +1,17 @@
 #include "srpgnc/io/run_outputs.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "json_out.hpp"
 #include "srpgnc/io/epoch_parse.hpp"
 #include "srpgnc/version.hpp"
 #include "srpgnc/io/input_error.hpp"
+#include "srpgnc/io/output_file.hpp"
 #include "srpgnc/core/units.hpp"
 
 namespace srpgnc::io {
@@ -126,37 +122,16 @@ std::vector<double> trajectoryRow(const sim::Sample& s, bool navigation) {
 }
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, bool navigation)
-    : path_(path),
-      partial_(path + ".partial"),
-      out_(partial_, std::ios::binary | std::ios::trunc),
-      navigation_(navigation) {
-  if (!out_) throw OutputError(partial_ + ": cannot write file (" + std::strerror(errno) + ")");
+    : out_(std::make_unique<OutputFile>(path)), navigation_(navigation) {
   const auto& cols = trajectoryColumns(navigation);
-  for (std::size_t k = 0; k < cols.size(); ++k) out_ << (k ? "," : "") << cols[k];
-  out_ << "\n";
-}
-
-namespace {
-//! The OutputError of a failed write to PATH.partial, once the partial file is removed.
-[[noreturn]] void failedWrite(const std::string& partial, const std::string& path) {
-  const int err = errno;
-  std::remove(partial.c_str());
-  throw OutputError(path + ": write failed (" +
-                    (err != 0 ? std::string(std::strerror(err)) : "disk full or file too large?") + ")");
-}
-
-//! Flush and close a PATH.partial stream and rename it to PATH; on a failed write the partial
-//! file is removed. The one way an output file becomes visible.
-void closeAndRename(std::ofstream& out, const std::string& partial, const std::string& path) {
-  out.flush();
-  const bool flushed = static_cast<bool>(out);
-  out.close();
-  if (!flushed || !out) failedWrite(partial, path);
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    throw OutputError(path + ": cannot rename " + partial + " (" + std::strerror(errno) + ")");
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    if (k != 0) rows_.push_back(',');
+    rows_ += cols[k];
   }
+  rows_.push_back('\n');
 }
-}  // namespace
+
+TrajectoryCsvWriter::~TrajectoryCsvWriter() = default;
 
 void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   char buf[64];
@@ -178,49 +153,23 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   // The rows go to the file in blocks of about 1 MiB (one write each, not one per row); a
   // failed write (a full disk) stops the run there, not at its end.
   if (rows_.size() >= kRowBlockBytes) {
-    out_ << rows_;
+    out_->write(rows_);
     rows_.clear();
-    if (!out_) failedWrite(partial_, path_);
   }
 }
 
 void TrajectoryCsvWriter::close() {
-  out_ << rows_;
+  out_->write(rows_);
   rows_.clear();
-  closeAndRename(out_, partial_, path_);
+  out_->commit();
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) { writeFileAtomically(path, {text}); }
 
 void writeFileAtomically(const std::string& path, std::initializer_list<std::string_view> pieces) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    if (S_ISDIR(st.st_mode)) throw OutputError(path + ": is a directory");
-    // A device or a FIFO (/dev/stdout, /dev/full): written in place, every write checked; a
-    // rename would replace the device node with a file.
-    const int fd = ::open(path.c_str(), O_WRONLY);
-    if (fd < 0) throw OutputError(path + ": cannot write file (" + std::strerror(errno) + ")");
-    for (const std::string_view text : pieces) {
-      std::size_t done = 0;
-      while (done < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-          const int err = errno;
-          ::close(fd);
-          throw OutputError(path + ": write failed (" + std::strerror(err) + ")");
-        }
-        done += static_cast<std::size_t>(n);
-      }
-    }
-    if (::close(fd) != 0) throw OutputError(path + ": write failed (" + std::strerror(errno) + ")");
-    return;
-  }
-  const std::string partial = path + ".partial";
-  std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-  if (!out) throw OutputError(partial + ": cannot write file (" + std::strerror(errno) + ")");
-  for (const std::string_view text : pieces) out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  closeAndRename(out, partial, path);
+  OutputFile out(path);
+  for (const std::string_view text : pieces) out.write(text);
+  out.commit();
 }
 
 namespace {

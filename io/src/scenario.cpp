@@ -122,8 +122,14 @@ void readGravity(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioF
 
 }  // namespace
 
+std::vector<std::string> ScenarioFiles::paths() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return {paths_.begin(), paths_.end()};
+}
+
 BodyDescription ScenarioFiles::body(const std::string& path) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  paths_.insert(path);
   auto it = bodies_.find(path);
   if (it == bodies_.end()) it = bodies_.emplace(path, loadBodyFile(path)).first;
   return it->second;
@@ -131,6 +137,7 @@ BodyDescription ScenarioFiles::body(const std::string& path) {
 
 gravity::ShCoefficients<kMaxGravityDegree> ScenarioFiles::field(const std::string& path, int degree) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  paths_.insert(path);
   const auto key = std::make_pair(path, degree);
   auto it = fields_.find(key);
   if (it == fields_.end()) it = fields_.emplace(key, readShFile(path, degree).coefficients).first;
@@ -140,6 +147,7 @@ gravity::ShCoefficients<kMaxGravityDegree> ScenarioFiles::field(const std::strin
 std::shared_ptr<const ground::PolyhedronModel> ScenarioFiles::polyhedron(const std::string& path, double mu,
                                                                          const std::string& where) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  paths_.insert(path);
   const auto key = std::make_pair(path, mu);
   if (auto it = polyhedra_.find(key); it != polyhedra_.end()) return it->second;
   Mesh mesh = loadMesh(path);

@@ -2,7 +2,12 @@
 // Helpers shared by the I/O tests: the paper scenarios' folder, the text of the InputError a
 // call throws, and a cases.csv without its wall-time column (the one column two runs of the same
 // campaign may differ in).
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,6 +31,38 @@ std::string inputErrorText(Fn&& fn) {
     return ex.what();
   }
   return "(no error)";
+}
+
+//! The exit code and the merged stdout and stderr of the srpgnc executable run with `args`
+//! (a shell command line), killed after `timeoutS` (a hang: 128 + SIGKILL = 137).
+struct CliResult {
+  int code;
+  std::string output;
+};
+inline CliResult runCli(const std::string& args, int timeoutS = 60) {
+  const std::string cmd =
+      "timeout -s KILL " + std::to_string(timeoutS) + " " + std::string(SRPGNC_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
+
+//! A fresh folder srpgnc_NAME_PID under the temporary folder (one per test and process).
+inline std::filesystem::path scratchDir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("srpgnc_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+//! The whole of a file as bytes ("" when it cannot be read).
+inline std::string fileText(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 //! The rows of a cases.csv without its wall_s column (found by name in the header).

@@ -111,7 +111,7 @@ TEST(Cli, OutputFailuresHaveTheirOwnExitCodeAndLeaveNoFinishedLookingFiles) {
 }
 
 TEST(Cli, InterruptedRunStopsAtTheNextTickAndSaysSo) {
-  // A ten-year S2 (minutes of work), signalled once its trajectory.csv.partial exists: the
+  // A ten-year S2 (minutes of work), signalled once its trajectory.csv temporary exists: the
   // signal always arrives during the run, on any machine, so the test never skips itself.
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_sigint";
@@ -120,9 +120,9 @@ TEST(Cli, InterruptedRunStopsAtTheNextTickAndSaysSo) {
   std::ofstream(dir / "long.yaml") << srpgnc::test::s2ScenarioText(3650);
   const fs::path outDir = dir / "out";
   const std::string cmd = std::string(SRPGNC_CLI) + " run " + (dir / "long.yaml").string() + " --out " +
-                          outDir.string() + " --quiet & pid=$!; for i in $(seq 6000); do [ -e " +
-                          (outDir / "trajectory.csv.partial").string() +
-                          " ] && break; sleep 0.005; done; kill -INT $pid; wait $pid; echo exit=$?";
+                          outDir.string() + " --quiet & pid=$!; for i in $(seq 6000); do compgen -G \"" +
+                          (outDir / "trajectory.csv.*.partial").string() +
+                          "\" > /dev/null && break; sleep 0.005; done; kill -INT $pid; wait $pid; echo exit=$?";
   FILE* pipe = popen(("bash -c '" + cmd + "' 2>&1").c_str(), "r");
   std::string out;
   std::array<char, 512> buf{};

@@ -1,7 +1,7 @@
 // Inputs that used to hang, stream for ever or corrupt a campaign, each through the real
 // executable. Oracles: the process's exit code and first error line (docs/reliability.md: 2 for
 // bad input, naming the file), a bound on its wall time enforced by `timeout` (a hang is exit
-// 124, never a wait), and for the journal an uninterrupted run of the same campaign (identical
+// 137 after SIGKILL, never a wait), and for the journal an uninterrupted run of the same campaign (identical
 // cases.csv but for the wall-time column).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -23,31 +23,11 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string output;
-};
-//! The CLI with `args`, killed after 60 s (exit 124: a hang).
-Result cli(const std::string& args) {
-  const std::string cmd = "timeout -s KILL 60 " + std::string(SRPGNC_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-//! A fresh folder per test and process.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("srpgnc_robust_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using Result = srpgnc::test::CliResult;
+//! The CLI with `args`, killed after 60 s (exit 137: a hang).
+Result cli(const std::string& args) { return srpgnc::test::runCli(args, 60); }
+std::string readText(const fs::path& p) { return srpgnc::test::fileText(p); }
+fs::path scratch(const std::string& name) { return srpgnc::test::scratchDir("robust_" + name); }
 std::string s2Text(double days) { return srpgnc::test::s2ScenarioText(days); }
 void replaceOnce(std::string& text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);

@@ -1,8 +1,10 @@
 // The run's files written on their own thread (io::RunWriter). Oracle: the same writers called
 // in turn on the loop's thread (TrajectoryCsvWriter, CcsdsWriter), fed by the same run; and a
-// write that fails on the writing thread (a full disk: /dev/full) reported to the caller.
+// write that fails on the writing thread (a file-size limit: EFBIG) reported to the caller.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -91,24 +93,38 @@ TEST(RunWriter, FilesAreThoseOfTheWritersCalledInTurn) {
   writer.close();
   direct.close();
   ASSERT_TRUE(result.complete);
+  for (const auto& e : fs::directory_iterator(threaded))
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << "a temporary was left: " << e.path();
   // Several hand-overs of 256 items, and a last batch that is not full.
   EXPECT_GT(both.samples + both.knots, 4 * 256) << both.samples << " samples, " << both.knots << " knots";
   for (const char* name : {"trajectory.csv", "trajectory.oem", "attitude.aem"}) {
     const std::string a = textWithoutCreationDate(threaded / name), b = textWithoutCreationDate(inTurn / name);
     EXPECT_GT(a.size(), 10000u) << name;
     EXPECT_EQ(a, b) << name;
-    EXPECT_FALSE(fs::exists(threaded / (std::string(name) + ".partial"))) << name;
+
   }
 }
 
 TEST(RunWriter, AFailedWriteOnTheWritingThreadStopsTheRun) {
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
   io::Scenario sc = io::loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
   sc.config.keepSamples = false;
   const fs::path dir = freshDir("full");
-  // trajectory.csv.partial is the full device: its first 1 MiB block (about 11 days of S2's
-  // rows) fails with ENOSPC on the writing thread.
-  fs::create_symlink("/dev/full", dir / "trajectory.csv.partial");
+  // A file-size limit of 64 KiB (SIGXFSZ ignored, as the CLI does): the first 1 MiB block of
+  // trajectory.csv (about 11 days of S2's rows) fails with EFBIG on the writing thread.
+  struct rlimit old {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit limited = old;
+  limited.rlim_cur = 64 * 1024;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
+  struct Restore {
+    rlimit old;
+    void (*handler)(int);
+    ~Restore() {
+      ::setrlimit(RLIMIT_FSIZE, &old);
+      std::signal(SIGXFSZ, handler);
+    }
+  } restore{old, oldHandler};
   io::RunWriter writer(sc, dir.string());
   long samples = 0;
   class Counting final : public sim::SimObserver {
@@ -130,12 +146,13 @@ TEST(RunWriter, AFailedWriteOnTheWritingThreadStopsTheRun) {
     FAIL() << "a write to /dev/full succeeded";
   } catch (const io::OutputError& e) {
     EXPECT_NE(
-        std::string(e.what()).find((dir / "trajectory.csv").string() + ": write failed (No space left on device)"),
+        std::string(e.what()).find((dir / "trajectory.csv").string() + ": write failed (File too large)"),
         std::string::npos)
         << e.what();
   }
   // Stopped within a few batches of the failed block, long before the run's 5,041 samples.
   EXPECT_LT(samples, 2500) << "the run went on after the failed write";
   EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
-  EXPECT_FALSE(fs::exists(dir / "trajectory.csv.partial")) << "the partial file (here the link) is removed";
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find("trajectory.csv"), std::string::npos) << "left " << e.path();
 }

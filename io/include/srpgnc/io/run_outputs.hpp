@@ -2,13 +2,14 @@
 //! Files a run writes: trajectory.csv, streamed sample by sample as an observer of the loop
 //! (columns documented in scenarios/README.md), and summary.json.
 #include <array>
-#include <fstream>
 #include <initializer_list>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "srpgnc/io/output_file.hpp"
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/sim/simulate.hpp"
 
@@ -42,13 +43,14 @@ inline constexpr std::size_t kTrajectoryTextColumns = 2;  //!< elements_status, 
 
 //! Streams samples to trajectory.csv; only finite numbers ever reach it (the loop stops at a
 //! non-finite sample with an event).
-//! The file is written under PATH.partial and renamed to PATH by close(), so that a PATH
-//! present is always a complete file.
+//! The file is written under a unique temporary name and renamed to PATH by close()
+//! (srpgnc/io/output_file.hpp), so that a PATH present is always a complete file.
 class TrajectoryCsvWriter final : public sim::SimObserver {
  public:
-  //! Opens PATH.partial and writes the header; OutputError when it cannot be written. With
-  //! `navigation` the filter's error columns are written too.
+  //! Creates the temporary; OutputError when it cannot be written. With `navigation` the
+  //! filter's error columns are written too.
   explicit TrajectoryCsvWriter(const std::string& path, bool navigation = false);
+  ~TrajectoryCsvWriter() override;  //!< before close(): the temporary removed
   //! Rows go to the file in blocks of about 1 MiB: OutputError (the partial file removed) when
   //! a block cannot be written.
   void onSample(const sim::Sample& sample) override;
@@ -56,9 +58,7 @@ class TrajectoryCsvWriter final : public sim::SimObserver {
   void close();
 
  private:
-  std::string path_;
-  std::string partial_;
-  std::ofstream out_;
+  std::unique_ptr<OutputFile> out_;
   static constexpr std::size_t kRowBlockBytes = 1 << 20;
   std::string rows_;  //!< rows not yet written
   bool navigation_ = false;
@@ -69,7 +69,8 @@ void writeSummaryJson(const std::string& path, const Scenario& scenario, const s
 //! The text of summary.json (docs/schema/summary.schema.json).
 [[nodiscard]] std::string summaryJson(const Scenario& scenario, const sim::SimResult& result);
 
-//! Write `text` to `path` through PATH.partial and a rename; OutputError naming the path.
+//! Write `text` to `path` through an OutputFile (a unique temporary and a rename); OutputError
+//! naming the path.
 void writeFileAtomically(const std::string& path, const std::string& text);
 //! The same for the concatenation of `pieces` (a header and a large body, without joining them).
 void writeFileAtomically(const std::string& path, std::initializer_list<std::string_view> pieces);

@@ -3,6 +3,7 @@
 //! in full before anything runs, then turned into a fully loaded `sim::SimConfig` (fields and
 //! meshes in memory, frozen orbits designed, units converted here, once).
 #include <map>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -63,9 +64,12 @@ class ScenarioFiles {
   //! The polyhedron of a shape file, centred on its centre of mass; throws InputError naming `where`.
   [[nodiscard]] std::shared_ptr<const ground::PolyhedronModel> polyhedron(const std::string& path, double mu,
                                                                           const std::string& where);
+  //! Every file read through this cache, sorted (a campaign digests them for --resume).
+  [[nodiscard]] std::vector<std::string> paths();
 
  private:
   std::mutex mutex_;
+  std::set<std::string> paths_;
   std::map<std::string, BodyDescription> bodies_;
   std::map<std::pair<std::string, int>, gravity::ShCoefficients<kMaxGravityDegree>> fields_;
   std::map<std::pair<std::string, double>, std::shared_ptr<const ground::PolyhedronModel>> polyhedra_;

@@ -1,0 +1,268 @@
+// Reliability of the campaign, output and navigation surfaces (docs/reliability.md): each test
+// reproduces a defect a hostile or careless user met, with its oracle named beside it.
+#include <gtest/gtest.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "srpgnc/io/campaign.hpp"
+#include "srpgnc/io/output_file.hpp"
+#include "srpgnc/io/scenario.hpp"
+#include "io_test_support.hpp"
+#include "test_support.hpp"
+
+using namespace srpgnc;
+using namespace srpgnc::io;
+namespace fs = std::filesystem;
+using test::fileText;
+using test::runCli;
+
+namespace {
+
+std::string radarField() { return (test::sourceDir() / "data/bennu/bennu_radar_16x16.csv").string(); }
+
+//! A truth block with every `truth.*` key of the table set away from its default.
+std::string fullTruthBlock(const std::string& indent) {
+  const std::string lines[] = {
+      "truth:",
+      "  gravity: {model: spherical_harmonics, file: " + radarField() + ", degree: 8}",
+      "  sigma_m2_per_kg: 0.015",
+      "  rho: 0.4",
+      "  s: 0.5",
+      "  eps_front: 0.4",
+      "  eps_back: 0.6",
+      "  mu_m3_per_s2: 4.1",
+      "  c20_scale: 1.1",
+      "  c22_scale: 0.9",
+      "  mass_kg: 1000",
+      "  facets:",
+      "    - {area_m2: 13.5, normal: [0, 0, 1], rho: 0.5, s: 0.6, eps_front: 0.5, eps_back: 0.5}",
+      "  shadow: sphere",
+      "  shadow_radius_m: 250",
+      "  body_light: point",
+      "  bond_albedo: 0.016",
+      "  phase_law: linear",
+      "  phase_slope_mag_per_deg: 0.04",
+      "  thermal: isothermal",
+  };
+  std::string out;
+  for (const std::string& l : lines) out += indent + l + "\n";
+  return out;
+}
+
+//! The truth of a configuration as text, field by field (the oracle of the campaign tests: the
+//! scenario read directly from a file with the same truth block).
+std::string truthText(const Scenario& sc) {
+  const sim::TruthModel& t = sc.config.truth;
+  std::ostringstream o;
+  o.precision(17);
+  o << "gravity " << static_cast<int>(t.gravity) << " degree " << t.field.degree << " c20 " << t.field.c(2, 0)
+    << " c22 " << t.field.c(2, 2) << " s22 " << t.field.s(2, 2) << " mu " << t.field.mu << " sigma "
+    << t.srpParams.sigma << " rho " << t.srpParams.rho << " s " << t.srpParams.s << " eps " << t.srpParams.epsFront
+    << "/" << t.srpParams.epsBack << " facets " << t.facets.size() << " mass " << t.mass << " shadow "
+    << static_cast<int>(t.shadow) << " " << t.shadowRadius << " light " << static_cast<int>(t.bodyLight) << " "
+    << t.bodyLightParams.bondAlbedo << " " << static_cast<int>(t.bodyLightParams.phaseLaw) << " "
+    << t.bodyLightParams.phaseSlope << " " << static_cast<int>(t.bodyLightParams.thermal);
+  return o.str();
+}
+
+std::string campaignText(const std::string& name, const std::string& base, const std::string& overrides) {
+  return "name: " + name + "\nbase: " + base + "\ncases: 3\nseed: 1\n" + overrides +
+         "dispersions:\n  insertion:\n    dv_magnitude_mmps: {distribution: fixed, value: 5}\n";
+}
+
+}  // namespace
+
+// A campaign's truth block reaches every case, from the base and from the overrides alike.
+// Oracle: the scenario read directly from one file with the same truth block. Before: every case
+// ran with `truth: {gravity: ~}` (the point-mass truth), validate accepting it.
+TEST(Reliability, EveryTruthKeyOfACampaignReachesEveryCase) {
+  const fs::path dir = test::scratchDir("reliability_campaign_truth");
+  const std::string s2 = test::s2ScenarioText(1);
+  std::ofstream(dir / "direct.yaml") << s2 << fullTruthBlock("");
+  std::ofstream(dir / "base_truth.yaml") << s2 << fullTruthBlock("");
+  std::ofstream(dir / "base_plain.yaml") << s2;
+  const std::string expected = truthText(loadScenario((dir / "direct.yaml").string()));
+  ASSERT_NE(expected.find("gravity 1 degree 8"), std::string::npos) << expected;
+  std::ofstream(dir / "in_base.yaml") << campaignText("in_base", "base_truth.yaml", "");
+  std::ofstream(dir / "in_overrides.yaml")
+      << campaignText("in_overrides", "base_plain.yaml", "overrides:\n" + fullTruthBlock("  "));
+  for (const char* name : {"in_base", "in_overrides"}) {
+    const std::string file = (dir / (std::string(name) + ".yaml")).string();
+    const CampaignSpec spec = loadCampaign(file);
+    for (long k = 0; k < spec.cases; ++k) {
+      const Scenario sc = buildScenario(YamlMap::fromNode(drawCase(spec, k).scenario, file), dir.string());
+      EXPECT_EQ(truthText(sc), expected) << name << " case " << k;
+    }
+    // The exported case file is the case: read back, its truth is the same.
+    const test::CliResult r =
+        runCli("campaign " + file + " --export-case 2 --out " + (dir / (std::string(name) + "_export")).string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string exported = (dir / (std::string(name) + "_export") / "case_2.yaml").string();
+    EXPECT_EQ(fileText(exported).find("gravity: ~"), std::string::npos) << fileText(exported);
+    EXPECT_EQ(truthText(loadScenario(exported)), expected) << name << ": " << exported;
+  }
+  fs::remove_all(dir);
+}
+
+// --resume refuses a journal when any file a case reads changed. Oracle: the files themselves
+// (each changed once). Before: only the body and one gravity file were digested (a truth field
+// replaced the knowledge's), so a changed truth field or navigation shape resumed stale rows.
+TEST(Reliability, TheJournalDigestsEveryFileACaseReads) {
+  const fs::path dir = test::scratchDir("reliability_journal_digest");
+  const fs::path truthField = dir / "truth_field.csv", shape = dir / "shape.tab";
+  fs::copy_file(radarField(), truthField);
+  fs::copy_file(test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab", shape);
+  std::string s2 = test::s2ScenarioText(1);
+  s2 += "truth:\n  gravity: {model: spherical_harmonics, file: " + truthField.string() + ", degree: 4}\n";
+  std::ofstream(dir / "base.yaml") << s2;
+  std::ofstream(dir / "campaign.yaml") << campaignText("digest", "base.yaml", "");
+  const CampaignSpec spec = loadCampaign((dir / "campaign.yaml").string());
+  const std::string header = journalHeader(spec);
+  for (const std::string& f : {radarField(), truthField.string()})
+    EXPECT_NE(header.find("file:" + f + "="), std::string::npos) << f << " missing from " << header;
+  // A changed truth field is seen, and named.
+  std::ofstream(dir / "cases.partial.csv") << header << casesHeader(spec);
+  std::ofstream(truthField, std::ios::app) << "# a comment changes the bytes\n";
+  std::vector<std::string> damaged;
+  const std::string err = test::inputErrorText([&] { (void)readJournal((dir / "cases.partial.csv").string(), loadCampaign((dir / "campaign.yaml").string()), damaged); });
+  EXPECT_NE(err.find("changed: file:" + truthField.string()), std::string::npos) << err;
+  // An empty journal: said so, not "everything changed".
+  std::ofstream(dir / "empty.csv").close();
+  const std::string empty = test::inputErrorText([&] { (void)readJournal((dir / "empty.csv").string(), spec, damaged); });
+  EXPECT_NE(empty.find("the journal has no header"), std::string::npos) << empty;
+  fs::remove_all(dir);
+}
+
+// Two writers into one output folder: the second is refused, exit 5, naming the folder; the
+// first's files are whole. Oracle: flock(2) held by this test on the folder's lock file (the
+// protocol a second srpgnc follows), and the kernel's O_EXCL. Before: both wrote
+// DIR/trajectory.csv.partial and the survivor left interleaved rows.
+TEST(Reliability, ASecondWriterIntoAnOutputFolderIsRefused) {
+  const fs::path dir = test::scratchDir("reliability_folder_lock");
+  const std::string campaign = (test::sourceDir() / "scenarios/campaigns/capture_8mmps.yaml").string();
+  const std::string shape = (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string();
+  ASSERT_EQ(runCli("run --out " + (dir / "plotme").string() + " --quiet").code, 0);
+  const struct {
+    const char* name;
+    std::string args;
+    fs::path folder;
+  } cases[] = {
+      {"run", "run --out " + (dir / "run").string() + " --quiet", dir / "run"},
+      {"campaign", "campaign " + campaign + " --cases 2 --out " + (dir / "camp").string() + " --quiet", dir / "camp"},
+      {"export-case", "campaign " + campaign + " --export-case 1 --out " + (dir / "camp").string(), dir / "camp"},
+      {"gravity-from-shape",
+       "gravity-from-shape " + shape + " --degree 2 --mu 4 --ref-radius-m auto --out " + (dir / "g" / "f.csv").string(),
+       dir / "g"},
+      {"plot", "plot " + (dir / "plotme").string(), dir / "plotme"},
+  };
+  for (const auto& c : cases) {
+    fs::create_directories(c.folder);
+    const std::string lockFile = (c.folder / std::string(kOutputLockName)).string();
+    const int fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+    const test::CliResult r = runCli(c.args);
+    EXPECT_EQ(r.code, 5) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find(c.folder.string() + ": another srpgnc process is writing into this folder"),
+              std::string::npos)
+        << c.name << ": " << r.output;
+    ::close(fd);
+    fs::remove(lockFile);
+    // Free again: it runs, and leaves no lock file behind.
+    const test::CliResult again = runCli(c.args);
+    EXPECT_EQ(again.code, 0) << c.name << ": " << again.output;
+    EXPECT_FALSE(fs::exists(lockFile)) << c.name;
+  }
+  fs::remove_all(dir);
+}
+
+// Two real runs started together into one folder: exactly one writes, the other is refused; the
+// files left are one run's, whole. Oracle: a run of its own into another folder (the same bytes).
+TEST(Reliability, TwoConcurrentRunsNeverMixTheirFiles) {
+  const fs::path dir = test::scratchDir("reliability_concurrent");
+  ASSERT_EQ(runCli("run --out " + (dir / "alone").string() + " --quiet").code, 0);
+  const std::string out = (dir / "shared").string();
+  const std::string cmd = std::string("(") + SRPGNC_CLI + " run --out " + out + " --quiet > " + (dir / "a.log").string() +
+                          " 2>&1; echo $? > " + (dir / "a.rc").string() + ") & (" + SRPGNC_CLI + " run --out " + out +
+                          " --quiet > " + (dir / "b.log").string() + " 2>&1; echo $? > " + (dir / "b.rc").string() +
+                          "); wait";
+  ASSERT_EQ(std::system(("bash -c '" + cmd + "'").c_str()), 0);
+  const std::string a = fileText(dir / "a.rc"), b = fileText(dir / "b.rc");
+  // Either both ran one after the other (exit 0 twice) or one was refused (exit 5).
+  EXPECT_TRUE((a == "0\n" && b == "0\n") || (a == "0\n" && b == "5\n") || (a == "5\n" && b == "0\n"))
+      << a << b << fileText(dir / "a.log") << fileText(dir / "b.log");
+  for (const char* f : {"trajectory.csv", "trajectory.oem", "attitude.aem"})
+    EXPECT_EQ(fileText(dir / "shared" / f), fileText(dir / "alone" / f)) << f;
+  for (const auto& e : fs::directory_iterator(dir / "shared"))
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
+
+// Planted symbolic links in an output folder are replaced, never followed: the files they point
+// to keep their bytes. Oracle: the victims' bytes before and after. Before: every output went to
+// PATH.partial through std::ofstream, which follows a link and truncates its target.
+TEST(Reliability, OutputsNeverFollowAPlantedLink) {
+  const fs::path dir = test::scratchDir("reliability_symlinks");
+  const fs::path victim = dir / "victim.txt";
+  std::ofstream(victim) << "precious\n";
+  const std::string campaign = (test::sourceDir() / "scenarios/campaigns/capture_8mmps.yaml").string();
+  const std::string shape = (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string();
+  const auto plant = [&](const fs::path& folder, const std::vector<std::string>& names) {
+    fs::create_directories(folder);
+    for (const std::string& n : names) {
+      fs::remove(folder / n);
+      fs::create_symlink(victim, folder / n);
+    }
+  };
+  plant(dir / "run", {"trajectory.csv.partial", "summary.json", "summary.json.partial", "trajectory.oem",
+                      "attitude.aem.partial"});
+  EXPECT_EQ(runCli("run --out " + (dir / "run").string() + " --quiet").code, 0);
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "run" / "summary.json")));
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "run" / "trajectory.oem")));
+  plant(dir / "camp", {"cases.partial.csv", "cases.csv.partial", "campaign.json", "case_1.yaml"});
+  EXPECT_EQ(runCli("campaign " + campaign + " --cases 2 --out " + (dir / "camp").string() + " --quiet").code, 0);
+  EXPECT_EQ(runCli("campaign " + campaign + " --export-case 1 --out " + (dir / "camp").string()).code, 0);
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "camp" / "case_1.yaml")));
+  plant(dir / "g", {"f.csv", "f.csv.partial"});
+  EXPECT_EQ(runCli("gravity-from-shape " + shape + " --degree 2 --mu 4 --ref-radius-m auto --out " +
+                   (dir / "g" / "f.csv").string())
+                .code,
+            0);
+  plant(dir / "run", {"trajectory_ach.png", "elements.png.partial.png"});
+  const test::CliResult plot = runCli("plot " + (dir / "run").string());
+  EXPECT_EQ(plot.code, 0) << plot.output;
+  EXPECT_EQ(fileText(victim), "precious\n") << "a write went through a planted link";
+  fs::remove_all(dir);
+}
+
+// The one writer's contract. Oracles: the kernel (O_EXCL, lstat) and the file's bytes.
+TEST(Reliability, AnOutputFileIsWholeOrAbsent) {
+  const fs::path dir = test::scratchDir("reliability_output_file");
+  const std::string path = (dir / "f.txt").string();
+  {
+    OutputFile f(path);
+    f.write("abc");
+    EXPECT_FALSE(fs::exists(path)) << "visible before commit";
+  }
+  EXPECT_TRUE(fs::is_empty(dir)) << "the temporary of an uncommitted file stays";
+  {
+    OutputFile f(path);
+    f.write("abc");
+    f.write("def");
+    f.commit();
+  }
+  EXPECT_EQ(fileText(path), "abcdef");
+  struct stat st {};
+  ASSERT_EQ(::stat(path.c_str(), &st), 0);
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask) << "mode 0666 less the umask";
+  EXPECT_THROW(OutputFile{dir.string()}, OutputError);
+  fs::remove_all(dir);
+}
