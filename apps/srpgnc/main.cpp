@@ -44,6 +44,11 @@ CLI::Option* addOptionalInt(CLI::App* app, const std::string& name, std::optiona
       ->type_name("N");
 }
 
+//! A path option or argument may not be empty (an empty --out would write into the current
+//! folder or a default one).
+const CLI::Validator kNonEmptyPath(
+    [](std::string& path) { return path.empty() ? std::string("the path is empty") : std::string(); }, "", "non-empty");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -61,17 +66,17 @@ int main(int argc, char** argv) {
   RunOptions run;
   CLI::App* runCmd =
       app.add_subcommand("run", "run a scenario (no file: the embedded paper S2, its files from the data folder)");
-  runCmd->add_option("SCENARIO", run.scenario, "scenario YAML (scenarios/README.md)")->type_name("FILE");
+  runCmd->add_option("SCENARIO", run.scenario, "scenario YAML (scenarios/README.md)")->type_name("FILE")->check(kNonEmptyPath);
   runCmd->add_option("--out", run.outDir, "output folder for trajectory.csv and summary.json (default runs/<name>)")
-      ->type_name("DIR");
+      ->type_name("DIR")->check(kNonEmptyPath);
   runCmd->add_flag("--quiet", run.quiet, "no progress bar, no report");
 
   CampaignOptions camp;
   CLI::App* campCmd = app.add_subcommand(
       "campaign", "a Monte Carlo campaign (docs/campaigns.md); under mpirun, one case at a time per rank");
-  campCmd->add_option("CAMPAIGN", camp.campaign, "campaign YAML")->required()->type_name("FILE");
+  campCmd->add_option("CAMPAIGN", camp.campaign, "campaign YAML")->required()->type_name("FILE")->check(kNonEmptyPath);
   campCmd->add_option("--out", camp.outDir, "output folder for cases.csv and campaign.json (default runs/<name>)")
-      ->type_name("DIR");
+      ->type_name("DIR")->check(kNonEmptyPath);
   addOptionalInt(campCmd, "--jobs", camp.jobs, 1, 1024,
                  "worker threads (default: one per core; 1 per rank under mpirun)");
   addOptionalInt(campCmd, "--cases", camp.cases, 1, 10000000, "run the first N cases only (the draws are unchanged)");
@@ -82,18 +87,18 @@ int main(int argc, char** argv) {
   std::string validateFile;
   CLI::App* validateCmd =
       app.add_subcommand("validate", "every check of a run or campaign, nothing simulated; exit 0 or 2");
-  validateCmd->add_option("FILE", validateFile, "scenario or campaign YAML")->required()->type_name("FILE");
+  validateCmd->add_option("FILE", validateFile, "scenario or campaign YAML")->required()->type_name("FILE")->check(kNonEmptyPath);
 
   std::string plotDir;
   CLI::App* plotCmd =
       app.add_subcommand("plot", "the plots of a run or campaign folder (the installed plot tools, /usr/bin/python3)");
   plotCmd->add_option("DIR", plotDir, "a run folder (trajectory.csv) or a campaign folder (cases.csv)")
       ->required()
-      ->type_name("DIR");
+      ->type_name("DIR")->check(kNonEmptyPath);
 
   EphemerisOptions eph;
   CLI::App* ephCmd = app.add_subcommand("ephemeris", "Sun distance, P(d), g0 and the ACH axes of a body at an epoch");
-  ephCmd->add_option("--body", eph.body, "body YAML (scenarios/bodies/)")->required()->type_name("FILE");
+  ephCmd->add_option("--body", eph.body, "body YAML (scenarios/bodies/)")->required()->type_name("FILE")->check(kNonEmptyPath);
   ephCmd->add_option("--epoch", eph.epoch, "epoch, e.g. '2025-01-01T00:00:00 TDB'")->required()->type_name("EPOCH");
   ephCmd->add_option("--sigma-m2-per-kg", eph.sigma_m2PerKg, "area-to-mass ratio for g0 (default 1/74, paper Table 2)")
       ->check(CLI::PositiveNumber)
@@ -101,7 +106,7 @@ int main(int argc, char** argv) {
 
   GravityFromShapeOptions grav;
   CLI::App* gravCmd = app.add_subcommand("gravity-from-shape", "constant-density spherical harmonics of a shape model");
-  gravCmd->add_option("SHAPE", grav.shape, "shape model (.obj or ICQ .tab)")->required()->type_name("FILE");
+  gravCmd->add_option("SHAPE", grav.shape, "shape model (.obj or ICQ .tab)")->required()->type_name("FILE")->check(kNonEmptyPath);
   gravCmd->add_option("--degree", grav.degree, "degree and order of the field")
       ->required()
       ->type_name("N")
@@ -117,7 +122,7 @@ int main(int argc, char** argv) {
       ->type_name("R|auto");
   gravCmd->add_option("--out", grav.out, "coefficient file to write (docs/gravity_file_format.md)")
       ->required()
-      ->type_name("FILE");
+      ->type_name("FILE")->check(kNonEmptyPath);
 
   CLI::App* versionCmd = app.add_subcommand("version", "the version and the dependency versions (also --version)");
 
@@ -133,6 +138,13 @@ int main(int argc, char** argv) {
     // One line and a hint, exit 2 (CLI11's own codes differ per error).
     std::string where = "srpgnc";
     for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    if (app.get_subcommands().empty() && argc >= 2 && argv[1][0] != '-') {
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+      std::fprintf(stderr, "srpgnc: unknown subcommand '%s' (one of: %s; srpgnc --help for usage)\n",
+                   oneLine(argv[1]).c_str(), names.c_str());
+      return 2;
+    }
     std::fprintf(stderr, "%s: %s (%s --help for usage)\n", where.c_str(), oneLine(e.what()).c_str(), where.c_str());
     return 2;
   }

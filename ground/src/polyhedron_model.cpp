@@ -1,5 +1,7 @@
 #include "srpgnc/ground/polyhedron_model.hpp"
 
+#include "srpgnc/ground/shape_harmonics.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -125,22 +127,19 @@ MeshCheck PolyhedronModel::build(std::span<const Vec3> vertices, std::span<const
   for (const Vec3& v : vertices_) maxVertexRadius_ = std::max(maxVertexRadius_, v.norm());
   faces_.clear();
   edges_.clear();
-  volume_ = 0.0;
-  Vec3 moment = Vec3::Zero();
+  const MassProperties mass = massProperties(vertices_, faces);  // about a point of the mesh
+  volume_ = mass.volume;
+  centroid_ = mass.centroid;
   std::vector<Vec3> normals;
   normals.reserve(faces.size());
   for (const Face& f : faces) {
     const Vec3& a = vertices_[static_cast<std::size_t>(f[0])];
     const Vec3& b = vertices_[static_cast<std::size_t>(f[1])];
     const Vec3& c = vertices_[static_cast<std::size_t>(f[2])];
-    const double tet = gravity::signedTetrahedronVolume(a, b, c);
-    volume_ += tet;
-    moment += tet * (a + b + c) / 4.0;
     const Vec3 n = (b - a).cross(c - a).normalized();
     normals.push_back(n);
     faces_.push_back({{f[0], f[1], f[2]}, n * n.transpose()});
   }
-  centroid_ = moment / volume_;
   const std::vector<DirectedEdge> edges = sortedEdges(faces);
   for (std::size_t k = 0; k < edges.size(); k += 2) {
     gravity::PolyhedronEdge e{};

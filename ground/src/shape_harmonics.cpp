@@ -33,12 +33,18 @@ GaussLegendre10 gaussLegendre10() noexcept {
 
 MassProperties massProperties(std::span<const Vec3> vertices, std::span<const Face> faces) noexcept {
   MassProperties mp;
+  // The tetrahedra are summed about a point of the mesh (the mean of its vertices), not about
+  // the origin: a mesh far from its own origin would lose its centroid to cancellation (every
+  // tetrahedron's volume and moment huge, their sum small).
+  Vec3 p0 = Vec3::Zero();
+  for (const Vec3& v : vertices) p0 += v;
+  if (!vertices.empty()) p0 /= static_cast<double>(vertices.size());
   Vec3 moment = Vec3::Zero();
-  Mat3 second = Mat3::Zero();  // int x x^T dV about the mesh origin
+  Mat3 second = Mat3::Zero();  // int x x^T dV about p0
   for (const Face& f : faces) {
-    const Vec3& a = vertices[static_cast<std::size_t>(f[0])];
-    const Vec3& b = vertices[static_cast<std::size_t>(f[1])];
-    const Vec3& c = vertices[static_cast<std::size_t>(f[2])];
+    const Vec3 a = vertices[static_cast<std::size_t>(f[0])] - p0;
+    const Vec3 b = vertices[static_cast<std::size_t>(f[1])] - p0;
+    const Vec3 c = vertices[static_cast<std::size_t>(f[2])] - p0;
     const double vol = gravity::signedTetrahedronVolume(a, b, c);
     const Vec3 s = a + b + c;
     mp.volume += vol;
@@ -46,8 +52,9 @@ MassProperties massProperties(std::span<const Vec3> vertices, std::span<const Fa
     // Simplex (0, a, b, c): int x x^T dV = V/20 (a a^T + b b^T + c c^T + s s^T).
     second += vol / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
   }
-  mp.centroid = moment / mp.volume;
-  const Mat3 centred = second / mp.volume - mp.centroid * mp.centroid.transpose();
+  const Vec3 fromP0 = moment / mp.volume;
+  mp.centroid = p0 + fromP0;
+  const Mat3 centred = second / mp.volume - fromP0 * fromP0.transpose();
   mp.inertiaPerMass = centred.trace() * Mat3::Identity() - centred;
   return mp;
 }

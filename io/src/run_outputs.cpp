@@ -262,6 +262,8 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
   j["controller_status_counts"] = statusCountsJson(r.control);
   if (r.navigationEnabled) {
     const sim::NavigationStats& n = r.navigation;
+    // No settled sample (a run that ended before settle_day): no statistic, null.
+    const auto settled = [&](double v) { return n.settledSteps > 0 ? Json(v) : Json(nullptr); };
     j["navigation"] = {{"settle_day", secondsToDays(cfg.navigation.settleTime)},
                        {"filter_steps", n.steps},
                        {"images", n.images},
@@ -272,10 +274,10 @@ std::string summaryJson(const Scenario& sc, const sim::SimResult& r) {
                        {"singular", n.singular},
                        {"diverged_steps", n.count(Status::kFilterDiverged)},
                        {"settled_steps", n.settledSteps},
-                       {"rms_position_error_m", n.rmsPositionError()},
-                       {"rms_velocity_error_mps", n.rmsVelocityError()},
-                       {"position_3sigma_coverage", n.coverage3Sigma()},
-                       {"mean_nees", n.meanNees()},
+                       {"rms_position_error_m", settled(n.rmsPositionError())},
+                       {"rms_velocity_error_mps", settled(n.rmsVelocityError())},
+                       {"position_3sigma_coverage", settled(n.coverage3Sigma())},
+                       {"mean_nees", settled(n.meanNees())},
                        {"mean_nis_per_dof", n.meanNisPerDof()},
                        {"srp_scale_truth", n.srpScaleTruth},
                        {"srp_scale_estimate", n.srpScaleEstimate},

@@ -1,3 +1,4 @@
+#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/io/scenario.hpp"
 
 #include <filesystem>
@@ -111,7 +112,7 @@ void readGravity(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioF
     truth.field = files.field(sc.gravityFile, sc.gravityDegree);
     const double muFile = truth.field.mu;
     if (std::abs(muFile - mu) > 1e-12 * mu) {
-      m.fail("file", "has mu = " + std::to_string(muFile) + " m^3/s^2 but the body file has " + std::to_string(mu) +
+      m.fail("file", "has mu = " + sim::numberText(muFile) + " m^3/s^2 but the body file has " + sim::numberText(mu) +
                          " (" + sc.body.file + ")");
     }
   } else if (truth.gravity == sim::GravityModel::kPolyhedron) {
@@ -288,14 +289,20 @@ void readController(YamlMap& m, Scenario& sc) {
   const double referenceApoapsis = p.reference.a * (1.0 + p.reference.e);
   if (p.escapeGuardApoapsis > 0.0 && p.escapeGuardApoapsis <= referenceApoapsis) {
     m.fail("escape_guard_apoapsis_km",
-           "must be 0 (off) or above the reference apoapsis " + std::to_string(mToKm(referenceApoapsis)) + " km");
+           "must be 0 (off) or above the reference apoapsis " + sim::numberText(mToKm(referenceApoapsis)) + " km");
   }
   if (p.escapeGuardApoapsis > 0.0 && sc.controller == ControllerKind::kNone) {
     m.fail("escape_guard_apoapsis_km", "steers the spacecraft: it needs a controller (type is none)");
   }
-  // The Stark rescue: on unless the file says false (a controller of type none steers nothing).
+  // The Stark rescue: on unless the file says false (a controller of type none steers nothing:
+  // off, and an error when the file asks for it).
+  const bool rescueAsked = m.has("stark_rescue") && m.optionalBool("stark_rescue", false);
+  if (rescueAsked && sc.controller == ControllerKind::kNone)
+    m.fail("stark_rescue", "steers the spacecraft: it needs a controller (type is none)");
   p.starkRescue = m.optionalBool("stark_rescue", p.starkRescue) && sc.controller != ControllerKind::kNone;
   p.starkRescueMargin = num(m, "controller.stark_rescue_margin_m2ps2");
+  if (!p.starkRescue && has(m, "controller.stark_rescue_margin_m2ps2"))
+    m.fail("stark_rescue_margin_m2ps2", "applies with the Stark rescue on only (stark_rescue: true)");
   if (auto band = m.optionalMap("deadband")) {
     p.deadband.bandA = num(*band, "controller.deadband.a_m");
     p.deadband.bandE = num(*band, "controller.deadband.e");
@@ -449,6 +456,8 @@ void readNavigation(YamlMap& m, Scenario& sc, const std::string& baseDir, Scenar
     n.initialSrpScale = num(m, "navigation.initial_srp_scale");
   }
   n.settleTime = num(m, "navigation.settle_day");
+  if (n.settleTime >= sc.config.duration)
+    m.fail("settle_day", "is not before the end of the run (duration_day): no sample would be counted");
   n.seed = m.optionalUint64("seed", 1);
   m.finish();
 }
@@ -557,8 +566,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
   root.finish();
   if (cfg.controlPeriod > cfg.duration) root.fail("control_period_s", "is longer than the run (duration_day)");
   if (cfg.duration / cfg.outputCadence > bounds::kMaxSamples) {
-    throw InputError(sc.file + ": output.cadence_s: " + std::to_string(cfg.outputCadence) + " s over " +
-                     std::to_string(secondsToDays(cfg.duration)) + " d gives more than " +
+    throw InputError(sc.file + ": output.cadence_s: " + sim::numberText(cfg.outputCadence) + " s over " +
+                     sim::numberText(secondsToDays(cfg.duration)) + " d gives more than " +
                      std::to_string(static_cast<long>(bounds::kMaxSamples)) + " samples");
   }
   // What the simulation layer checks (every component simulate() configures), blamed on the
@@ -569,8 +578,8 @@ Scenario buildScenario(YamlMap root, const std::string& baseDir, ScenarioFiles* 
     // The field the simulation layer names, mapped back to the key that set it.
     if (ex.field() == "events.impactRadius" && cfg.truth.gravity == sim::GravityModel::kSphericalHarmonics) {
       throw InputError(sc.file + ": events.impact_radius: the impact radius " +
-                       std::to_string(cfg.events.impactRadius) + " m is below the reference radius " +
-                       std::to_string(cfg.truth.field.radius) + " m of " + sc.gravityFile +
+                       sim::numberText(cfg.events.impactRadius) + " m is below the reference radius " +
+                       sim::numberText(cfg.truth.field.radius) + " m of " + sc.gravityFile +
                        " (the series diverges inside it): use a field with a smaller reference radius "
                        "or the circumscribing impact radius");
     }

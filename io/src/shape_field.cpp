@@ -1,3 +1,4 @@
+#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/io/shape_field.hpp"
 
 #include <cmath>
@@ -38,7 +39,7 @@ ShapeField computeShapeField(const std::string& meshFile, int degree, double mu,
   if (ground::shCoefficientsFromPolyhedron<kMaxGravityDegree>(out.mesh.vertices, out.mesh.faces, out.mass.centroid,
                                                               degree, radius, mu, out.coefficients) != Status::kOk) {
     throw InputError(meshFile + ": cannot compute the coefficients (degree " + std::to_string(degree) + ", radius " +
-                     std::to_string(radius) + " m)");
+                     sim::numberText(radius) + " m)");
   }
   const Mat3& I = out.mass.inertiaPerMass;
   out.header["source_mesh"] = std::filesystem::path(meshFile).filename().string();

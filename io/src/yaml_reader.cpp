@@ -1,3 +1,4 @@
+#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/io/yaml_reader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -24,17 +25,12 @@ std::string markText(const YAML::Mark& mark) {
 
 std::string scalarText(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "(empty)";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsScalar()) return "'" + sim::echoText(node.Scalar()) + "'";
   if (node.IsSequence()) return "(a list)";
   return "(a map)";
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string formatNumber(double v) { return sim::numberText(v); }
 
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/control/orbit_controller.hpp"
 #include "srpgnc/core/constants.hpp"
 #include "srpgnc/core/units.hpp"
@@ -45,7 +46,7 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 //! reader's bounds, io/bounds.hpp).
 double checked(const char* name, double v, const io::Range& range, const char* unit) {
   if (!std::isfinite(v) || !range.contains(v)) {
-    throw py::value_error(std::string(name) + ": value " + std::to_string(v) + " must be " + range.describe() + " " +
+    throw py::value_error(std::string(name) + ": value " + srpgnc::sim::numberText(v) + " must be " + range.describe() + " " +
                           unit);
   }
   return v;
@@ -454,7 +455,7 @@ class PyController {
 
   ephemeris::HeliocentricState sunAt(double t) const {
     if (!std::isfinite(t))
-      throw py::value_error("t: value " + std::to_string(t) + " must be finite (s since the epoch)");
+      throw py::value_error("t: value " + srpgnc::sim::numberText(t) + " must be finite (s since the epoch)");
     ephemeris::HeliocentricState s;
     orbit_.evaluate(epoch_.plusSeconds(t), s);
     return s;

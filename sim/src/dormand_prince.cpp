@@ -1,3 +1,4 @@
+#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/sim/dormand_prince.hpp"
 
 #include <algorithm>
@@ -52,7 +53,7 @@ int DormandPrince::callRhs(double t, const State6& y, State6& f) {
   for (double v : f) finite = finite && std::isfinite(v);
   if (status < 0 || !finite) {  // a NaN derivative is unrecoverable, as for SUNDIALS
     throw NumericalError("dp54: the right-hand side failed unrecoverably (" +
-                         std::string(finite ? "its status" : "a value not finite") + ") at t = " + std::to_string(t) +
+                         std::string(finite ? "its status" : "a value not finite") + ") at t = " + numberText(t) +
                          " s");
   }
   return status;
@@ -60,7 +61,7 @@ int DormandPrince::callRhs(double t, const State6& y, State6& f) {
 
 void DormandPrince::evaluate(double t, const State6& y, State6& f) {
   if (callRhs(t, y, f) != 0) {
-    throw NumericalError("dp54: the right-hand side failed (its status) at t = " + std::to_string(t) + " s");
+    throw NumericalError("dp54: the right-hand side failed (its status) at t = " + numberText(t) + " s");
   }
 }
 
@@ -198,7 +199,7 @@ Integrator::Outcome DormandPrince::advance(double tout, double tstop, double& t,
   while (tEnd > t_) {
     if (++steps > options_.maxSteps) {
       throw NumericalError("dp54: too much work: more than " + std::to_string(options_.maxSteps) +
-                           " steps before t = " + std::to_string(tEnd) + " s (at t = " + std::to_string(t_) + " s)");
+                           " steps before t = " + numberText(tEnd) + " s (at t = " + numberText(t_) + " s)");
     }
     const double hProposed = hNext_;
     double h = std::min(hProposed, tEnd - t_);
@@ -218,7 +219,7 @@ Integrator::Outcome DormandPrince::advance(double tout, double tstop, double& t,
       if (!(h > 1e-12 * std::max(1.0, std::abs(t_))) || fixed) {
         throw NumericalError(
             "dp54: " + std::string(ok ? "the error test failed" : "the right-hand side failed recoverably") +
-            " at t = " + std::to_string(t_) + " s with the step at " + std::to_string(h) + " s");
+            " at t = " + numberText(t_) + " s with the step at " + numberText(h) + " s");
       }
     }
     // The next step: grown or shrunk from this one's error; a step shortened to end at tEnd

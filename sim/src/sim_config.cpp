@@ -1,3 +1,4 @@
+#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/sim/sim_config.hpp"
 
 #include <cmath>
@@ -17,7 +18,7 @@ std::string cat(const Parts&... parts) {
   (out.append(parts), ...);
   return out;
 }
-std::string str(double v) { return std::to_string(v); }
+std::string str(double v) { return numberText(v); }
 }  // namespace
 
 void checkConfig(const SimConfig& c) {

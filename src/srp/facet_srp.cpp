@@ -24,7 +24,7 @@ ParamStatus FacetSrp::configure(std::span<const Facet> facets, double mass) noex
   if (!(std::isfinite(mass) && mass > 0.0)) return {Status::kInvalidParameter, "mass", "must be finite and > 0"};
   for (std::size_t k = 0; k < facets.size(); ++k) {
     const Facet& f = facets[k];
-    const double n = f.normal_P.norm();
+    const double n = f.normal_P.stableNorm();  // scaled: [1e200, 0, 0] does not overflow
     if (!(std::isfinite(f.area) && f.area > 0.0)) return {Status::kInvalidParameter, "facets.area", "must be > 0"};
     if (!(std::isfinite(n) && n > 0.0)) return {Status::kInvalidParameter, "facets.normal", "must be a nonzero vector"};
     if (!(fraction(f.rho) && fraction(f.s) && fraction(f.epsFront) && fraction(f.epsBack) && fraction(f.bFront) &&
@@ -41,7 +41,7 @@ ParamStatus FacetSrp::configure(std::span<const Facet> facets, double mass) noex
     const Facet& f = facets[k];
     Entry& e = facets_[k];
     e.area = f.area;
-    e.normal_P = f.normal_P / f.normal_P.norm();
+    e.normal_P = f.normal_P / f.normal_P.stableNorm();
     e.front = sideCoefficients(f.rho, f.s, f.epsFront, f.bFront, f.epsBack, f.bBack);
     e.back = sideCoefficients(f.rho, f.s, f.epsBack, f.bBack, f.epsFront, f.bFront);
     e.twoSided = f.twoSided;

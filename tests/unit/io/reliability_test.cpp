@@ -12,7 +12,9 @@
 
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/output_file.hpp"
+#include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/io/scenario.hpp"
+#include "srpgnc/sim/number_text.hpp"
 #include "io_test_support.hpp"
 #include "test_support.hpp"
 
@@ -265,4 +267,83 @@ TEST(Reliability, AnOutputFileIsWholeOrAbsent) {
   EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask) << "mode 0666 less the umask";
   EXPECT_THROW(OutputFile{dir.string()}, OutputError);
   fs::remove_all(dir);
+}
+
+namespace {
+//! S2 (1 day) with its controller block replaced by `block` (lines indented by two spaces).
+std::string s2WithController(const std::string& block) {
+  std::string s = test::s2ScenarioText(1);
+  const std::size_t from = s.find("controller:"), to = s.find("control_period_s:");
+  return s.substr(0, from) + "controller:\n" + block + s.substr(to);
+}
+std::string parseError(const std::string& text) {
+  return test::inputErrorText([&] { (void)parseScenario(text, "s.yaml", test::paperDir()); });
+}
+}  // namespace
+
+// Keys that would do nothing are errors naming the key. Oracle: the rule as documented in
+// scenarios/README.md. Before: both were accepted silently.
+TEST(Reliability, AStarkRescueThatCannotActIsRefused) {
+  EXPECT_NE(parseError(s2WithController("  type: none\n  stark_rescue: true\n"))
+                .find("s.yaml:38:17: key 'controller.stark_rescue': value 'true' steers the spacecraft: it needs a "
+                      "controller (type is none)"),
+            std::string::npos)
+      << parseError(s2WithController("  type: none\n  stark_rescue: true\n"));
+  const std::string margin =
+      parseError(s2WithController("  type: qlaw\n  stark_rescue: false\n  stark_rescue_margin_m2ps2: 1e-6\n"));
+  EXPECT_NE(margin.find("key 'controller.stark_rescue_margin_m2ps2': value '1e-6' applies with the Stark rescue on"),
+            std::string::npos)
+      << margin;
+  // Still valid: type none alone (the rescue off), and the margin with the rescue on.
+  EXPECT_EQ(parseError(s2WithController("  type: none\n")), "(no error)");
+  EXPECT_EQ(parseError(s2WithController("  type: qlaw\n  stark_rescue_margin_m2ps2: 1e-6\n")), "(no error)");
+}
+
+// A settle time at or after the end of the run is refused; a run that ends before it reports
+// no statistics (null), not zeros. Oracle: the schema's rule, and a run stopped at 0.5 d.
+TEST(Reliability, NavigationStatisticsNeedASettledSample) {
+  std::string s = test::s2ScenarioText(1);
+  s += "navigation:\n  shape_file: " + (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string() +
+       "\n  settle_day: 1\n";
+  EXPECT_NE(parseError(s).find("key 'navigation.settle_day': value '1' is not before the end of the run"),
+            std::string::npos)
+      << parseError(s);
+  s.replace(s.find("settle_day: 1"), 13, "settle_day: 0.9");
+  const Scenario sc = parseScenario(s, "s.yaml", test::paperDir());
+  sim::SimConfig cfg = sc.config;
+  cfg.duration = 0.5 * 86400.0;  // ends before the settle time
+  const sim::SimResult r = sim::simulate(cfg);
+  const std::string json = summaryJson(sc, r);
+  EXPECT_NE(json.find("\"rms_position_error_m\": null"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"position_3sigma_coverage\": null"), std::string::npos) << json;
+}
+
+// Usage errors name what was wrong. Oracle: the words typed.
+TEST(Reliability, UsageErrorsNameTheWordAndThePath) {
+  const test::CliResult unknown = runCli("frobnicate");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.output.find("unknown subcommand 'frobnicate' (one of: run, campaign"), std::string::npos)
+      << unknown.output;
+  const std::string shape = (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string();
+  const std::string campaign = (test::sourceDir() / "scenarios/campaigns/capture_8mmps.yaml").string();
+  for (const std::string& args : {std::string("run --out ''"), "campaign " + campaign + " --out ''",
+                                  "gravity-from-shape " + shape + " --degree 2 --mu 4 --ref-radius-m auto --out ''",
+                                  std::string("plot ''"), std::string("validate ''")}) {
+    const test::CliResult r = runCli(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("the path is empty"), std::string::npos) << args << ": " << r.output;
+  }
+}
+
+// Numbers in messages read back to the value given; echoed values are cut. Oracle: the text
+// written in the file. Before: mu 1e-300 was "0.000000" and a 900 kB name was echoed whole.
+TEST(Reliability, MessagesQuoteNumbersExactlyAndCutLongValues) {
+  std::string s = test::s2ScenarioText(1);
+  s.replace(s.find("name: s2_stationkeeping_qlaw"), 28, "name: " + std::string(5000, 'x') + "!");
+  const std::string name = parseError(s);
+  EXPECT_NE(name.find("... (5001 characters)"), std::string::npos) << name.substr(0, 400);
+  EXPECT_LT(name.size(), 600u);
+  EXPECT_EQ(sim::numberText(1e-300), "1e-300");
+  EXPECT_EQ(sim::numberText(1e308), "1e+308");
+  EXPECT_EQ(sim::numberText(0.1), "0.1");
 }

@@ -100,6 +100,40 @@ TEST(ShapeHarmonics, TranslatedMeshMovesTheCentreOfMassByTheSameVector) {
   EXPECT_NEAR(base.inertiaPerMass(0, 0) / ((250.0 * 250.0 + 200.0 * 200.0) / 5.0), 1.0, 0.03);
 }
 
+// A mesh far from its own origin, and at another scale, has the same body. Oracle: translation
+// and scale invariance, to the rounding of the moved vertices (a coordinate of 1e7 m carries
+// 2e-9 m). Before: the tetrahedra were summed about the origin, and Bennu moved by 1e4 km lost
+// its centroid to cancellation (C10 = -0.33, a reference radius of 82 km).
+TEST(ShapeHarmonics, AMeshFarFromItsOriginKeepsItsCentroidAndField) {
+  const test::TestMesh m = test::ellipsoid(300.0, 250.0, 200.0, 3);
+  const MassProperties base = massProperties(m.vertices, m.faces);
+  const ShCoefficients<16> c0 = field(m, base.centroid, 4, 300.0);
+  for (const double offset : {1e5, 1e7, 1e9}) {
+    test::TestMesh far = m;
+    const Vec3 shift(offset, -0.7 * offset, 0.3 * offset);
+    for (Vec3& v : far.vertices) v += shift;
+    const MassProperties mp = massProperties(far.vertices, far.faces);
+    const double ulp = 4.0 * offset * 2.2e-16;  // the rounding of a moved coordinate
+    EXPECT_LT((mp.centroid - shift - base.centroid).norm(), 10.0 * ulp) << offset;
+    EXPECT_NEAR(mp.volume / base.volume, 1.0, 100.0 * ulp / 300.0) << offset;
+    PolyhedronModel model;
+    ASSERT_EQ(model.build(far.vertices, far.faces, 4.0).status, Status::kOk) << offset;
+    EXPECT_LT((model.centroid() - shift - base.centroid).norm(), 10.0 * ulp) << offset;
+    const ShCoefficients<16> c = field(far, mp.centroid, 4, 300.0);
+    EXPECT_LT(std::abs(c.c(1, 0)) + std::abs(c.c(1, 1)) + std::abs(c.s(1, 1)), 100.0 * ulp / 300.0) << offset;
+    EXPECT_NEAR(c.c(2, 0), c0.c(2, 0), 1e3 * ulp / 300.0) << offset;
+  }
+  for (const double scale : {1e-3, 1e3}) {
+    test::TestMesh scaled = m;
+    for (Vec3& v : scaled.vertices) v *= scale;
+    const MassProperties mp = massProperties(scaled.vertices, scaled.faces);
+    EXPECT_NEAR(mp.volume / (base.volume * scale * scale * scale), 1.0, 1e-13) << scale;
+    const ShCoefficients<16> c = field(scaled, mp.centroid, 4, 300.0 * scale);
+    for (int n = 0; n <= 4; ++n)
+      for (int k = 0; k <= n; ++k) EXPECT_NEAR(c.c(n, k), c0.c(n, k), 1e-13) << scale << " " << n << "," << k;
+  }
+}
+
 TEST(ShapeHarmonics, SeriesMatchesThePolyhedronOutsideTheBrillouinSphere) {
   const test::TestMesh m = test::ellipsoid(300.0, 250.0, 200.0, 3);
   const MassProperties mp = massProperties(m.vertices, m.faces);
