@@ -416,6 +416,21 @@ void readNavigation(YamlMap& m, Scenario& sc, const std::string& baseDir, Scenar
   n.enabled = true;
   const std::string shape = requireExistingFile(m, "shape_file", baseDir);
   n.shape = files.polyhedron(shape, sc.body.mu, m.where("shape_file"));
+  // The shape must be this body's, in km: its extent within 20 % of the body's circumscribing
+  // radius (and of a polyhedral gravity shape's), or the spacecraft would navigate on another body.
+  const auto sameSize = [](double a, double b) { return a <= 1.2 * b && b <= 1.2 * a; };
+  const double extent = n.shape->maxVertexRadius();
+  if (!sameSize(extent, sc.body.radiusCircumscribing)) {
+    m.fail("shape_file", "is a shape of largest radius " + sim::numberText(extent) +
+                             " m (read in km), not within 20 % of the body's circumscribing radius " +
+                             sim::numberText(sc.body.radiusCircumscribing) + " m (" + sc.body.file +
+                             "): another body's shape, or a file in metres?");
+  }
+  if (const auto& poly = sc.config.truth.polyhedron; poly && !sameSize(extent, poly->maxVertexRadius())) {
+    m.fail("shape_file", "is a shape of largest radius " + sim::numberText(extent) +
+                             " m, not within 20 % of the gravity shape's " + sim::numberText(poly->maxVertexRadius()) +
+                             " m (" + sc.gravityFile + ")");
+  }
   n.landmarkCount = readInteger(m, scenarioKey("navigation.landmark_count"));
   n.landmarkSigma = num(m, "navigation.landmark_sigma_m");
   n.gravityDegree = readInteger(m, scenarioKey("navigation.gravity_degree"));

@@ -69,18 +69,14 @@ Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
             !config.errors.navPositionBias_ACH.isZero() || !config.errors.navVelocityBias_ACH.isZero()),
           "enabled", "excludes the injected navigation errors of `errors` (the filter's estimate is the error)");
 
-  for (const Vec3& v : vertices_) rMax_ = std::max(rMax_, v.norm());
   for (const gravity::Face& f : faces_) {
     Occluder o;
     o.p0 = vertices_[static_cast<std::size_t>(f[0])];
     o.e1 = vertices_[static_cast<std::size_t>(f[1])] - o.p0;
     o.e2 = vertices_[static_cast<std::size_t>(f[2])] - o.p0;
-    o.centre = o.p0 + (o.e1 + o.e2) / 3.0;
-    for (const std::int32_t v : f)
-      o.radius2 = std::max(o.radius2, (vertices_[static_cast<std::size_t>(v)] - o.centre).squaredNorm());
     occluders_.push_back(o);
-    maxFaceRadius_ = std::max(maxFaceRadius_, std::sqrt(o.radius2));
   }
+  buildGrid();
 
   // Landmarks: vertices spread evenly over the list; outward normals from the faces around each.
   std::vector<Vec3> vertexNormals(vertices_.size(), Vec3::Zero());
@@ -94,13 +90,6 @@ Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
     truth_.push_back(vertices_[i]);
     normals_.push_back(vertexNormals[i].normalized());
     catalogue_.push_back(vertices_[i] + nc.landmarkSigma * Vec3(gauss(), gauss(), gauss()));
-    std::vector<Near> byDistance;
-    for (std::size_t f = 0; f < occluders_.size(); ++f)
-      byDistance.push_back({static_cast<float>((occluders_[f].centre - vertices_[i]).norm() * (1.0 - 1e-6)),
-                            static_cast<std::int32_t>(f)});
-    std::sort(byDistance.begin(), byDistance.end(),
-              [](const Near& x, const Near& y) { return x.distance < y.distance; });
-    near_.push_back(std::move(byDistance));
   }
 
   nav::NavFilterParams p;
@@ -153,6 +142,45 @@ Navigation::Navigation(const SimConfig& config, const TruthDynamics& dynamics)
 
 double Navigation::gauss() noexcept { return standardNormal(rng_); }
 
+void Navigation::buildGrid() {
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (const Vec3& v : vertices_) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const double size = (hi - lo).maxCoeff(), pad = 1e-6 * size;
+  lo -= Vec3::Constant(pad);
+  hi += Vec3::Constant(pad);
+  // About two faces per cell, at most 64 cells per axis.
+  grid_.n = std::clamp(static_cast<int>(std::cbrt(0.5 * static_cast<double>(occluders_.size()))), 1, 64);
+  grid_.lo = lo;
+  grid_.cell = (hi - lo) / grid_.n;
+  const auto n = static_cast<std::size_t>(grid_.n);
+  const auto cellOf = [&](double x, int axis) {
+    return std::clamp(static_cast<int>(std::floor((x - lo[axis]) / grid_.cell[axis])), 0, grid_.n - 1);
+  };
+  // Two passes over the faces' inflated boxes: count per cell, then fill.
+  std::vector<std::int32_t> count(n * n * n + 1, 0);
+  const auto forCells = [&](const Occluder& o, auto&& visit) {
+    const Vec3 b = o.p0 + o.e1, c = o.p0 + o.e2;
+    const Vec3 fLo = o.p0.cwiseMin(b).cwiseMin(c) - Vec3::Constant(pad);
+    const Vec3 fHi = o.p0.cwiseMax(b).cwiseMax(c) + Vec3::Constant(pad);
+    for (int i = cellOf(fLo.x(), 0); i <= cellOf(fHi.x(), 0); ++i)
+      for (int j = cellOf(fLo.y(), 1); j <= cellOf(fHi.y(), 1); ++j)
+        for (int k = cellOf(fLo.z(), 2); k <= cellOf(fHi.z(), 2); ++k)
+          visit((static_cast<std::size_t>(i) * n + static_cast<std::size_t>(j)) * n + static_cast<std::size_t>(k));
+  };
+  for (const Occluder& o : occluders_) forCells(o, [&](std::size_t cell) { ++count[cell + 1]; });
+  for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+  grid_.offsets = count;
+  grid_.items.assign(static_cast<std::size_t>(count.back()), 0);
+  for (std::size_t f = 0; f < occluders_.size(); ++f) {
+    forCells(occluders_[f], [&](std::size_t cell) {
+      grid_.items[static_cast<std::size_t>(count[cell]++)] = static_cast<std::int32_t>(f);
+    });
+  }
+}
+
 bool Navigation::visible(const Vec3& r_B, const Vec3& sun_B, std::size_t k) const noexcept {
   const Vec3& l_B = truth_[k];
   const Vec3& n_B = normals_[k];
@@ -161,23 +189,50 @@ bool Navigation::visible(const Vec3& r_B, const Vec3& sun_B, std::size_t k) cons
   if (!(n_B.dot(-toLandmark) > 0.0)) return false;  // faces away from the camera
   const double r = r_B.norm(), d = toLandmark.norm();
   if (-r_B.dot(toLandmark) / (r * d) < std::cos(config_.navigation.camera.halfFieldOfView)) return false;
-  // Hidden: a face crosses the line of sight before the landmark (its own faces meet it at s = 1).
-  // Only the part of the sight line inside the circumscribing sphere can cross a face: from its
-  // entry point a, the faces whose bounding spheres reach the segment [a, l] are tested
-  // (Moller-Trumbore on the whole line, parameter s in (0, 1)).
-  const double qa = toLandmark.squaredNorm(), qb = r_B.dot(toLandmark), qc = r_B.squaredNorm() - rMax_ * rMax_;
-  const double disc = qb * qb - qa * qc;
-  const double sIn = qc > 0.0 && disc > 0.0 ? std::max(0.0, (-qb - std::sqrt(disc)) / qa) : 0.0;
-  const Vec3 a = r_B + sIn * toLandmark, span = l_B - a;
-  const double span2 = span.squaredNorm(), reach = std::sqrt(span2) + maxFaceRadius_ + 1e-6;
-  for (const Near& n : near_[k]) {
-    if (n.distance > reach) break;  // the rest are farther from the landmark than the sight line reaches
-    const Occluder& o = occluders_[static_cast<std::size_t>(n.occluder)];
-    const Vec3 ca = o.centre - a;
-    const double u = span2 > 0.0 ? std::clamp(ca.dot(span) / span2, 0.0, 1.0) : 0.0;
-    if ((ca - u * span).squaredNorm() > o.radius2) continue;
-    const double s = nav::rayTriangleCrossing(r_B, toLandmark, o.p0, o.e1, o.e2);
-    if (s > 0.0 && s < 1.0 - 1e-6) return false;
+  // Hidden: a face crosses the line of sight before the landmark (its own faces meet it at s = 1;
+  // Moller-Trumbore on the whole line, parameter s in (0, 1)). A crossing lies inside the shape's
+  // box: only the faces of the grid cells the sight line crosses there are tested.
+  const Vec3 boxLo = grid_.lo, boxHi = grid_.lo + grid_.n * grid_.cell;
+  double sIn = 0.0, sOut = 1.0;  // the sight line's part inside the box (slabs)
+  for (int axis = 0; axis < 3; ++axis) {
+    const double along = toLandmark[axis];
+    if (along == 0.0) {
+      if (r_B[axis] < boxLo[axis] || r_B[axis] > boxHi[axis]) return true;
+      continue;
+    }
+    double s0 = (boxLo[axis] - r_B[axis]) / along, s1 = (boxHi[axis] - r_B[axis]) / along;
+    if (s0 > s1) std::swap(s0, s1);
+    sIn = std::max(sIn, s0);
+    sOut = std::min(sOut, s1);
+  }
+  if (sIn > sOut) return true;
+  // Amanatides-Woo: from the cell of the entry point, step to the next cell boundary crossed.
+  const Vec3 entry = r_B + sIn * toLandmark;
+  int cell[3], step[3];
+  double next[3], delta[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    const double x = (entry[axis] - boxLo[axis]) / grid_.cell[axis];
+    cell[axis] = std::clamp(static_cast<int>(std::floor(x)), 0, grid_.n - 1);
+    const double rate = toLandmark[axis] / grid_.cell[axis];  // cells per unit of s
+    step[axis] = rate > 0.0 ? 1 : -1;
+    delta[axis] = rate != 0.0 ? std::abs(1.0 / rate) : INFINITY;
+    const double boundary = rate > 0.0 ? cell[axis] + 1.0 : cell[axis];
+    next[axis] = rate != 0.0 ? sIn + (boundary - x) / rate : INFINITY;
+  }
+  const auto n = static_cast<std::size_t>(grid_.n);
+  for (;;) {
+    const std::size_t c = (static_cast<std::size_t>(cell[0]) * n + static_cast<std::size_t>(cell[1])) * n +
+                          static_cast<std::size_t>(cell[2]);
+    for (auto it = grid_.offsets[c]; it < grid_.offsets[c + 1]; ++it) {
+      const Occluder& o = occluders_[static_cast<std::size_t>(grid_.items[static_cast<std::size_t>(it)])];
+      const double s = nav::rayTriangleCrossing(r_B, toLandmark, o.p0, o.e1, o.e2);
+      if (s > 0.0 && s < 1.0 - 1e-6) return false;
+    }
+    const int axis = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
+    if (next[axis] > sOut) break;  // the landmark's cell was the last
+    cell[axis] += step[axis];
+    if (cell[axis] < 0 || cell[axis] >= grid_.n) break;
+    next[axis] += delta[axis];
   }
   return true;
 }

@@ -16,6 +16,7 @@
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/sim/number_text.hpp"
 #include "io_test_support.hpp"
+#include "test_meshes.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
@@ -346,4 +347,51 @@ TEST(Reliability, MessagesQuoteNumbersExactlyAndCutLongValues) {
   EXPECT_EQ(sim::numberText(1e-300), "1e-300");
   EXPECT_EQ(sim::numberText(1e308), "1e+308");
   EXPECT_EQ(sim::numberText(0.1), "0.1");
+}
+
+namespace {
+//! A mesh written as an OBJ file in km (the unit of shape files), its vertices scaled by `scale`.
+void writeObj(const fs::path& file, const test::TestMesh& mesh, double scale) {
+  std::ofstream out(file);
+  out.precision(17);
+  for (const Vec3& v : mesh.vertices) out << "v " << scale * v.x() / 1e3 << " " << scale * v.y() / 1e3 << " " << scale * v.z() / 1e3 << "\n";
+  for (const auto& f : mesh.faces) out << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+}
+std::string navigationScenario(const fs::path& shape, long landmarks) {
+  return test::s2ScenarioText(1) + "navigation:\n  shape_file: " + shape.string() +
+         "\n  landmark_count: " + std::to_string(landmarks) + "\n  settle_day: 0.5\n";
+}
+}  // namespace
+
+// A navigation shape of another size than the body is refused, naming the key. Oracle: the body
+// file's circumscribing radius (290 m). Before: the radar shape written in metres (a 290 km body,
+// the spacecraft inside it) was accepted.
+TEST(Reliability, ANavigationShapeMustBeTheBodysSize) {
+  const fs::path dir = test::scratchDir("reliability_nav_shape");
+  const test::TestMesh sphere = test::ellipsoid(285.0, 285.0, 285.0, 2);
+  for (const double scale : {1.0, 1000.0, 535.0 / 285.0}) {  // Bennu's size, metres as km, Itokawa's size
+    writeObj(dir / "shape.obj", sphere, scale);
+    const std::string err = parseError(navigationScenario(dir / "shape.obj", 50));
+    if (scale == 1.0) {
+      EXPECT_EQ(err, "(no error)");
+    } else {
+      EXPECT_NE(err.find("key 'navigation.shape_file'"), std::string::npos) << err;
+      EXPECT_NE(err.find("not within 20 % of the body's circumscribing radius 290 m"), std::string::npos) << err;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// Many landmarks on a fine mesh: validate answers at once. Oracle: a bound of 60 s on a process
+// whose work is O(faces) (an icosphere of 81920 faces, 40962 landmarks: every vertex). Before:
+// each landmark kept every face sorted by distance, 273 s and then std::bad_alloc (exit 4).
+TEST(Reliability, ManyLandmarksOnAFineMeshValidateQuickly) {
+  const fs::path dir = test::scratchDir("reliability_nav_big");
+  const test::TestMesh fine = test::ellipsoid(285.0, 280.0, 270.0, 6);
+  ASSERT_EQ(fine.faces.size(), 81920u);
+  writeObj(dir / "fine.obj", fine, 1.0);
+  std::ofstream(dir / "s.yaml") << navigationScenario(dir / "fine.obj", static_cast<long>(fine.vertices.size()));
+  const test::CliResult r = runCli("validate " + (dir / "s.yaml").string(), 60);
+  EXPECT_EQ(r.code, 0) << r.output;
+  fs::remove_all(dir);
 }

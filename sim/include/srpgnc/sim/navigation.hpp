@@ -83,21 +83,21 @@ class Navigation {
   const TruthDynamics& dynamics_;
   std::vector<Vec3> vertices_;
   std::vector<gravity::Face> faces_;
-  //! The faces for the visibility test: a vertex, two edges, and a bounding sphere.
+  //! The faces for the visibility test: a vertex and two edges.
   struct Occluder {
-    Vec3 p0, e1, e2, centre;
-    double radius2 = 0.0;  //!< [m^2] squared radius of the sphere about `centre` holding the face
+    Vec3 p0, e1, e2;
   };
   std::vector<Occluder> occluders_;
-  //! Per landmark, the occluders by the distance of their centres from it (nearest first): a
-  //! face farther than the sight line's length inside the circumscribing sphere cannot hide it.
-  struct Near {
-    float distance;
-    std::int32_t occluder;
-  };
-  std::vector<std::vector<Near>> near_;
-  double maxFaceRadius_ = 0.0;  //!< [m]
-  double rMax_ = 0.0;           //!< [m] circumscribing radius of the shape
+  //! A uniform grid over the shape's bounding box: each cell lists the occluders whose bounding
+  //! box (slightly inflated) overlaps it, in compressed rows (O(faces) memory and build time).
+  //! A sight line visits only the cells it crosses (Amanatides and Woo's traversal).
+  struct Grid {
+    Vec3 lo = Vec3::Zero(), cell = Vec3::Ones();
+    int n = 1;                          //!< cells per axis
+    std::vector<std::int32_t> offsets;  //!< n^3 + 1 row starts into `items`
+    std::vector<std::int32_t> items;    //!< occluder indices
+  } grid_;
+  void buildGrid();
   std::vector<Vec3> truth_, normals_, catalogue_;
   frames::BodyFixedFrame spin_;
   nav::NavFilter filter_;
