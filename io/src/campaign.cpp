@@ -444,7 +444,10 @@ CaseDraws drawCase(const CampaignSpec& c, long k) {
     n["seed"] = std::to_string(filter.next() >> 11);  // < 2^53: exact as a YAML number
     for (const auto& [key, d] : c.navigationFilter) {
       const KeySpec& spec = scenarioKey("navigation." + key);
-      double v = std::clamp(d.draw(filter), spec.range->lo, spec.range->hi);
+      // Clamped into the range, inside an open end (the bound itself is not a valid value).
+      const Range& r = *spec.range;
+      const double lo = r.loOpen ? std::nextafter(r.lo, r.hi) : r.lo, hi = r.hiOpen ? std::nextafter(r.hi, r.lo) : r.hi;
+      double v = std::clamp(d.draw(filter), lo, hi);
       if (spec.doc.find("an integer") != std::string_view::npos) v = std::round(v);
       n[key] = num(v);
       put("navigation_" + key, v);

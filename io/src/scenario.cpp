@@ -1,4 +1,3 @@
-#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/io/scenario.hpp"
 
 #include <filesystem>
@@ -17,6 +16,7 @@
 #include "srpgnc/io/sh_file.hpp"
 #include "srpgnc/io/yaml_reader.hpp"
 #include "srpgnc/sim/simulate.hpp"
+#include "srpgnc/sim/number_text.hpp"
 
 namespace srpgnc::io {
 
@@ -334,6 +334,9 @@ void readTruth(YamlMap& m, Scenario& sc, const std::string& baseDir, ScenarioFil
     cfg.truth.field.mu = mu;
     cfg.body.mu = mu;
   }
+  if (m.has("facets") && m.node()["facets"].IsSequence() && m.node()["facets"].size() > srp::FacetSrp::kMaxFacets)
+    m.fail("facets", "holds " + std::to_string(m.node()["facets"].size()) + " facets, more than the " +
+                         std::to_string(srp::FacetSrp::kMaxFacets) + " the force model takes");
   for (YamlMap& f : m.optionalMapList("facets")) {
     srp::Facet facet;
     facet.area = num(f, "truth.facets.area_m2");
@@ -432,6 +435,9 @@ void readNavigation(YamlMap& m, Scenario& sc, const std::string& baseDir, Scenar
                              " m (" + sc.gravityFile + ")");
   }
   n.landmarkCount = readInteger(m, scenarioKey("navigation.landmark_count"));
+  if (static_cast<std::size_t>(n.landmarkCount) > n.shape->vertices().size())
+    m.fail("landmark_count", "exceeds the " + std::to_string(n.shape->vertices().size()) + " vertices of " + shape +
+                                 " (the landmarks are vertices of the shape)");
   n.landmarkSigma = num(m, "navigation.landmark_sigma_m");
   n.gravityDegree = readInteger(m, scenarioKey("navigation.gravity_degree"));
   n.camera.imagePeriod = num(m, "navigation.image_period_s");

@@ -1,4 +1,3 @@
-#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/io/shape_field.hpp"
 
 #include <cmath>
@@ -9,6 +8,7 @@
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/sha256.hpp"
 #include "srpgnc/version.hpp"
+#include "srpgnc/sim/number_text.hpp"
 
 namespace srpgnc::io {
 

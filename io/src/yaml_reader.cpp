@@ -1,4 +1,3 @@
-#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/io/yaml_reader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -13,6 +12,7 @@
 
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/input_file.hpp"
+#include "srpgnc/sim/number_text.hpp"
 
 namespace srpgnc::io {
 

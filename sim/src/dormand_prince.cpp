@@ -1,5 +1,5 @@
-#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/sim/dormand_prince.hpp"
+#include "srpgnc/sim/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>

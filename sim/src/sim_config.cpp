@@ -1,5 +1,5 @@
-#include "srpgnc/sim/number_text.hpp"
 #include "srpgnc/sim/sim_config.hpp"
+#include "srpgnc/sim/number_text.hpp"
 
 #include <cmath>
 #include <string>

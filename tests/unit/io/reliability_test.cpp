@@ -14,6 +14,7 @@
 #include "srpgnc/io/output_file.hpp"
 #include "srpgnc/io/run_outputs.hpp"
 #include "srpgnc/io/scenario.hpp"
+#include "srpgnc/io/scenario_keys.hpp"
 #include "srpgnc/sim/number_text.hpp"
 #include "io_test_support.hpp"
 #include "test_meshes.hpp"
@@ -394,4 +395,75 @@ TEST(Reliability, ManyLandmarksOnAFineMeshValidateQuickly) {
   const test::CliResult r = runCli("validate " + (dir / "s.yaml").string(), 60);
   EXPECT_EQ(r.code, 0) << r.output;
   fs::remove_all(dir);
+}
+
+namespace {
+std::string withNavigation(const std::string& extra) {
+  return test::s2ScenarioText(1) + "navigation:\n  shape_file: " +
+         (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string() + "\n  settle_day: 0.5\n" + extra;
+}
+std::string withFacet(const std::string& facet, const std::string& mass) {
+  return test::s2ScenarioText(1) + "truth:\n  mass_kg: " + mass + "\n  facets:\n    - {" + facet +
+         ", normal: [0, 0, 1], rho: 0.5, s: 0.6, eps_front: 0.5, eps_back: 0.5}\n";
+}
+}  // namespace
+
+// Values the documented ranges used to admit and the arithmetic cannot survive: now refused up
+// front, naming the key and the range. Oracle: the overflow or underflow each would cause (S_a of
+// m = 5e-324 is infinite at any error in a; sigma^2 of 1e-300 is 0, a singular innovation).
+TEST(Reliability, ValuesTheArithmeticCannotSurviveAreRefusedUpFront) {
+  const std::string qlaw = "  type: qlaw\n  stark_rescue: false\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {s2WithController(qlaw + "  m: 5e-324\n"), "'controller.m': value '5e-324' must be in [0.01, 1000]"},
+      {s2WithController(qlaw + "  r: 1e-300\n"), "'controller.r': value '1e-300' must be in [1, 1000]"},
+      {s2WithController(qlaw + "  n: 100\n"), "'controller.n': value '100' must be in [2, 64]"},
+      {s2WithController(qlaw + "  penalty_k: 1000\n"), "'controller.penalty_k': value '1000' must be in [0, 300]"},
+      {withNavigation("  bearing_sigma_rad: 1e-300\n"), "'navigation.bearing_sigma_rad': value '1e-300' must be in [1e-09, 0.1)"},
+      {withNavigation("  gauss_markov_sigma_mps2: 1e-9\n  gauss_markov_tau_s: 1e-300\n"),
+       "'navigation.gauss_markov_tau_s': value '1e-300' must be in [1, 100000000]"},
+      {withNavigation("  half_field_of_view_deg: 90\n"), "'navigation.half_field_of_view_deg': value '90' must be in [0.01, 89.9]"},
+      {withNavigation("  gate_sigma: 0\n"), "'navigation.gate_sigma': value '0' must be in [1, 1000)"},
+      {withNavigation("  altimeter_sigma_m: 0\n"), "'navigation.altimeter_sigma_m': value '0' must be in [1e-06, 1000)"},
+      {withNavigation("  landmark_count: 5000\n"), "'navigation.landmark_count': value '5000' exceeds the 1348 vertices of"},
+      {withFacet("area_m2: 1e308", "1000"), "'truth.facets[0].area_m2': value '1e308' must be in [1e-06, 1000000]"},
+      {withFacet("area_m2: 13", "1e-300"), "'truth.mass_kg': value '1e-300' must be in [0.001, 10000000]"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string err = parseError(text);
+    EXPECT_NE(err.find(expected), std::string::npos) << "expected: " << expected << "\n got: " << err;
+  }
+  // The corner of the Q-law's ranges flies: m, n, r at their ends, 1 day of S2 without a
+  // numerical failure.
+  const Scenario corner = parseScenario(s2WithController(qlaw + "  m: 0.01\n  n: 64\n  r: 1\n  penalty_k: 300\n  wp: 1\n"),
+                                        "corner.yaml", test::paperDir());
+  const sim::SimResult flown = sim::simulate(corner.config);
+  EXPECT_FALSE(flown.failed()) << flown.failureMessage();
+  std::string many = test::s2ScenarioText(1) + "truth:\n  mass_kg: 1000\n  facets:\n";
+  for (int k = 0; k < 33; ++k) many += "    - {area_m2: 1, normal: [0, 0, 1], rho: 0.5, s: 0.6, eps_front: 0.5, eps_back: 0.5}\n";
+  EXPECT_NE(parseError(many).find("'truth.facets': value (a list) holds 33 facets, more than the 32"), std::string::npos)
+      << parseError(many);
+}
+
+// Every end of the navigation ranges is a value the simulation layer accepts (one range per key,
+// the table's). Oracle: the table itself, each end (or the nearest double inside an open end)
+// parsed through every check a run makes. Before: [0, 90] documented, (0, 90) enforced.
+TEST(Reliability, TheEndsOfEveryNavigationRangeAreRunnable) {
+  long checked = 0;
+  for (const KeySpec& k : scenarioKeys()) {
+    if (k.path.rfind("navigation.", 0) != 0 || !k.range || k.unit == "list") continue;
+    const std::string key(k.path.substr(11));
+    if (key == "landmark_count" || key == "settle_day" || key.find("initial_") == 0) continue;  // bound by the shape, the run
+    const Range& r = *k.range;
+    for (double v : {r.loOpen ? std::nextafter(r.lo, r.hi) : r.lo, r.hiOpen ? std::nextafter(r.hi, r.lo) : r.hi}) {
+      if (!std::isfinite(v)) continue;
+      char text[40];
+      std::snprintf(text, sizeof text, "%.17g", v);
+      std::string extra = "  " + key + ": " + text + "\n";
+      if (key == "gauss_markov_tau_s") extra += "  gauss_markov_sigma_mps2: 1e-9\n";
+      if (key == "gauss_markov_sigma_mps2" && v > 0.0) extra += "  gauss_markov_tau_s: 3600\n";
+      EXPECT_EQ(parseError(withNavigation(extra)), "(no error)") << key << " = " << text;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 28);
 }
