@@ -152,8 +152,10 @@ void CcsdsWriter::close() {
     pending_ = false;
     aemRow(tPending_, qPending_);
   }
-  if ((oem_ && samples_ == 0) || (aem_ && aemRows_ == 0))
-    throw OutputError(dir_ + ": no sample to write to the CCSDS files");
+  // A run that failed before its first sample (a non-finite initial state) has nothing to put
+  // in a CCSDS file, which must hold a data line: none is written, and the run still ends with
+  // its summary and exit 3 (the numerical failure is the run's outcome, not an output error).
+  if ((oem_ && samples_ == 0) || (aem_ && aemRows_ == 0)) return;
   const time::Epoch& epoch0 = scenario_.config.epoch;
   const std::string object = kvnName(scenario_.name), centre = kvnName(scenario_.body.name);
   const std::string header = "CREATION_DATE = " + creationDateUtc() + "\nORIGINATOR = SRPGNC " + kVersionString + "\n";

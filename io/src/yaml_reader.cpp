@@ -116,33 +116,6 @@ std::size_t firstInvalidUtf8(const std::string& text) {
   return std::string::npos;
 }
 
-//! Deepest nesting of flow collections ([ and {) outside quotes: yaml-cpp recurses once per
-//! level, so a bound keeps a hostile file from exhausting the stack.
-std::size_t flowDepth(const std::string& text, std::size_t& at) {
-  std::size_t depth = 0, worst = 0;
-  char quote = 0;
-  for (std::size_t k = 0; k < text.size(); ++k) {
-    const char c = text[k];
-    if (quote != 0) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '#') {
-      while (k < text.size() && text[k] != '\n') ++k;
-    } else if (c == '[' || c == '{') {
-      if (++depth > worst) {
-        worst = depth;
-        at = k;
-      }
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return worst;
-}
-
 //! Duplicate keys (yaml-cpp keeps both and answers with the first) and non-scalar keys, anywhere.
 void checkKeys(const YAML::Node& node, const std::string& name, int depth) {
   if (depth > kMaxYamlDepth)
@@ -167,12 +140,14 @@ void checkKeys(const YAML::Node& node, const std::string& name, int depth) {
   }
 }
 
-//! Refuses the first anchor or alias of a document: an alias repeats a subtree without copying
-//! it, and nine nested anchors of nine aliases are 9^9 nodes to any reader that walks the tree
-//! ("billion laughs"). The event stream sees each alias once, before anything is expanded.
-class RefuseAnchors final : public YAML::EventHandler {
+//! One pass over the document's events before any node is built: refuses the first anchor or
+//! alias (an alias repeats a subtree without copying it, and nine nested anchors of nine aliases
+//! are 9^9 nodes to any reader that walks the tree: "billion laughs"), and lists or maps nested
+//! deeper than kMaxYamlDepth, block or flow alike (yaml-cpp recurses once per level: the bound
+//! keeps a hostile file from exhausting the stack, and is met long before yaml-cpp's own guard).
+class CheckEvents final : public YAML::EventHandler {
  public:
-  explicit RefuseAnchors(const std::string& name) : name_(name) {}
+  explicit CheckEvents(const std::string& name) : name_(name) {}
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { check(mark, anchor); }
@@ -185,14 +160,14 @@ class RefuseAnchors final : public YAML::EventHandler {
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
-    check(mark, anchor);
+    open(mark, anchor);
   }
-  void OnSequenceEnd() override {}
+  void OnSequenceEnd() override { --depth_; }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
-    check(mark, anchor);
+    open(mark, anchor);
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { --depth_; }
 
  private:
   void check(const YAML::Mark& mark, YAML::anchor_t anchor) const {
@@ -201,7 +176,15 @@ class RefuseAnchors final : public YAML::EventHandler {
                        " a YAML anchor ('&'): anchors and aliases are not accepted; write the value out");
     }
   }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    check(mark, anchor);
+    if (++depth_ > kMaxYamlDepth) {
+      throw InputError(name_ + ":" + markText(mark) + " lists or maps nested deeper than " +
+                       std::to_string(kMaxYamlDepth) + " levels");
+    }
+  }
   const std::string& name_;
+  int depth_ = 0;
 };
 
 }  // namespace
@@ -218,17 +201,12 @@ YamlMap YamlMap::loadString(const std::string& text, const std::string& name) {
       return std::string(hex);
     }() + ")");
   }
-  std::size_t deepAt = 0;
-  if (flowDepth(text, deepAt) > static_cast<std::size_t>(kMaxYamlDepth)) {
-    throw InputError(name + ":" + positionOf(text, deepAt) + " lists or maps nested deeper than " +
-                     std::to_string(kMaxYamlDepth) + " levels");
-  }
   std::vector<YAML::Node> documents;
   try {
     std::istringstream events(text);
     YAML::Parser parser(events);
-    RefuseAnchors refuse(name);
-    while (parser.HandleNextDocument(refuse)) {
+    CheckEvents check(name);
+    while (parser.HandleNextDocument(check)) {
     }
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& ex) {

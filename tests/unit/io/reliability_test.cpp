@@ -13,6 +13,7 @@
 #include "srpgnc/io/campaign.hpp"
 #include "srpgnc/io/output_file.hpp"
 #include "srpgnc/io/run_outputs.hpp"
+#include "srpgnc/io/run_writer.hpp"
 #include "srpgnc/io/scenario.hpp"
 #include "srpgnc/io/scenario_keys.hpp"
 #include "srpgnc/sim/number_text.hpp"
@@ -466,4 +467,46 @@ TEST(Reliability, TheEndsOfEveryNavigationRangeAreRunnable) {
     }
   }
   EXPECT_GE(checked, 28);
+}
+
+// A run that fails before its first sample, with the CCSDS outputs on, still ends with its
+// trajectory.csv (the header) and no CCSDS file: the failure is exit 3 with its summary, not an
+// output error. Oracle: the CCSDS rule that a data block holds at least one line. Before:
+// close() threw "no sample to write" (exit 5) and summary.json was never written.
+TEST(Reliability, ARunWithoutSamplesStillClosesItsFiles) {
+  const fs::path dir = test::scratchDir("reliability_no_sample");
+  Scenario sc = loadScenario((test::sourceDir() / "scenarios/paper/s2_stationkeeping_qlaw.yaml").string());
+  ASSERT_TRUE(sc.writeOem && sc.writeAem);
+  {
+    RunWriter writer(sc, dir.string());
+    EXPECT_NO_THROW(writer.close());
+  }
+  EXPECT_EQ(fileText(dir / "trajectory.csv").find('\n'), fileText(dir / "trajectory.csv").size() - 1) << "header only";
+  EXPECT_FALSE(fs::exists(dir / "trajectory.oem"));
+  EXPECT_FALSE(fs::exists(dir / "attitude.aem"));
+  fs::remove_all(dir);
+}
+
+// Nesting deeper than the guard is refused by srpgnc's own check, however it is written. Oracle:
+// the nesting depth of the documents as built here (40 levels, the guard 32). Before: a text
+// scan took an apostrophe in a plain scalar for a quote and a '#' inside a flow list for a
+// comment, and did not count block nesting: yaml-cpp's guard answered "bad file".
+TEST(Reliability, TheYamlDepthGuardCountsEveryKindOfNesting) {
+  const std::string deepFlow = std::string(40, '[') + "1" + std::string(40, ']');
+  std::string block;
+  for (int k = 0; k < 40; ++k) block += std::string(static_cast<std::size_t>(2 * k), ' ') + "-\n";
+  block += std::string(80, ' ') + "- x\n";
+  const std::string documents[] = {
+      "description: it's deep\nx: " + deepFlow + "\n",
+      "x: [1, # a comment inside a flow list\n  " + deepFlow + "]\n",
+      "x:\n" + block,
+  };
+  for (const std::string& d : documents) {
+    const std::string err = test::inputErrorText([&] { (void)YamlMap::loadString(d, "deep.yaml"); });
+    EXPECT_NE(err.find("deep.yaml:"), std::string::npos) << err;
+    EXPECT_NE(err.find("lists or maps nested deeper than 32 levels"), std::string::npos) << err;
+  }
+  // The same marks in a shallow document are no nesting at all.
+  EXPECT_EQ(test::inputErrorText([] { (void)YamlMap::loadString("a: it's [fine\nb: [1, 2] # '[[[\n", "ok.yaml"); }),
+            "(no error)");
 }

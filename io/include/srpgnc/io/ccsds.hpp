@@ -25,7 +25,7 @@ namespace srpgnc::io {
 void appendCcsdsNumbers(std::string& line, const double* v, int n);
 
 //! Writes trajectory.oem (from the samples) and/or attitude.aem (from the attitude knots) in
-//! `dir`: under NAME.partial, renamed by close() (OutputError on any failed write).
+//! `dir`: under a unique temporary, renamed by close() (io/output_file.hpp) (OutputError on any failed write).
 class CcsdsWriter final : public sim::SimObserver {
  public:
   CcsdsWriter(const Scenario& scenario, const std::string& dir, bool oem, bool aem);
