@@ -27,13 +27,15 @@ if(SRPGNC_MPI)
   target_link_options(srpgnc_cli PRIVATE $<$<PLATFORM_ID:Linux>:LINKER:--as-needed>)
 endif()
 
-# Studies behind the numbers in docs/ (run by hand; not part of ctest, nor of `all`):
+# Studies behind the numbers in docs/ (run by hand; not part of ctest, nor of `all`, but for
+# escape_predictor, whose input checks ctest runs):
 # `cmake --build build --target studies`; CI builds them after the tests (.ci/run).
 option(SRPGNC_BUILD_STUDIES "Build the studies behind docs/ (capture_study, work_precision)" ON)
 if(SRPGNC_BUILD_STUDIES)
   add_executable(capture_study EXCLUDE_FROM_ALL studies/capture_study.cpp)
   target_link_libraries(capture_study PRIVATE srpgnc::io srpgnc_warnings Threads::Threads)
-  add_executable(escape_predictor EXCLUDE_FROM_ALL studies/escape_predictor.cpp)
+  # In `all`: ctest checks how it answers bad arguments and rows (tests/unit/io/reliability_test.cpp).
+  add_executable(escape_predictor studies/escape_predictor.cpp)
   target_link_libraries(escape_predictor PRIVATE srpgnc::io srpgnc_warnings)
   add_executable(work_precision EXCLUDE_FROM_ALL studies/work_precision.cpp)
   target_link_libraries(work_precision PRIVATE srpgnc::io srpgnc_warnings)

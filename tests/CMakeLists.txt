@@ -113,6 +113,10 @@ srpgnc_add_test_exe(test_io LABEL unit LIBS srpgnc::io SOURCES
     unit/io/input_robustness_test.cpp
     unit/io/reliability_test.cpp)
 add_dependencies(test_io srpgnc_cli)
+if(TARGET escape_predictor)
+  add_dependencies(test_io escape_predictor)
+  target_compile_definitions(test_io PRIVATE SRPGNC_ESCAPE_PREDICTOR="$<TARGET_FILE:escape_predictor>")
+endif()
 if(SRPGNC_MPI)
   find_program(SRPGNC_MPIRUN mpirun)
   if(SRPGNC_MPIRUN)

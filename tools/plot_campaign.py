@@ -16,7 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
-from plot_common import save  # noqa: E402
+from plot_common import BadInput, exit_on_bad_input, save  # noqa: E402
 
 COLOURS = {"converged": "tab:green", "bound_not_converged": "tab:orange", "escape": "tab:red",
            "impact": "tab:purple", "numerical_failure": "black", "invalid_draw": "tab:gray"}
@@ -38,15 +38,36 @@ def varies(values):
     return hi - lo > 1e-9 * max(1.0, abs(lo), abs(hi))
 
 
+def read_cases(folder):
+    """FOLDER/cases.csv, checked: at least one case, every row whole, the plotted numbers finite."""
+    path = os.path.join(folder, "cases.csv")
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, UnicodeDecodeError, csv.Error) as ex:
+        raise BadInput(f"{path}: {ex}") from None
+    if not rows:
+        raise BadInput(f"{path}: no cases")
+    for line, r in enumerate(rows, start=2):
+        if "outcome" not in r or None in r.values() or None in r:
+            raise BadInput(f"{path}:{line}: a truncated row (not the header's columns)")
+        for key in ("dv_azimuth_deg", "dv_elevation_deg", "t_converged_day"):
+            text = r.get(key) or ""
+            try:
+                ok = text == "" or math.isfinite(float(text))
+            except ValueError:
+                ok = False
+            if not ok:
+                raise BadInput(f"{path}:{line}: {key} '{text}' is not a finite number")
+    return rows
+
+
 def main() -> int:
     if len(sys.argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
     folder = sys.argv[1]
-    rows = list(csv.DictReader(open(os.path.join(folder, "cases.csv"), encoding="utf-8")))
-    if not rows:
-        print("no cases", file=sys.stderr)
-        return 2
+    rows = read_cases(folder)
     outcomes = [r["outcome"] for r in rows]
     # 1. Capture map.
     if "dv_azimuth_deg" in rows[0]:
@@ -106,4 +127,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(exit_on_bad_input(main))

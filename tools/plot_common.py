@@ -33,3 +33,46 @@ def save(fig, out):
         raise
     finally:
         plt.close(fig)
+
+
+class BadInput(Exception):
+    """An output folder whose files cannot be plotted (exit 2, one line)."""
+
+
+def read_trajectory(run_dir, min_rows=2):
+    """RUN_DIR/trajectory.csv as a numpy record array, checked: at least `min_rows` rows (a run
+    stopped at t = 0 has only its header), every row whole (a truncated copy), every number
+    finite. BadInput naming the file otherwise."""
+    import warnings
+
+    import numpy as np
+
+    path = os.path.join(run_dir, "trajectory.csv")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # an empty body: a warning, then the row check below
+            data = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding=None,
+                                               invalid_raise=True))
+    except (OSError, ValueError, TypeError) as ex:
+        lines = [l.strip() for l in str(ex).splitlines() if l.strip() and not l.strip().endswith("!")]
+        raise BadInput(f"{path}: {lines[0] if lines else type(ex).__name__} (a truncated or damaged file)") from None
+    if data.dtype.names is None or data.size < min_rows:
+        raise BadInput(f"{path}: {0 if data.dtype.names is None else data.size} rows; a plot needs at least "
+                       f"{min_rows} (a run stopped at its start?)")
+    for name in data.dtype.names:
+        if data.dtype[name].kind in "fi" and not np.all(np.isfinite(data[name])):
+            raise BadInput(f"{path}: column {name} holds a cell that is not a finite number")
+        if data.dtype[name].kind not in "fiUS":
+            raise BadInput(f"{path}: column {name} is not a column of numbers or words")
+    return data
+
+
+def exit_on_bad_input(main):
+    """Run main(); a BadInput ends the tool with its one-line message and exit 2."""
+    try:
+        return main()
+    except BadInput as ex:
+        import sys
+
+        print(f"{os.path.basename(sys.argv[0])}: {ex}", file=sys.stderr)
+        return 2

@@ -7,7 +7,6 @@ writes RUN/navigation_error.png: the position and velocity errors in ACH axes (e
 with the filter's +-3 sigma bounds, the SRP scale estimate with its bounds, and the NEES of the
 six position and velocity states against its 95 % chi-square(6) band of one run.
 """
-import csv
 import sys
 from pathlib import Path
 
@@ -17,16 +16,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from plot_common import save  # noqa: E402
+from plot_common import BadInput, exit_on_bad_input, read_trajectory, save  # noqa: E402
 
 
 def main(run_dir):
     run = Path(run_dir)
-    with open(run / "trajectory.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
-    if not rows or "nav_dx_ACH_m" not in rows[0]:
-        sys.exit(f"{run}/trajectory.csv has no navigation columns (a run without `navigation`)")
-    col = {k: [float(r[k]) for r in rows] for k in rows[0] if k.startswith("nav_") or k == "t_day"}
+    data = read_trajectory(str(run))
+    if "nav_dx_ACH_m" not in data.dtype.names:
+        raise BadInput(f"{run}/trajectory.csv has no navigation columns (a run without `navigation`)")
+    col = {k: list(data[k]) for k in data.dtype.names if k.startswith("nav_") or k == "t_day"}
     t = col["t_day"]
     fig, axes = plt.subplots(4, 1, figsize=(9, 11), sharex=True)
     for ax, kind, unit, scale in ((axes[0], "", "m", 1.0), (axes[1], "v", "mm/s", 1e3)):
@@ -59,4 +57,4 @@ def main(run_dir):
 if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit(__doc__)
-    main(sys.argv[1])
+    sys.exit(exit_on_bad_input(lambda: main(sys.argv[1])))

@@ -20,11 +20,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
-from plot_common import save  # noqa: E402
+from plot_common import BadInput, exit_on_bad_input, read_trajectory, save  # noqa: E402
 
 
 def load(run_dir):
-    data = np.genfromtxt(os.path.join(run_dir, "trajectory.csv"), delimiter=",", names=True, dtype=None, encoding=None)
+    data = read_trajectory(run_dir)
     with open(os.path.join(run_dir, "summary.json"), encoding="utf-8") as f:
         summary = json.load(f)
     return data, summary
@@ -163,8 +163,7 @@ def main(argv):
     try:
         data, summary = load(run_dir)
     except (OSError, ValueError) as ex:
-        print(f"plot_run.py: cannot read {run_dir}: {ex}", file=sys.stderr)
-        return 2
+        raise BadInput(f"cannot read {run_dir}: {ex}") from None
     outputs = {
         "trajectory_ach.png": plot_trajectory,
         "elements.png": plot_elements,
@@ -178,4 +177,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(exit_on_bad_input(lambda: main(sys.argv)))

@@ -56,6 +56,9 @@ int commandPlot(const std::string& dirName) {
   }
   int status = 0;
   waitpid(pid, &status, 0);
+  // Exit 2: the tool refused the folder's files (its one-line message is above): bad input.
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 2)
+    throw InputError(dir.string() + ": " + tool + " cannot plot these files (its message above)");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw OutputError(dir.string() + ": " + tool + " failed (exit " +
                       std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "; it needs python3-matplotlib)");

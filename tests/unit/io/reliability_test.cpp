@@ -135,11 +135,14 @@ TEST(Reliability, TheJournalDigestsEveryFileACaseReads) {
   std::ofstream(dir / "cases.partial.csv") << header << casesHeader(spec);
   std::ofstream(truthField, std::ios::app) << "# a comment changes the bytes\n";
   std::vector<std::string> damaged;
-  const std::string err = test::inputErrorText([&] { (void)readJournal((dir / "cases.partial.csv").string(), loadCampaign((dir / "campaign.yaml").string()), damaged); });
+  const std::string err = test::inputErrorText([&] {
+    (void)readJournal((dir / "cases.partial.csv").string(), loadCampaign((dir / "campaign.yaml").string()), damaged);
+  });
   EXPECT_NE(err.find("changed: file:" + truthField.string()), std::string::npos) << err;
   // An empty journal: said so, not "everything changed".
   std::ofstream(dir / "empty.csv").close();
-  const std::string empty = test::inputErrorText([&] { (void)readJournal((dir / "empty.csv").string(), spec, damaged); });
+  const std::string empty =
+      test::inputErrorText([&] { (void)readJournal((dir / "empty.csv").string(), spec, damaged); });
   EXPECT_NE(empty.find("the journal has no header"), std::string::npos) << empty;
   fs::remove_all(dir);
 }
@@ -193,10 +196,10 @@ TEST(Reliability, TwoConcurrentRunsNeverMixTheirFiles) {
   const fs::path dir = test::scratchDir("reliability_concurrent");
   ASSERT_EQ(runCli("run --out " + (dir / "alone").string() + " --quiet").code, 0);
   const std::string out = (dir / "shared").string();
-  const std::string cmd = std::string("(") + SRPGNC_CLI + " run --out " + out + " --quiet > " + (dir / "a.log").string() +
-                          " 2>&1; echo $? > " + (dir / "a.rc").string() + ") & (" + SRPGNC_CLI + " run --out " + out +
-                          " --quiet > " + (dir / "b.log").string() + " 2>&1; echo $? > " + (dir / "b.rc").string() +
-                          "); wait";
+  const std::string cmd = std::string("(") + SRPGNC_CLI + " run --out " + out + " --quiet > " +
+                          (dir / "a.log").string() + " 2>&1; echo $? > " + (dir / "a.rc").string() + ") & (" +
+                          SRPGNC_CLI + " run --out " + out + " --quiet > " + (dir / "b.log").string() +
+                          " 2>&1; echo $? > " + (dir / "b.rc").string() + "); wait";
   ASSERT_EQ(std::system(("bash -c '" + cmd + "'").c_str()), 0);
   const std::string a = fileText(dir / "a.rc"), b = fileText(dir / "b.rc");
   // Either both ran one after the other (exit 0 twice) or one was refused (exit 5).
@@ -225,8 +228,8 @@ TEST(Reliability, OutputsNeverFollowAPlantedLink) {
       fs::create_symlink(victim, folder / n);
     }
   };
-  plant(dir / "run", {"trajectory.csv.partial", "summary.json", "summary.json.partial", "trajectory.oem",
-                      "attitude.aem.partial"});
+  plant(dir / "run",
+        {"trajectory.csv.partial", "summary.json", "summary.json.partial", "trajectory.oem", "attitude.aem.partial"});
   EXPECT_EQ(runCli("run --out " + (dir / "run").string() + " --quiet").code, 0);
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "run" / "summary.json")));
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "run" / "trajectory.oem")));
@@ -356,7 +359,8 @@ namespace {
 void writeObj(const fs::path& file, const test::TestMesh& mesh, double scale) {
   std::ofstream out(file);
   out.precision(17);
-  for (const Vec3& v : mesh.vertices) out << "v " << scale * v.x() / 1e3 << " " << scale * v.y() / 1e3 << " " << scale * v.z() / 1e3 << "\n";
+  for (const Vec3& v : mesh.vertices)
+    out << "v " << scale * v.x() / 1e3 << " " << scale * v.y() / 1e3 << " " << scale * v.z() / 1e3 << "\n";
   for (const auto& f : mesh.faces) out << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
 }
 std::string navigationScenario(const fs::path& shape, long landmarks) {
@@ -400,8 +404,9 @@ TEST(Reliability, ManyLandmarksOnAFineMeshValidateQuickly) {
 
 namespace {
 std::string withNavigation(const std::string& extra) {
-  return test::s2ScenarioText(1) + "navigation:\n  shape_file: " +
-         (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string() + "\n  settle_day: 0.5\n" + extra;
+  return test::s2ScenarioText(1) +
+         "navigation:\n  shape_file: " + (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string() +
+         "\n  settle_day: 0.5\n" + extra;
 }
 std::string withFacet(const std::string& facet, const std::string& mass) {
   return test::s2ScenarioText(1) + "truth:\n  mass_kg: " + mass + "\n  facets:\n    - {" + facet +
@@ -419,13 +424,17 @@ TEST(Reliability, ValuesTheArithmeticCannotSurviveAreRefusedUpFront) {
       {s2WithController(qlaw + "  r: 1e-300\n"), "'controller.r': value '1e-300' must be in [1, 1000]"},
       {s2WithController(qlaw + "  n: 100\n"), "'controller.n': value '100' must be in [2, 64]"},
       {s2WithController(qlaw + "  penalty_k: 1000\n"), "'controller.penalty_k': value '1000' must be in [0, 300]"},
-      {withNavigation("  bearing_sigma_rad: 1e-300\n"), "'navigation.bearing_sigma_rad': value '1e-300' must be in [1e-09, 0.1)"},
+      {withNavigation("  bearing_sigma_rad: 1e-300\n"),
+       "'navigation.bearing_sigma_rad': value '1e-300' must be in [1e-09, 0.1)"},
       {withNavigation("  gauss_markov_sigma_mps2: 1e-9\n  gauss_markov_tau_s: 1e-300\n"),
        "'navigation.gauss_markov_tau_s': value '1e-300' must be in [1, 100000000]"},
-      {withNavigation("  half_field_of_view_deg: 90\n"), "'navigation.half_field_of_view_deg': value '90' must be in [0.01, 89.9]"},
+      {withNavigation("  half_field_of_view_deg: 90\n"),
+       "'navigation.half_field_of_view_deg': value '90' must be in [0.01, 89.9]"},
       {withNavigation("  gate_sigma: 0\n"), "'navigation.gate_sigma': value '0' must be in [1, 1000)"},
-      {withNavigation("  altimeter_sigma_m: 0\n"), "'navigation.altimeter_sigma_m': value '0' must be in [1e-06, 1000)"},
-      {withNavigation("  landmark_count: 5000\n"), "'navigation.landmark_count': value '5000' exceeds the 1348 vertices of"},
+      {withNavigation("  altimeter_sigma_m: 0\n"),
+       "'navigation.altimeter_sigma_m': value '0' must be in [1e-06, 1000)"},
+      {withNavigation("  landmark_count: 5000\n"),
+       "'navigation.landmark_count': value '5000' exceeds the 1348 vertices of"},
       {withFacet("area_m2: 1e308", "1000"), "'truth.facets[0].area_m2': value '1e308' must be in [1e-06, 1000000]"},
       {withFacet("area_m2: 13", "1e-300"), "'truth.mass_kg': value '1e-300' must be in [0.001, 10000000]"},
   };
@@ -435,13 +444,16 @@ TEST(Reliability, ValuesTheArithmeticCannotSurviveAreRefusedUpFront) {
   }
   // The corner of the Q-law's ranges flies: m, n, r at their ends, 1 day of S2 without a
   // numerical failure.
-  const Scenario corner = parseScenario(s2WithController(qlaw + "  m: 0.01\n  n: 64\n  r: 1\n  penalty_k: 300\n  wp: 1\n"),
-                                        "corner.yaml", test::paperDir());
+  const Scenario corner =
+      parseScenario(s2WithController(qlaw + "  m: 0.01\n  n: 64\n  r: 1\n  penalty_k: 300\n  wp: 1\n"), "corner.yaml",
+                    test::paperDir());
   const sim::SimResult flown = sim::simulate(corner.config);
   EXPECT_FALSE(flown.failed()) << flown.failureMessage();
   std::string many = test::s2ScenarioText(1) + "truth:\n  mass_kg: 1000\n  facets:\n";
-  for (int k = 0; k < 33; ++k) many += "    - {area_m2: 1, normal: [0, 0, 1], rho: 0.5, s: 0.6, eps_front: 0.5, eps_back: 0.5}\n";
-  EXPECT_NE(parseError(many).find("'truth.facets': value (a list) holds 33 facets, more than the 32"), std::string::npos)
+  for (int k = 0; k < 33; ++k)
+    many += "    - {area_m2: 1, normal: [0, 0, 1], rho: 0.5, s: 0.6, eps_front: 0.5, eps_back: 0.5}\n";
+  EXPECT_NE(parseError(many).find("'truth.facets': value (a list) holds 33 facets, more than the 32"),
+            std::string::npos)
       << parseError(many);
 }
 
@@ -453,7 +465,8 @@ TEST(Reliability, TheEndsOfEveryNavigationRangeAreRunnable) {
   for (const KeySpec& k : scenarioKeys()) {
     if (k.path.rfind("navigation.", 0) != 0 || !k.range || k.unit == "list") continue;
     const std::string key(k.path.substr(11));
-    if (key == "landmark_count" || key == "settle_day" || key.find("initial_") == 0) continue;  // bound by the shape, the run
+    if (key == "landmark_count" || key == "settle_day" || key.find("initial_") == 0)
+      continue;  // bound by the shape, the run
     const Range& r = *k.range;
     for (double v : {r.loOpen ? std::nextafter(r.lo, r.hi) : r.lo, r.hiOpen ? std::nextafter(r.hi, r.lo) : r.hi}) {
       if (!std::isfinite(v)) continue;
@@ -510,3 +523,88 @@ TEST(Reliability, TheYamlDepthGuardCountsEveryKindOfNesting) {
   EXPECT_EQ(test::inputErrorText([] { (void)YamlMap::loadString("a: it's [fine\nb: [1, 2] # '[[[\n", "ok.yaml"); }),
             "(no error)");
 }
+
+// The plot tools refuse files srpgnc itself can leave (a run stopped at t = 0, a one-row run, a
+// truncated copy, a NaN cell) with one line and exit 2, and `srpgnc plot` says bad input.
+// Oracle: the files as cut here from a whole run. Before: a Python traceback, reported by
+// `srpgnc plot` as an output error blamed on a missing python3-matplotlib (exit 5).
+TEST(Reliability, ThePlotToolsRefuseDamagedRunsWithOneLine) {
+  const fs::path dir = test::scratchDir("reliability_plot");
+  ASSERT_EQ(runCli("run --out " + (dir / "good").string() + " --quiet").code, 0);
+  const std::string text = fileText(dir / "good" / "trajectory.csv");
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t nl = text.find('\n', at);
+    lines.push_back(text.substr(at, nl - at + 1));
+    at = nl + 1;
+  }
+  std::string nanRow = lines[5];
+  nanRow.replace(nanRow.find(',') + 1, nanRow.find(',', nanRow.find(',') + 1) - nanRow.find(',') - 1, "nan");
+  const std::pair<std::string, std::string> damaged[] = {
+      {lines[0], "0 rows; a plot needs at least 2"},
+      {lines[0] + lines[1], "1 rows; a plot needs at least 2"},
+      {text.substr(0, 30000), "(a truncated or damaged file)"},
+      {lines[0] + lines[1] + lines[2] + lines[3] + lines[4] + nanRow, "holds a cell that is not a finite number"},
+  };
+  int k = 0;
+  for (const auto& [csv, expected] : damaged) {
+    const fs::path run = dir / ("bad" + std::to_string(k++));
+    fs::create_directories(run);
+    fs::copy_file(dir / "good" / "summary.json", run / "summary.json");
+    std::ofstream(run / "trajectory.csv") << csv;
+    const test::CliResult r = runCli("plot " + run.string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("plot_run.py: " + (run / "trajectory.csv").string() + ": "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("cannot plot these files"), std::string::npos) << r.output;
+  }
+  fs::remove_all(dir);
+}
+
+#ifdef SRPGNC_ESCAPE_PREDICTOR
+// The escape predictor checks every argument and row: exit 2 naming it. Oracle: the arguments
+// and rows as written here. Before: --threshold abc terminated the program, a FIFO blocked, a
+// missing file said "no outcome column", case indices outside the campaign were predicted.
+TEST(Reliability, TheEscapePredictorChecksEveryArgumentAndRow) {
+  const fs::path dir = test::scratchDir("reliability_predictor");
+  const std::string campaign = (test::sourceDir() / "scenarios/campaigns/capture_8mmps.yaml").string();
+  const std::string header = "case,dv_x_mmps,outcome,message\n";
+  std::ofstream(dir / "good.csv") << header << "0,1.5,escape,\n1,2.5,converged,\n";
+  std::ofstream(dir / "outside.csv") << header << "0,1.5,escape,\n1000,2.5,converged,\n";
+  std::ofstream(dir / "truncated.csv") << header << "0,1.5\n";
+  std::ofstream(dir / "unknown.csv") << header << "0,1.5,flew_away,\n";
+  ASSERT_EQ(::mkfifo((dir / "fifo.csv").c_str(), 0600), 0);
+  const auto predict = [&](const std::string& args) {
+    const std::string cmd = "timeout -s KILL 60 " + std::string(SRPGNC_ESCAPE_PREDICTOR) + " " + args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 512> buf{};
+    while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+    const int status = pclose(pipe);
+    return test::CliResult{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+  };
+  const std::string good = (dir / "good.csv").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {campaign + " " + good + " --threshold abc", "option --threshold: value 'abc' must be a number in (0, 1000]"},
+      {campaign + " " + good + " --threshold 1e999", "option --threshold: value '1e999'"},
+      {campaign + " " + good + " --threshold nan", "option --threshold: value 'nan'"},
+      {campaign + " " + good + " --frobnicate", "unknown option '--frobnicate'"},
+      {campaign + " " + (dir / "fifo.csv").string(), "is a FIFO, not a regular file"},
+      {campaign + " " + (dir / "missing.csv").string(), "missing.csv: cannot open file"},
+      {campaign + " " + (dir / "outside.csv").string(),
+       "outside.csv:3: case '1000' is not a case of the campaign (0 to 999)"},
+      {campaign + " " + (dir / "truncated.csv").string(), "truncated.csv:2: a truncated row"},
+      {campaign + " " + (dir / "unknown.csv").string(), "unknown.csv:2: outcome 'flew_away' is not one of"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const test::CliResult r = predict(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << ": " << r.output;
+  }
+  const test::CliResult ok = predict(campaign + " " + good + " --threshold 0.5");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("2 cases of capture_8mmps"), std::string::npos) << ok.output;
+  fs::remove_all(dir);
+}
+#endif
