@@ -52,6 +52,20 @@ double checked(const char* name, double v, const io::Range& range, const char* u
   return v;
 }
 
+//! A measurement sigma given from Python: a finite number > 0, ValueError naming `name` otherwise
+//! (a string would otherwise be pybind11's RuntimeError).
+double positiveNumber(const py::handle& value, const std::string& name) {
+  double v = NAN;
+  try {
+    v = py::cast<double>(value);
+  } catch (const py::cast_error&) {
+    throw py::value_error(name + ": value " + std::string(py::str(py::repr(value))) + " must be a number > 0");
+  }
+  if (!std::isfinite(v) || !(v > 0.0))
+    throw py::value_error(name + ": value " + srpgnc::sim::numberText(v) + " must be a finite number > 0");
+  return v;
+}
+
 //! Run a simulation without the GIL, taking it back at each control tick to ask Python for a
 //! pending signal: Ctrl-C stops the run and raises KeyboardInterrupt at the next tick.
 class PythonSignals final : public sim::SimObserver {
@@ -578,24 +592,46 @@ class PyNavigation {
       throw py::value_error(io::paramStatusText("body.rotation", st));
   }
 
+  //! The longest span one step() propagates over (the filter integrates it in RK4 steps of at
+  //! most navigation.step_s): 30 days, a fraction of a second of work.
+  static constexpr double kMaxStepSpan = 30.0 * 86400.0;
+
   py::dict step(double t, double alpha, double beta, const py::object& bearings, const py::object& ranges,
                 const py::object& positions) {
+    const double tLast = filter_.estimate().t;
+    if (!std::isfinite(t) || t < tLast || t - tLast > kMaxStepSpan) {
+      throw py::value_error("t: value " + srpgnc::sim::numberText(t) + " must be finite, at or after the last step (" +
+                            srpgnc::sim::numberText(tLast) + " s) and at most 30 days (2592000 s) after it");
+    }
     std::vector<nav::Measurement> ms;
     if (!bearings.is_none()) {
       const py::dict b = py::cast<py::dict>(bearings);
       if (!b.contains("landmark") || !b.contains("u_N") || !b.contains("sigma_rad"))
         throw py::value_error("bearings: a dict with landmark (N,), u_N (N, 3) and sigma_rad");
-      const auto landmark = py::cast<py::array_t<long, py::array::c_style | py::array::forcecast>>(b["landmark"]);
+      // The indices as numbers first: a cast to integers would make NaN, 2**32 and 1.9 landmarks.
+      const Array landmark = py::cast<Array>(b["landmark"]);
       const Array u = py::cast<Array>(b["u_N"]);
       const std::size_t n = rowsOf(u, 3, "bearings['u_N']");
       if (static_cast<std::size_t>(landmark.size()) != n)
         throw py::value_error("bearings: one landmark index per u_N row");
-      const double sigma = py::cast<double>(b["sigma_rad"]);
+      const double sigma = positiveNumber(b["sigma_rad"], "bearings['sigma_rad']");
+      const std::size_t catalogue = filter_.params().landmarks_B.size();
       for (std::size_t k = 0; k < n; ++k) {
+        const double index = landmark.data()[k];
+        if (!(index >= 0.0 && index < static_cast<double>(catalogue) && index == std::floor(index))) {
+          throw py::value_error("bearings['landmark'][" + std::to_string(k) + "]: value " +
+                                srpgnc::sim::numberText(index) + " must be an integer index into the catalogue of " +
+                                std::to_string(catalogue) + " landmarks");
+        }
+        const Vec3 direction(u.data()[3 * k], u.data()[3 * k + 1], u.data()[3 * k + 2]);
+        if (!(std::abs(direction.norm() - 1.0) <= 1e-6)) {
+          throw py::value_error("bearings['u_N'][" + std::to_string(k) + "]: must be a unit vector (norm " +
+                                srpgnc::sim::numberText(direction.norm()) + ")");
+        }
         nav::Measurement m;
         m.kind = nav::MeasurementKind::kBearing;
-        m.landmark = static_cast<int>(landmark.data()[k]);
-        m.value = Vec3(u.data()[3 * k], u.data()[3 * k + 1], u.data()[3 * k + 2]);
+        m.landmark = static_cast<int>(index);
+        m.value = direction;
         m.sigma = sigma;
         ms.push_back(m);
       }
@@ -605,7 +641,7 @@ class PyNavigation {
       if (!r.contains("range_m") || !r.contains("sigma_m"))
         throw py::value_error("ranges: a dict with range_m (M,) and sigma_m");
       const Array v = py::cast<Array>(r["range_m"]);
-      const double sigma = py::cast<double>(r["sigma_m"]);
+      const double sigma = positiveNumber(r["sigma_m"], "ranges['sigma_m']");
       for (py::ssize_t k = 0; k < v.size(); ++k) {
         nav::Measurement m;
         m.kind = nav::MeasurementKind::kRange;
@@ -620,7 +656,7 @@ class PyNavigation {
         throw py::value_error("positions: a dict with r_N (K, 3) and sigma_m");
       const Array v = py::cast<Array>(p["r_N"]);
       const std::size_t n = rowsOf(v, 3, "positions['r_N']");
-      const double sigma = py::cast<double>(p["sigma_m"]);
+      const double sigma = positiveNumber(p["sigma_m"], "positions['sigma_m']");
       for (std::size_t k = 0; k < n; ++k) {
         nav::Measurement m;
         m.kind = nav::MeasurementKind::kPosition;
@@ -634,6 +670,7 @@ class PyNavigation {
       py::gil_scoped_release release;
       (void)filter_.step({t, alpha, beta, ms}, e);
     }
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C during the step
     return estimateDict(e);
   }
 

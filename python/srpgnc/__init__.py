@@ -337,6 +337,11 @@ class NavigationFilter:
 
     def step(self, t: float, alpha: float, beta: float, bearings: Mapping[str, Any] | None = None,
              ranges: Mapping[str, Any] | None = None, positions: Mapping[str, Any] | None = None) -> dict[str, Any]:
+        """Propagate to t [s] (at or after the last step, at most 30 days after it) with the panel
+        attitude (alpha, beta) [rad] held, and apply the measurements: ``bearings`` {landmark (N,)
+        integer indices into landmarks_B, u_N (N, 3) unit vectors, sigma_rad > 0}, ``ranges``
+        {range_m (M,), sigma_m > 0}, ``positions`` {r_N (K, 3) [m], sigma_m > 0}. ValueError
+        names any argument outside that; Ctrl-C raises KeyboardInterrupt after the step."""
         return self._c.step(float(t), float(alpha), float(beta), None if bearings is None else dict(bearings),
                             None if ranges is None else dict(ranges), None if positions is None else dict(positions))
 

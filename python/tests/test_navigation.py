@@ -72,8 +72,10 @@ def test_a_position_fix_is_the_textbook_kalman_update():
 
 def test_statuses_and_argument_errors():
     f = srpgnc.NavigationFilter(NAV)
-    out = f.step(300.0, 0.1, 0.2, bearings={"landmark": [10**6], "u_N": [[1.0, 0.0, 0.0]], "sigma_rad": 1e-4})
-    assert out["status"] == "singular_innovation" and out["singular"] == 1
+    # An index outside the catalogue is refused by the binding (the flight filter's own answer to
+    # one, singular_innovation, is tested in tests/unit/nav/nav_filter_test.cpp).
+    with pytest.raises(ValueError, match="integer index into the catalogue of 100 landmarks"):
+        f.step(300.0, 0.1, 0.2, bearings={"landmark": [10**6], "u_N": [[1.0, 0.0, 0.0]], "sigma_rad": 1e-4})
     far = f.estimate()["r_N_m"] + np.array([5000.0, 0.0, 0.0])
     out = f.step(600.0, 0.1, 0.2, positions={"r_N": far[None, :], "sigma_m": 1.0})
     assert out["status"] == "measurement_rejected" and out["rejected"] == 1
@@ -92,3 +94,25 @@ def test_the_filter_is_configured_from_the_scenarios_keys():
     assert f.landmarks_B.shape == (100, 3)
     P = f.estimate()["P"]
     np.testing.assert_allclose(np.sqrt(np.diag(P))[:3].max(), 100.0, rtol=1e-12)
+
+
+def test_step_refuses_what_it_cannot_do_with_value_error():
+    # Oracle: the catalogue's size and the documented 30-day bound. Before: step(1e12) ran for
+    # hours with Ctrl-C ignored; NaN, 2**32 and 1.9 became landmarks 0, 0 and 1; a zero u_N was
+    # applied; sigma_rad 'abc' raised RuntimeError.
+    f = srpgnc.NavigationFilter(NAV)
+    n = f.landmarks_B.shape[0]
+    u = np.array([[1.0, 0.0, 0.0]])
+    for bad in (np.nan, 2.0**32, 1.9, -1.0, float(n)):
+        with pytest.raises(ValueError, match=r"bearings\['landmark'\]\[0\]: value .* must be an integer index"):
+            f.step(60.0, 0.0, 0.0, bearings={"landmark": [bad], "u_N": u, "sigma_rad": 1e-4})
+    with pytest.raises(ValueError, match=r"bearings\['u_N'\]\[0\]: must be a unit vector"):
+        f.step(60.0, 0.0, 0.0, bearings={"landmark": [0], "u_N": [[0.0, 0.0, 0.0]], "sigma_rad": 1e-4})
+    with pytest.raises(ValueError, match=r"bearings\['sigma_rad'\]: value 'abc' must be a number > 0"):
+        f.step(60.0, 0.0, 0.0, bearings={"landmark": [0], "u_N": u, "sigma_rad": "abc"})
+    with pytest.raises(ValueError, match=r"t: value 1e\+12 must be finite, at or after the last step"):
+        f.step(1e12, 0.0, 0.0)
+    with pytest.raises(ValueError, match=r"t: value nan"):
+        f.step(float("nan"), 0.0, 0.0)
+    # Within the bound it steps (30 days of propagation without measurements).
+    assert f.step(30 * 86400.0, 0.0, 0.0)["t_s"] == 30 * 86400.0
