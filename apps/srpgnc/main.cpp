@@ -66,9 +66,12 @@ int main(int argc, char** argv) {
   RunOptions run;
   CLI::App* runCmd =
       app.add_subcommand("run", "run a scenario (no file: the embedded paper S2, its files from the data folder)");
-  runCmd->add_option("SCENARIO", run.scenario, "scenario YAML (scenarios/README.md)")->type_name("FILE")->check(kNonEmptyPath);
+  runCmd->add_option("SCENARIO", run.scenario, "scenario YAML (scenarios/README.md)")
+      ->type_name("FILE")
+      ->check(kNonEmptyPath);
   runCmd->add_option("--out", run.outDir, "output folder for trajectory.csv and summary.json (default runs/<name>)")
-      ->type_name("DIR")->check(kNonEmptyPath);
+      ->type_name("DIR")
+      ->check(kNonEmptyPath);
   runCmd->add_flag("--quiet", run.quiet, "no progress bar, no report");
 
   CampaignOptions camp;
@@ -76,7 +79,8 @@ int main(int argc, char** argv) {
       "campaign", "a Monte Carlo campaign (docs/campaigns.md); under mpirun, one case at a time per rank");
   campCmd->add_option("CAMPAIGN", camp.campaign, "campaign YAML")->required()->type_name("FILE")->check(kNonEmptyPath);
   campCmd->add_option("--out", camp.outDir, "output folder for cases.csv and campaign.json (default runs/<name>)")
-      ->type_name("DIR")->check(kNonEmptyPath);
+      ->type_name("DIR")
+      ->check(kNonEmptyPath);
   addOptionalInt(campCmd, "--jobs", camp.jobs, 1, 1024,
                  "worker threads (default: one per core; 1 per rank under mpirun)");
   addOptionalInt(campCmd, "--cases", camp.cases, 1, 10000000, "run the first N cases only (the draws are unchanged)");
@@ -87,18 +91,25 @@ int main(int argc, char** argv) {
   std::string validateFile;
   CLI::App* validateCmd =
       app.add_subcommand("validate", "every check of a run or campaign, nothing simulated; exit 0 or 2");
-  validateCmd->add_option("FILE", validateFile, "scenario or campaign YAML")->required()->type_name("FILE")->check(kNonEmptyPath);
+  validateCmd->add_option("FILE", validateFile, "scenario or campaign YAML")
+      ->required()
+      ->type_name("FILE")
+      ->check(kNonEmptyPath);
 
   std::string plotDir;
   CLI::App* plotCmd =
       app.add_subcommand("plot", "the plots of a run or campaign folder (the installed plot tools, /usr/bin/python3)");
   plotCmd->add_option("DIR", plotDir, "a run folder (trajectory.csv) or a campaign folder (cases.csv)")
       ->required()
-      ->type_name("DIR")->check(kNonEmptyPath);
+      ->type_name("DIR")
+      ->check(kNonEmptyPath);
 
   EphemerisOptions eph;
   CLI::App* ephCmd = app.add_subcommand("ephemeris", "Sun distance, P(d), g0 and the ACH axes of a body at an epoch");
-  ephCmd->add_option("--body", eph.body, "body YAML (scenarios/bodies/)")->required()->type_name("FILE")->check(kNonEmptyPath);
+  ephCmd->add_option("--body", eph.body, "body YAML (scenarios/bodies/)")
+      ->required()
+      ->type_name("FILE")
+      ->check(kNonEmptyPath);
   ephCmd->add_option("--epoch", eph.epoch, "epoch, e.g. '2025-01-01T00:00:00 TDB'")->required()->type_name("EPOCH");
   ephCmd->add_option("--sigma-m2-per-kg", eph.sigma_m2PerKg, "area-to-mass ratio for g0 (default 1/74, paper Table 2)")
       ->check(CLI::PositiveNumber)
@@ -106,7 +117,10 @@ int main(int argc, char** argv) {
 
   GravityFromShapeOptions grav;
   CLI::App* gravCmd = app.add_subcommand("gravity-from-shape", "constant-density spherical harmonics of a shape model");
-  gravCmd->add_option("SHAPE", grav.shape, "shape model (.obj or ICQ .tab)")->required()->type_name("FILE")->check(kNonEmptyPath);
+  gravCmd->add_option("SHAPE", grav.shape, "shape model (.obj or ICQ .tab)")
+      ->required()
+      ->type_name("FILE")
+      ->check(kNonEmptyPath);
   gravCmd->add_option("--degree", grav.degree, "degree and order of the field")
       ->required()
       ->type_name("N")
@@ -122,7 +136,8 @@ int main(int argc, char** argv) {
       ->type_name("R|auto");
   gravCmd->add_option("--out", grav.out, "coefficient file to write (docs/gravity_file_format.md)")
       ->required()
-      ->type_name("FILE")->check(kNonEmptyPath);
+      ->type_name("FILE")
+      ->check(kNonEmptyPath);
 
   CLI::App* versionCmd = app.add_subcommand("version", "the version and the dependency versions (also --version)");
 

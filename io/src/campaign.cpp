@@ -310,7 +310,8 @@ CampaignSpec loadCampaign(const std::string& file) {
   } catch (const InputError& ex) {
     throw InputError(std::string(ex.what()) + " [the dispersions of " + file + " make an invalid scenario]");
   }
-  for (const std::string& path : read.paths()) c.inputDigests.emplace_back("file:" + digestName(path), sha256OfFile(path));
+  for (const std::string& path : read.paths())
+    c.inputDigests.emplace_back("file:" + digestName(path), sha256OfFile(path));
   return c;
 }
 
@@ -633,7 +634,8 @@ std::map<long, std::string> readJournal(const std::string& path, const CampaignS
   std::getline(in, line);
   const std::string expected = journalHeader(spec);
   if (line.rfind("# srpgnc campaign journal", 0) != 0) {
-    throw InputError(path + ":1: the journal has no header (an empty file, or not a campaign journal): run without "
+    throw InputError(path +
+                     ":1: the journal has no header (an empty file, or not a campaign journal): run without "
                      "--resume to start afresh");
   }
   if (line + "\n" != expected) {

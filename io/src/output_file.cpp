@@ -165,7 +165,8 @@ OutputFolderLock::OutputFolderLock(const std::string& dir) : file_(dir + "/" + s
                           "); wait for it or choose another --out");
       throw OutputError(dir + ": cannot lock the output folder (" + std::strerror(err) + ")");
     }
-    struct stat held {}, named {};
+    struct stat held {
+    }, named{};
     if (::fstat(fd_, &held) == 0 && ::lstat(file_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
         held.st_dev == named.st_dev)
       return;

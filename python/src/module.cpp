@@ -46,8 +46,8 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 //! reader's bounds, io/bounds.hpp).
 double checked(const char* name, double v, const io::Range& range, const char* unit) {
   if (!std::isfinite(v) || !range.contains(v)) {
-    throw py::value_error(std::string(name) + ": value " + srpgnc::sim::numberText(v) + " must be " + range.describe() + " " +
-                          unit);
+    throw py::value_error(std::string(name) + ": value " + srpgnc::sim::numberText(v) + " must be " + range.describe() +
+                          " " + unit);
   }
   return v;
 }

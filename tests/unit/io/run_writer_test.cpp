@@ -101,7 +101,6 @@ TEST(RunWriter, FilesAreThoseOfTheWritersCalledInTurn) {
     const std::string a = textWithoutCreationDate(threaded / name), b = textWithoutCreationDate(inTurn / name);
     EXPECT_GT(a.size(), 10000u) << name;
     EXPECT_EQ(a, b) << name;
-
   }
 }
 
@@ -145,9 +144,8 @@ TEST(RunWriter, AFailedWriteOnTheWritingThreadStopsTheRun) {
     writer.close();
     FAIL() << "a write to /dev/full succeeded";
   } catch (const io::OutputError& e) {
-    EXPECT_NE(
-        std::string(e.what()).find((dir / "trajectory.csv").string() + ": write failed (File too large)"),
-        std::string::npos)
+    EXPECT_NE(std::string(e.what()).find((dir / "trajectory.csv").string() + ": write failed (File too large)"),
+              std::string::npos)
         << e.what();
   }
   // Stopped within a few batches of the failed block, long before the run's 5,041 samples.
