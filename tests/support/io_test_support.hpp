@@ -33,21 +33,52 @@ std::string inputErrorText(Fn&& fn) {
   return "(no error)";
 }
 
-//! The exit code and the merged stdout and stderr of the srpgnc executable run with `args`
-//! (a shell command line), killed after `timeoutS` (a hang: 128 + SIGKILL = 137).
+//! The exit code and the merged stdout and stderr of `program` run with `args` (a shell command
+//! line), killed after `timeoutS` (a hang: 128 + SIGKILL = 137); runCli runs the srpgnc executable.
 struct CliResult {
   int code;
   std::string output;
 };
-inline CliResult runCli(const std::string& args, int timeoutS = 60) {
-  const std::string cmd =
-      "timeout -s KILL " + std::to_string(timeoutS) + " " + std::string(SRPGNC_CLI) + " " + args + " 2>&1";
+inline CliResult runProgram(const std::string& program, const std::string& args, int timeoutS = 60) {
+  const std::string cmd = "timeout -s KILL " + std::to_string(timeoutS) + " " + program + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 512> buf{};
   while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
+inline CliResult runCli(const std::string& args, int timeoutS = 60) { return runProgram(SRPGNC_CLI, args, timeoutS); }
+
+//! Every subcommand that writes files, with its arguments writing under `dir` and the folder it
+//! writes into (a run folder `dir/plotme` must exist for plot).
+struct WritingCommand {
+  const char* name;
+  std::string args;
+  std::filesystem::path folder;
+};
+inline std::vector<WritingCommand> writingCommands(const std::filesystem::path& dir) {
+  const std::string campaign = (sourceDir() / "scenarios/campaigns/capture_8mmps.yaml").string();
+  const std::string shape = (sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string();
+  return {
+      {"run", "run --out " + (dir / "run").string() + " --quiet", dir / "run"},
+      {"campaign", "campaign " + campaign + " --cases 2 --out " + (dir / "camp").string() + " --quiet", dir / "camp"},
+      {"export-case", "campaign " + campaign + " --export-case 1 --out " + (dir / "exp").string(), dir / "exp"},
+      {"gravity-from-shape",
+       "gravity-from-shape " + shape + " --degree 4 --mu 4 --ref-radius-m auto --out " + (dir / "g" / "f.csv").string(),
+       dir / "g"},
+      {"plot", "plot " + (dir / "plotme").string(), dir / "plotme"},
+  };
+}
+
+//! A file's text without its CREATION_DATE line (the wall-clock time a CCSDS file was written).
+inline std::string textWithoutCreationDate(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("CREATION_DATE", 0) != 0) out << line << '\n';
+  return out.str();
 }
 
 //! A fresh folder srpgnc_NAME_PID under the temporary folder (one per test and process).

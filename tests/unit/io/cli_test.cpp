@@ -12,22 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "io_test_support.hpp"
 #include "test_support.hpp"
 
 namespace {
-struct Result {
-  int code;
-  std::string output;
-};
-Result run(const std::string& args) {
-  const std::string cmd = std::string(SRPGNC_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+using Result = srpgnc::test::CliResult;
+Result run(const std::string& args) { return srpgnc::test::runCli(args); }
 }  // namespace
 
 TEST(Cli, EphemerisPrintsBennuEnvironment) {
@@ -245,36 +235,17 @@ TEST(Cli, EveryWritingSubcommandReportsAFailedWriteAsExit5) {
   const fs::path dir = fs::temp_directory_path() / "srpgnc_cli_write_failure";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string campaign = (src / "scenarios/campaigns/capture_8mmps.yaml").string();
   const std::string shape = (src / "data/bennu/101955bennu_nolan2013.tab").string();
   // A run folder to plot, written without the limit.
   ASSERT_EQ(run("run --out " + (dir / "plotme").string() + " --quiet").code, 0);
   const std::vector<std::string> before = filesUnder(dir / "plotme");
-  struct Case {
-    const char* name;
-    std::string args;
-    fs::path outDir;
-  };
-  const Case cases[] = {
-      {"run", "run --out " + (dir / "run").string() + " --quiet", dir / "run"},
-      {"campaign", "campaign " + campaign + " --cases 2 --out " + (dir / "camp").string() + " --quiet", dir / "camp"},
-      {"export-case", "campaign " + campaign + " --export-case 1 --out " + (dir / "exp").string(), dir / "exp"},
-      {"gravity-from-shape",
-       "gravity-from-shape " + shape + " --degree 4 --mu 4 --ref-radius-m auto --out " + (dir / "g" / "f.csv").string(),
-       dir / "g"},
-      {"plot", "plot " + (dir / "plotme").string(), dir / "plotme"},
-  };
   fs::create_directories(dir / "g");
-  for (const Case& c : cases) {
-    const std::string cmd = "bash -c 'ulimit -f 0; exec " + std::string(SRPGNC_CLI) + " " + c.args + "' 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 512> buf{};
-    while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-    const int status = pclose(pipe);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 5) << c.name << ": status " << status << ": " << out;
-    EXPECT_NE(out.find("srpgnc: output error: "), std::string::npos) << c.name << ": " << out;
-    std::vector<std::string> left = filesUnder(c.outDir);
+  for (const srpgnc::test::WritingCommand& c : srpgnc::test::writingCommands(dir)) {
+    const srpgnc::test::CliResult r =
+        srpgnc::test::runProgram("bash", "-c 'ulimit -f 0; exec " + std::string(SRPGNC_CLI) + " " + c.args + "'");
+    EXPECT_EQ(r.code, 5) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find("srpgnc: output error: "), std::string::npos) << c.name << ": " << r.output;
+    std::vector<std::string> left = filesUnder(c.folder);
     if (std::string(c.name) == "plot") {
       EXPECT_EQ(left, before) << "plot: a picture or a partial file was left";
     } else if (std::string(c.name) == "campaign") {

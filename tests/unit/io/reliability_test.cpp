@@ -153,23 +153,8 @@ TEST(Reliability, TheJournalDigestsEveryFileACaseReads) {
 // DIR/trajectory.csv.partial and the survivor left interleaved rows.
 TEST(Reliability, ASecondWriterIntoAnOutputFolderIsRefused) {
   const fs::path dir = test::scratchDir("reliability_folder_lock");
-  const std::string campaign = (test::sourceDir() / "scenarios/campaigns/capture_8mmps.yaml").string();
-  const std::string shape = (test::sourceDir() / "data/bennu/101955bennu_nolan2013.tab").string();
   ASSERT_EQ(runCli("run --out " + (dir / "plotme").string() + " --quiet").code, 0);
-  const struct {
-    const char* name;
-    std::string args;
-    fs::path folder;
-  } cases[] = {
-      {"run", "run --out " + (dir / "run").string() + " --quiet", dir / "run"},
-      {"campaign", "campaign " + campaign + " --cases 2 --out " + (dir / "camp").string() + " --quiet", dir / "camp"},
-      {"export-case", "campaign " + campaign + " --export-case 1 --out " + (dir / "camp").string(), dir / "camp"},
-      {"gravity-from-shape",
-       "gravity-from-shape " + shape + " --degree 2 --mu 4 --ref-radius-m auto --out " + (dir / "g" / "f.csv").string(),
-       dir / "g"},
-      {"plot", "plot " + (dir / "plotme").string(), dir / "plotme"},
-  };
-  for (const auto& c : cases) {
+  for (const test::WritingCommand& c : test::writingCommands(dir)) {
     fs::create_directories(c.folder);
     const std::string lockFile = (c.folder / std::string(kOutputLockName)).string();
     const int fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT, 0644);
@@ -205,8 +190,9 @@ TEST(Reliability, TwoConcurrentRunsNeverMixTheirFiles) {
   // Either both ran one after the other (exit 0 twice) or one was refused (exit 5).
   EXPECT_TRUE((a == "0\n" && b == "0\n") || (a == "0\n" && b == "5\n") || (a == "5\n" && b == "0\n"))
       << a << b << fileText(dir / "a.log") << fileText(dir / "b.log");
+  // The CCSDS files differ in their CREATION_DATE (the wall clock) only.
   for (const char* f : {"trajectory.csv", "trajectory.oem", "attitude.aem"})
-    EXPECT_EQ(fileText(dir / "shared" / f), fileText(dir / "alone" / f)) << f;
+    EXPECT_EQ(test::textWithoutCreationDate(dir / "shared" / f), test::textWithoutCreationDate(dir / "alone" / f)) << f;
   for (const auto& e : fs::directory_iterator(dir / "shared"))
     EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
   fs::remove_all(dir);
@@ -575,15 +561,7 @@ TEST(Reliability, TheEscapePredictorChecksEveryArgumentAndRow) {
   std::ofstream(dir / "truncated.csv") << header << "0,1.5\n";
   std::ofstream(dir / "unknown.csv") << header << "0,1.5,flew_away,\n";
   ASSERT_EQ(::mkfifo((dir / "fifo.csv").c_str(), 0600), 0);
-  const auto predict = [&](const std::string& args) {
-    const std::string cmd = "timeout -s KILL 60 " + std::string(SRPGNC_ESCAPE_PREDICTOR) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 512> buf{};
-    while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-    const int status = pclose(pipe);
-    return test::CliResult{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-  };
+  const auto predict = [](const std::string& args) { return test::runProgram(SRPGNC_ESCAPE_PREDICTOR, args); };
   const std::string good = (dir / "good.csv").string();
   const std::pair<std::string, std::string> cases[] = {
       {campaign + " " + good + " --threshold abc", "option --threshold: value 'abc' must be a number in (0, 1000]"},

@@ -13,6 +13,7 @@
 #include "srpgnc/core/units.hpp"
 #include "srpgnc/io/input_error.hpp"
 #include "srpgnc/io/run_writer.hpp"
+#include "io_test_support.hpp"
 #include "test_support.hpp"
 
 using namespace srpgnc;
@@ -25,16 +26,6 @@ fs::path freshDir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-//! The file's text without its CREATION_DATE line (the wall-clock time it was written).
-std::string textWithoutCreationDate(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("CREATION_DATE", 0) != 0) out << line << '\n';
-  return out.str();
 }
 
 //! Every callback to both observers, in turn.
@@ -98,7 +89,8 @@ TEST(RunWriter, FilesAreThoseOfTheWritersCalledInTurn) {
   // Several hand-overs of 256 items, and a last batch that is not full.
   EXPECT_GT(both.samples + both.knots, 4 * 256) << both.samples << " samples, " << both.knots << " knots";
   for (const char* name : {"trajectory.csv", "trajectory.oem", "attitude.aem"}) {
-    const std::string a = textWithoutCreationDate(threaded / name), b = textWithoutCreationDate(inTurn / name);
+    const std::string a = test::textWithoutCreationDate(threaded / name),
+                      b = test::textWithoutCreationDate(inTurn / name);
     EXPECT_GT(a.size(), 10000u) << name;
     EXPECT_EQ(a, b) << name;
   }
