@@ -1,6 +1,4 @@
 //! `srpgnc gravity-from-shape SHAPE --degree N --mu MU --ref-radius-m R|auto --out FILE`
-#include <sys/stat.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -40,11 +38,9 @@ int commandGravityFromShape(const GravityFromShapeOptions& o) {
   const ShapeField field = computeShapeField(o.shape, o.degree, mu, radius);
   {
     // The folder of a file output is locked while it is written (a device is written in place).
-    struct stat st {};
-    const bool device = ::stat(o.out.c_str(), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode));
     const std::string folder = std::filesystem::path(o.out).parent_path().string();
     std::optional<OutputFolderLock> lock;
-    if (!device) lock.emplace(folder.empty() ? "." : folder);
+    if (!writesInPlace(o.out)) lock.emplace(folder.empty() ? "." : folder);
     writeShFile(o.out, field.coefficients, field.header);
   }
 

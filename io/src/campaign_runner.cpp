@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
-#include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -53,7 +53,7 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
   std::map<long, std::pair<CaseResult, std::string>> known;  // by case: result and row
   CampaignProgress progress;                                 // its `damaged` is filled on resume, before the first case
   const fs::path journal = toFiles ? fs::path(o.outDir) / "cases.partial.csv" : fs::path();
-  std::unique_ptr<AppendFile> out;
+  std::optional<AppendFile> out;  // the journal, appended to
   if (toFiles) {
     // Resume: the intact rows of the journal, written for the same inputs, are done; a damaged
     // line's case runs again (readJournal).
@@ -68,7 +68,7 @@ CampaignRun runCampaign(const CampaignSpec& spec, const CampaignRunOptions& o) {
     for (const auto& [k, entry] : known) text += journalLine(entry.second);
     writeFileAtomically(journal.string(), text);
     if (spec.keep != KeepTrajectories::kNone) fs::create_directories(fs::path(o.outDir) / "trajectories", ec);
-    out = std::make_unique<AppendFile>(journal.string());
+    out.emplace(journal.string());
   }
   std::vector<long> pending;
   for (long k = 0; k < spec.cases; ++k) {

@@ -42,18 +42,6 @@ std::string uniqueSuffix() {
   return s;
 }
 
-//! Whether `path` is a character device or a FIFO to write in place (a rename would replace the
-//! device node): the path itself, or a link that the user named under /dev/ or /proc/self/fd/
-//! (/dev/stdout). A link elsewhere (one planted in an output folder) is never followed.
-bool isDeviceOrFifo(const std::string& path) {
-  const auto deviceLike = [](const struct stat& st) { return S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode); };
-  struct stat st {};
-  if (::lstat(path.c_str(), &st) != 0) return false;
-  if (deviceLike(st)) return true;
-  const bool systemPath = path.rfind("/dev/", 0) == 0 || path.rfind("/proc/self/fd/", 0) == 0;
-  return S_ISLNK(st.st_mode) && systemPath && ::stat(path.c_str(), &st) == 0 && deviceLike(st);
-}
-
 //! write(2) of all of `text`, retried on EINTR and short writes; false (errno set) on failure.
 bool writeAll(int fd, std::string_view text) noexcept {
   std::size_t done = 0;
@@ -73,10 +61,19 @@ bool writeAll(int fd, std::string_view text) noexcept {
 
 // --- OutputFile ---------------------------------------------------------------------------------
 
+bool writesInPlace(const std::string& path) {
+  const auto deviceLike = [](const struct stat& st) { return S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode); };
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return false;
+  if (deviceLike(st)) return true;
+  const bool systemPath = path.rfind("/dev/", 0) == 0 || path.rfind("/proc/self/fd/", 0) == 0;
+  return S_ISLNK(st.st_mode) && systemPath && ::stat(path.c_str(), &st) == 0 && deviceLike(st);
+}
+
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   struct stat st {};
   if (::lstat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw OutputError(path_ + ": is a directory");
-  if (isDeviceOrFifo(path_)) {
+  if (writesInPlace(path_)) {
     // O_NONBLOCK: a FIFO with no reader fails (ENXIO) instead of blocking the run.
     fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd_ < 0) throw OutputError(path_ + ": cannot write file (" + std::strerror(errno) + ")");
@@ -95,14 +92,19 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
 }
 
 OutputFile::~OutputFile() {
-  if (fd_ >= 0) ::close(fd_);
-  if (fd_ >= 0 && !temporary_.empty()) ::unlink(temporary_.c_str());
+  if (fd_ < 0) return;
+  ::close(fd_);
+  discard();
+}
+
+void OutputFile::discard() noexcept {
+  if (!temporary_.empty()) ::unlink(temporary_.c_str());
 }
 
 void OutputFile::fail(int err) {
   ::close(fd_);
-  if (!temporary_.empty()) ::unlink(temporary_.c_str());
   fd_ = -1;
+  discard();
   throw OutputError(path_ + ": write failed (" + errnoText(err) + ")");
 }
 
@@ -113,32 +115,31 @@ void OutputFile::write(std::string_view text) {
 
 void OutputFile::commit() {
   if (fd_ < 0) throw OutputError(path_ + ": committed twice or after a failed write");
-  if (::close(fd_) != 0) {
-    const int err = errno;
-    if (!temporary_.empty()) ::unlink(temporary_.c_str());
-    fd_ = -1;
+  const int closed = ::close(fd_), err = errno;
+  fd_ = -1;
+  if (closed != 0) {
+    discard();
     throw OutputError(path_ + ": write failed (" + errnoText(err) + ")");
   }
-  fd_ = -1;
   if (temporary_.empty()) return;
   // rename(2) replaces PATH itself (a planted link included), never what a link points to.
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(temporary_.c_str());
-    throw OutputError(path_ + ": cannot rename " + temporary_ + " (" + std::strerror(err) + ")");
+    const int renameErr = errno;
+    discard();
+    throw OutputError(path_ + ": cannot rename " + temporary_ + " (" + std::strerror(renameErr) + ")");
   }
 }
 
 // --- AppendFile ---------------------------------------------------------------------------------
 
-AppendFile::AppendFile(std::string path) : path_(std::move(path)) {
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
-  if (fd_ < 0) throw OutputError(path_ + ": cannot append to the file (" + std::strerror(errno) + ")");
+AppendFile::AppendFile(const std::string& path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
+  if (fd_ < 0) throw OutputError(path + ": cannot append to the file (" + std::strerror(errno) + ")");
   struct stat st {};
   if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd_);
     fd_ = -1;
-    throw OutputError(path_ + ": cannot append to the file (not a regular file)");
+    throw OutputError(path + ": cannot append to the file (not a regular file)");
   }
 }
 

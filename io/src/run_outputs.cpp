@@ -122,7 +122,7 @@ std::vector<double> trajectoryRow(const sim::Sample& s, bool navigation) {
 }
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, bool navigation)
-    : out_(std::make_unique<OutputFile>(path)), navigation_(navigation) {
+    : out_(path), navigation_(navigation) {
   const auto& cols = trajectoryColumns(navigation);
   for (std::size_t k = 0; k < cols.size(); ++k) {
     if (k != 0) rows_.push_back(',');
@@ -130,8 +130,6 @@ TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, bool navigatio
   }
   rows_.push_back('\n');
 }
-
-TrajectoryCsvWriter::~TrajectoryCsvWriter() = default;
 
 void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   char buf[64];
@@ -153,15 +151,15 @@ void TrajectoryCsvWriter::onSample(const sim::Sample& s) {
   // The rows go to the file in blocks of about 1 MiB (one write each, not one per row); a
   // failed write (a full disk) stops the run there, not at its end.
   if (rows_.size() >= kRowBlockBytes) {
-    out_->write(rows_);
+    out_.write(rows_);
     rows_.clear();
   }
 }
 
 void TrajectoryCsvWriter::close() {
-  out_->write(rows_);
+  out_.write(rows_);
   rows_.clear();
-  out_->commit();
+  out_.commit();
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) { writeFileAtomically(path, {text}); }

@@ -296,10 +296,10 @@ void readController(YamlMap& m, Scenario& sc) {
   }
   // The Stark rescue: on unless the file says false (a controller of type none steers nothing:
   // off, and an error when the file asks for it).
-  const bool rescueAsked = m.has("stark_rescue") && m.optionalBool("stark_rescue", false);
-  if (rescueAsked && sc.controller == ControllerKind::kNone)
+  const bool rescue = m.optionalBool("stark_rescue", p.starkRescue);
+  if (rescue && m.has("stark_rescue") && sc.controller == ControllerKind::kNone)
     m.fail("stark_rescue", "steers the spacecraft: it needs a controller (type is none)");
-  p.starkRescue = m.optionalBool("stark_rescue", p.starkRescue) && sc.controller != ControllerKind::kNone;
+  p.starkRescue = rescue && sc.controller != ControllerKind::kNone;
   p.starkRescueMargin = num(m, "controller.stark_rescue_margin_m2ps2");
   if (!p.starkRescue && has(m, "controller.stark_rescue_margin_m2ps2"))
     m.fail("stark_rescue_margin_m2ps2", "applies with the Stark rescue on only (stark_rescue: true)");

@@ -30,8 +30,6 @@ std::string scalarText(const YAML::Node& node) {
   return "(a map)";
 }
 
-std::string formatNumber(double v) { return sim::numberText(v); }
-
 }  // namespace
 
 bool Range::contains(double v) const {
@@ -42,9 +40,10 @@ bool Range::contains(double v) const {
 
 std::string Range::describe() const {
   if (std::isinf(hi) && std::isinf(lo)) return "any finite number";
-  if (std::isinf(hi)) return std::string(loOpen ? "> " : ">= ") + formatNumber(lo);
-  if (std::isinf(lo)) return std::string(hiOpen ? "< " : "<= ") + formatNumber(hi);
-  return std::string(loOpen ? "in (" : "in [") + formatNumber(lo) + ", " + formatNumber(hi) + (hiOpen ? ")" : "]");
+  if (std::isinf(hi)) return std::string(loOpen ? "> " : ">= ") + sim::numberText(lo);
+  if (std::isinf(lo)) return std::string(hiOpen ? "< " : "<= ") + sim::numberText(hi);
+  return std::string(loOpen ? "in (" : "in [") + sim::numberText(lo) + ", " + sim::numberText(hi) +
+         (hiOpen ? ")" : "]");
 }
 
 std::size_t editDistance(const std::string& a, const std::string& b) {

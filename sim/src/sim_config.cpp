@@ -18,7 +18,6 @@ std::string cat(const Parts&... parts) {
   (out.append(parts), ...);
   return out;
 }
-std::string str(double v) { return numberText(v); }
 }  // namespace
 
 void checkConfig(const SimConfig& c) {
@@ -33,9 +32,10 @@ void checkConfig(const SimConfig& c) {
   require(positiveFinite(c.events.escapeRadius), "events.escapeRadius", "must be finite and > 0");
   const double r0 = c.r0_ACH.norm();
   require(r0 > c.events.impactRadius, "r0_ACH",
-          cat("starts inside the body (|r0| = ", str(r0), " m <= impact radius ", str(c.events.impactRadius), " m)"));
+          cat("starts inside the body (|r0| = ", numberText(r0), " m <= impact radius ",
+              numberText(c.events.impactRadius), " m)"));
   require(r0 < c.events.escapeRadius, "events.escapeRadius",
-          cat("(", str(c.events.escapeRadius), " m) must exceed the initial radius ", str(r0), " m"));
+          cat("(", numberText(c.events.escapeRadius), " m) must exceed the initial radius ", numberText(r0), " m"));
   require(std::isfinite(c.truth.maxSlewRate) && c.truth.maxSlewRate >= 0.0, "truth.maxSlewRate",
           "must be finite and >= 0 (0: at once)");
   if (c.truth.shadow == ShadowModel::kShape) {
@@ -45,7 +45,8 @@ void checkConfig(const SimConfig& c) {
   if (c.truth.shadow == ShadowModel::kSphere) {
     require(positiveFinite(c.truth.shadowRadius), "truth.shadowRadius", "must be finite and > 0");
     require(c.truth.shadowRadius < c.r0_ACH.norm(), "truth.shadowRadius",
-            cat("(", str(c.truth.shadowRadius), " m) must be below the initial radius ", str(c.r0_ACH.norm()), " m"));
+            cat("(", numberText(c.truth.shadowRadius), " m) must be below the initial radius ",
+                numberText(c.r0_ACH.norm()), " m"));
   }
   if (c.truth.bodyLight == BodyLightModel::kShape) {
     require(c.truth.gravity == GravityModel::kPolyhedron && c.truth.polyhedron != nullptr, "truth.bodyLight",
@@ -62,16 +63,16 @@ void checkConfig(const SimConfig& c) {
       require(positiveFinite(c.truth.field.radius), "truth.field.radius", "must be finite and > 0");
       // The series diverges inside its reference sphere: the impact event must come first.
       require(c.events.impactRadius >= c.truth.field.radius, "events.impactRadius",
-              cat("(", str(c.events.impactRadius), " m) is below the field's reference radius ",
-                  str(c.truth.field.radius), " m: the series would be evaluated where it diverges"));
+              cat("(", numberText(c.events.impactRadius), " m) is below the field's reference radius ",
+                  numberText(c.truth.field.radius), " m: the series would be evaluated where it diverges"));
       break;
     case GravityModel::kPolyhedron:
       require(c.truth.polyhedron != nullptr && c.truth.polyhedron->faceCount() > 0, "truth.polyhedron",
               "must be a built model");
       // Inside the body the field is that of a solid: the impact event must come first.
       require(c.truth.polyhedron->maxVertexRadius() <= c.events.impactRadius * (1.0 + 1e-9), "truth.polyhedron",
-              cat("reaches ", str(c.truth.polyhedron->maxVertexRadius()),
-                  " m from the centre of mass, beyond the impact radius ", str(c.events.impactRadius),
+              cat("reaches ", numberText(c.truth.polyhedron->maxVertexRadius()),
+                  " m from the centre of mass, beyond the impact radius ", numberText(c.events.impactRadius),
                   " m: the spacecraft could fly through the body without an impact event"));
       break;
   }

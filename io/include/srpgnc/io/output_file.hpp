@@ -14,6 +14,12 @@
 
 namespace srpgnc::io {
 
+//! Whether an output `path` is written in place rather than through a temporary: a character
+//! device or a FIFO (a rename would replace the device node), the path itself or a link the user
+//! named under /dev/ or /proc/self/fd/ (/dev/stdout). A link elsewhere (one planted in an output
+//! folder) is never followed.
+[[nodiscard]] bool writesInPlace(const std::string& path);
+
 class OutputFile {
  public:
   //! Creates the temporary beside `path` (or opens the device); OutputError naming the path.
@@ -25,9 +31,9 @@ class OutputFile {
   void write(std::string_view text);
   //! Closes and renames the temporary over the path; OutputError when that fails.
   void commit();
-  [[nodiscard]] const std::string& path() const noexcept { return path_; }
 
  private:
+  void discard() noexcept;  //!< removes the temporary (nothing for a device)
   [[noreturn]] void fail(int err);
   std::string path_;
   std::string temporary_;  //!< empty when writing a device in place
@@ -38,7 +44,7 @@ class AppendFile {
  public:
   //! Opens an existing regular file `path` for appending; OutputError when it is a link, missing
   //! or cannot be opened.
-  explicit AppendFile(std::string path);
+  explicit AppendFile(const std::string& path);
   AppendFile(const AppendFile&) = delete;
   AppendFile& operator=(const AppendFile&) = delete;
   ~AppendFile();
@@ -46,7 +52,6 @@ class AppendFile {
   [[nodiscard]] bool append(std::string_view text) noexcept;
 
  private:
-  std::string path_;
   int fd_ = -1;
 };
 

@@ -3,7 +3,6 @@
 //! (columns documented in scenarios/README.md), and summary.json.
 #include <array>
 #include <initializer_list>
-#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -50,7 +49,6 @@ class TrajectoryCsvWriter final : public sim::SimObserver {
   //! Creates the temporary; OutputError when it cannot be written. With `navigation` the
   //! filter's error columns are written too.
   explicit TrajectoryCsvWriter(const std::string& path, bool navigation = false);
-  ~TrajectoryCsvWriter() override;  //!< before close(): the temporary removed
   //! Rows go to the file in blocks of about 1 MiB: OutputError (the partial file removed) when
   //! a block cannot be written.
   void onSample(const sim::Sample& sample) override;
@@ -58,7 +56,7 @@ class TrajectoryCsvWriter final : public sim::SimObserver {
   void close();
 
  private:
-  std::unique_ptr<OutputFile> out_;
+  OutputFile out_;  //!< destroyed before close(): the temporary removed
   static constexpr std::size_t kRowBlockBytes = 1 << 20;
   std::string rows_;  //!< rows not yet written
   bool navigation_ = false;
